@@ -1,0 +1,1 @@
+"""SUMO-backed world: towns, traffic, signals, ego dynamics, routes, autopilot, events."""

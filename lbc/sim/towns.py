@@ -1,0 +1,178 @@
+"""Town nets: build the built-in towns with netconvert, prepare any SUMO net, cache both.
+
+A built net lives in the cache folder under a name that carries the hash of everything it was
+built from (definition, options, source bytes), so a changed definition rebuilds itself.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import subprocess
+import tempfile
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+
+import sumo
+
+from lbc.errors import LbcError
+from lbc.sim.town_defs import LANE_WIDTH_M, ROAD_SPEED_MPS, SIDEWALK_WIDTH_M, TOWN_DEFS
+
+BUILTIN_TOWNS: tuple[str, ...] = tuple(TOWN_DEFS)
+TRAIN_TOWN = "town01"
+TEST_TOWN = "town02"
+
+NETCONVERT_BUILTIN_OPTIONS: tuple[str, ...] = (
+    "--sidewalks.guess", "--crossings.guess", "--walkingareas",
+    "--default.sidewalk-width", str(SIDEWALK_WIDTH_M), "--default.lanewidth", str(LANE_WIDTH_M),
+    "--junctions.corner-detail", "5", "--no-turnarounds.except-deadend",
+    "--tls.default-type", "static", "--tls.cycle.time", "60", "--tls.yellow.time", "3",
+    "--no-warnings",
+)
+NETCONVERT_SIGNAL_OPTIONS: tuple[str, ...] = (
+    "--tls.default-type", "static", "--tls.cycle.time", "60", "--tls.yellow.time", "3",
+    "--no-warnings",
+)
+
+
+@dataclass(frozen=True)
+class Town:
+    """A ready-to-load net: ``name`` for reports, ``net_path`` for SUMO."""
+
+    name: str
+    net_path: Path
+    builtin: bool
+
+
+def cache_dir() -> Path:
+    """Folder for built nets (``$LBC_CACHE`` or ``~/.cache/lbc``)."""
+    root = Path(os.environ.get("LBC_CACHE", Path.home() / ".cache" / "lbc"))
+    path = root / "towns"
+    path.mkdir(parents=True, exist_ok=True)
+    return path
+
+
+def _netconvert(args: list[str], out_path: Path) -> None:
+    """Run netconvert writing ``out_path`` atomically; raise LbcError with its message on failure."""
+    tmp = out_path.with_name(out_path.name + f".{os.getpid()}.tmp.net.xml")
+    exe = os.path.join(sumo.SUMO_HOME, "bin", "netconvert")
+    proc = subprocess.run([exe, *args, "-o", str(tmp)], capture_output=True, text=True)
+    if proc.returncode != 0 or not tmp.exists():
+        tmp.unlink(missing_ok=True)
+        msg = (proc.stderr or proc.stdout).strip().splitlines()
+        raise LbcError(f"netconvert failed: {msg[-1] if msg else 'no output'}")
+    os.replace(tmp, out_path)
+
+
+def _hash(*parts: bytes | str) -> str:
+    h = hashlib.sha256()
+    for part in parts:
+        h.update(part.encode() if isinstance(part, str) else part)
+        h.update(b"\0")
+    return h.hexdigest()[:12]
+
+
+def _build_builtin(name: str) -> Path:
+    spec = TOWN_DEFS[name]
+    legs: dict[str, int] = {n: 0 for n in spec["nodes"]}
+    for a, b in spec["roads"]:
+        legs[a] += 1
+        legs[b] += 1
+    key = _hash(json.dumps(spec, sort_keys=True), repr(NETCONVERT_BUILTIN_OPTIONS), repr(ROAD_SPEED_MPS))
+    out = cache_dir() / f"{name}-{key}.net.xml"
+    if out.exists():
+        return out
+    with tempfile.TemporaryDirectory() as tmp:
+        nod, edg = Path(tmp, "t.nod.xml"), Path(tmp, "t.edg.xml")
+        nodes = ET.Element("nodes")
+        for nid, (x, y) in spec["nodes"].items():
+            kind = "traffic_light" if legs[nid] >= 3 else "priority"
+            ET.SubElement(nodes, "node", id=nid, x=str(x), y=str(y), type=kind)
+        ET.ElementTree(nodes).write(nod)
+        edges = ET.Element("edges")
+        for a, b in spec["roads"]:
+            for u, v in ((a, b), (b, a)):
+                ET.SubElement(edges, "edge", id=f"{u}{v}", attrib={"from": u, "to": v},
+                              numLanes="1", speed=str(ROAD_SPEED_MPS))
+        ET.ElementTree(edges).write(edg)
+        _netconvert(["-n", str(nod), "-e", str(edg), *NETCONVERT_BUILTIN_OPTIONS], out)
+    return out
+
+
+def _junctions_needing_signals(root: ET.Element) -> list[str]:
+    """Ids of non-internal junctions with three or more drivable legs (distinct neighbours)."""
+    neighbours: dict[str, set[str]] = {}
+    for edge in root.iter("edge"):
+        if edge.get("function") or "from" not in edge.attrib:
+            continue
+        lanes = edge.findall("lane")
+        if not any(_lane_allows_cars(lane) for lane in lanes):
+            continue
+        a, b = edge.get("from"), edge.get("to")
+        neighbours.setdefault(a, set()).add(b)
+        neighbours.setdefault(b, set()).add(a)
+    return sorted(j for j, n in neighbours.items() if len(n) >= 3)
+
+
+def _lane_allows_cars(lane: ET.Element) -> bool:
+    allow, disallow = lane.get("allow"), lane.get("disallow", "")
+    if allow is not None:
+        return "passenger" in allow.split() or allow == "all"
+    return "passenger" not in disallow.split() and disallow != "all"
+
+
+def _prepare_external(path: Path, add_signals: bool) -> Path:
+    try:
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise LbcError(f"cannot read net file {str(path)!r}: {exc.strerror}") from None
+    try:
+        root = ET.fromstring(raw)
+    except ET.ParseError as exc:
+        raise LbcError(f"{str(path)!r} is not a SUMO net (XML error: {exc}); give a .net.xml made by netconvert") from None
+    if root.tag != "net":
+        raise LbcError(f"{str(path)!r} is not a SUMO net (root element <{root.tag}>, expected <net>)")
+    # Lanes typed "sidewalk" without an allow list would let cars drive on them: make them pedestrian-only.
+    changed = False
+    for lane in root.iter("lane"):
+        if lane.get("type") == "sidewalk" and lane.get("allow") is None:
+            lane.set("allow", "pedestrian")
+            lane.attrib.pop("disallow", None)
+            changed = True
+    if not any(_lane_allows_cars(l) for e in root.iter("edge") if not e.get("function") for l in e.findall("lane")):
+        raise LbcError(f"{str(path)!r} has no drivable lanes (no lane allows passenger cars)")
+    needs_signals = add_signals and root.find("tlLogic") is None
+    key = _hash(raw, repr(add_signals), repr(NETCONVERT_SIGNAL_OPTIONS), "v1")
+    out = cache_dir() / f"{path.name.removesuffix('.net.xml').removesuffix('.xml')}-{key}.net.xml"
+    if out.exists():
+        return out
+    if not changed and not needs_signals:
+        return path
+    with tempfile.TemporaryDirectory() as tmp:
+        fixed = Path(tmp, "in.net.xml")
+        ET.ElementTree(root).write(fixed, encoding="utf-8", xml_declaration=True)
+        args = ["-s", str(fixed)]
+        if needs_signals:
+            junctions = _junctions_needing_signals(root)
+            if junctions:
+                args += ["--tls.set", ",".join(junctions), *NETCONVERT_SIGNAL_OPTIONS]
+        _netconvert(args + ["--no-warnings"] if "--no-warnings" not in args else args, out)
+    return out
+
+
+def resolve_town(town: str, add_signals: bool = True) -> Town:
+    """Turn a built-in town name or a path to a SUMO ``.net.xml`` into a loadable :class:`Town`.
+
+    ``add_signals``: for a net without any traffic light, signalise every junction with 3+ legs.
+    """
+    if town.lower() in TOWN_DEFS:
+        return Town(town.lower(), _build_builtin(town.lower()), True)
+    path = Path(town)
+    if not (town.endswith(".xml") or path.exists()):
+        raise LbcError(f"unknown town {town!r}; valid choices: {', '.join(BUILTIN_TOWNS)} or a path to a SUMO .net.xml")
+    if not path.is_file():
+        raise LbcError(f"net file {town!r} does not exist; give a built-in town ({', '.join(BUILTIN_TOWNS)}) or an existing .net.xml")
+    name = path.name.removesuffix(".net.xml").removesuffix(".xml")
+    return Town(name, _prepare_external(path, add_signals), False)
