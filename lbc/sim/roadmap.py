@@ -153,8 +153,8 @@ class RoadMap:
 
     def _rasterise(self, polygons: list[np.ndarray]) -> np.ndarray:
         mask = np.zeros(self.mask_hw, dtype=np.uint8)
-        pts = [np.round(self.world_to_mask(p)).astype(np.int32) for p in polygons]
-        cv2.fillPoly(mask, pts, 1)
+        for polygon in polygons:  # one call each: a multi-polygon fillPoly XORs overlaps
+            cv2.fillPoly(mask, [np.round(self.world_to_mask(polygon)).astype(np.int32)], 1)
         return mask.astype(bool)
 
     def is_drivable(self, xy: np.ndarray) -> np.ndarray:

@@ -1,0 +1,1 @@
+"""Sensors: pure functions of a world snapshot and a frozen config (BEV, camera, weather)."""

@@ -1,0 +1,228 @@
+"""Bird's-eye-view sensor: the 7-channel privileged input of LBC, rendered from a snapshot.
+
+BEV pixels: ``(col, row)``, ego centre at ``(ego_col_px, ego_row_px)``, forward = up (row
+decreases), left = left (col decreases), ``px_per_m`` pixels per metre. Static layers (road,
+lane) are rasterised once per town in a world-aligned image and warped into the ego frame
+with one ``cv2.warpAffine``; lights, vehicles and pedestrians are drawn per frame.
+"""
+
+from __future__ import annotations
+
+import math
+import weakref
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from lbc.geometry import boxes_corners, ego_to_world, world_to_ego
+from lbc.sim.roadmap import RoadMap
+from lbc.sim.snapshot import SIGNAL_GREEN, SIGNAL_RED, SIGNAL_YELLOW, WorldSnapshot
+
+BEV_CHANNELS: tuple[str, ...] = ("road", "lane", "red_light", "yellow_light", "green_light", "vehicle", "pedestrian")
+ROAD, LANE, RED_LIGHT, YELLOW_LIGHT, GREEN_LIGHT, VEHICLE, PEDESTRIAN = range(len(BEV_CHANNELS))
+SIGNAL_CHANNEL: dict[int, int] = {SIGNAL_RED: RED_LIGHT, SIGNAL_YELLOW: YELLOW_LIGHT, SIGNAL_GREEN: GREEN_LIGHT}
+
+# The network input: rows/cols of the 320x320 BEV kept by :func:`crop` (192x192, official LBC).
+CROP_ROWS: tuple[int, int] = (58, 250)
+CROP_COLS: tuple[int, int] = (64, 256)
+
+STATIC_MARGIN_M = 20.0  # free border around the town in the pre-rendered static image
+LANE_LINE_PX = 2  # lane-boundary thickness in the static image (stays 1-2 px after warping)
+MIN_PEDESTRIAN_PX = 2.0  # a pedestrian box is at least this many pixels on each side
+DEFAULT_LIGHT_RADIUS_M = 1.75  # light disc radius when the net has no stop lines
+_SHIFT = 4  # fixed-point bits for sub-pixel polygon/circle drawing
+_ONE = 1 << _SHIFT
+
+
+@dataclass(frozen=True)
+class BevConfig:
+    """Geometry of the BEV (official LBC: 320x320 at 5 px/m, ego 100 px below the centre)."""
+
+    size_px: int = 320
+    px_per_m: float = 5.0
+    ego_row_px: int = 260
+    ego_col_px: int = 160
+
+
+def crop(bev: np.ndarray) -> np.ndarray:
+    """The 192x192 network input of a (..., 320, 320) BEV (a view, not a copy)."""
+    return bev[..., CROP_ROWS[0]:CROP_ROWS[1], CROP_COLS[0]:CROP_COLS[1]]
+
+
+def ego_to_bev_pixel(points_ego_xy: np.ndarray, cfg: BevConfig = BevConfig()) -> np.ndarray:
+    """Ego-frame metres (N, 2) (x forward, y left) -> float BEV pixels (N, 2) as (col, row)."""
+    p = np.asarray(points_ego_xy, dtype=np.float64)
+    return np.stack([cfg.ego_col_px - p[..., 1] * cfg.px_per_m, cfg.ego_row_px - p[..., 0] * cfg.px_per_m], axis=-1)
+
+
+def bev_pixel_to_ego(colrow: np.ndarray, cfg: BevConfig = BevConfig()) -> np.ndarray:
+    """Inverse of :func:`ego_to_bev_pixel`: (col, row) pixels (N, 2) -> ego metres (N, 2)."""
+    q = np.asarray(colrow, dtype=np.float64)
+    return np.stack([(cfg.ego_row_px - q[..., 1]) / cfg.px_per_m, (cfg.ego_col_px - q[..., 0]) / cfg.px_per_m], axis=-1)
+
+
+def world_to_bev_pixel(points_world_xy: np.ndarray, ego_pose: tuple[float, float, float],
+                       cfg: BevConfig = BevConfig()) -> np.ndarray:
+    """World metres (N, 2) -> BEV (col, row) pixels of an ego at ``ego_pose``."""
+    return ego_to_bev_pixel(world_to_ego(points_world_xy, ego_pose), cfg)
+
+
+def bev_pixel_to_world(colrow: np.ndarray, ego_pose: tuple[float, float, float],
+                       cfg: BevConfig = BevConfig()) -> np.ndarray:
+    """Inverse of :func:`world_to_bev_pixel`."""
+    return ego_to_world(bev_pixel_to_ego(colrow, cfg), ego_pose)
+
+
+def ego_to_crop_pixel(points_ego_xy: np.ndarray, cfg: BevConfig = BevConfig()) -> np.ndarray:
+    """Ego-frame metres (N, 2) -> (col, row) pixels of the :func:`crop`-ped BEV."""
+    return ego_to_bev_pixel(points_ego_xy, cfg) - (CROP_COLS[0], CROP_ROWS[0])
+
+
+def crop_pixel_to_ego(colrow: np.ndarray, cfg: BevConfig = BevConfig()) -> np.ndarray:
+    """Inverse of :func:`ego_to_crop_pixel`."""
+    return bev_pixel_to_ego(np.asarray(colrow, dtype=np.float64) + (CROP_COLS[0], CROP_ROWS[0]), cfg)
+
+
+class BevRenderer:
+    """Renders snapshots of one town; the static layers are rasterised once at construction."""
+
+    def __init__(self, roadmap: RoadMap, cfg: BevConfig = BevConfig()):
+        self.cfg = cfg
+        self.roadmap = roadmap
+        xmin, ymin, xmax, ymax = roadmap.bounds_m
+        ppm = cfg.px_per_m
+        # Static image: col = (x - x0) * ppm, row = (y0 - y) * ppm (north up), pixel centres at integers.
+        self._x0, self._y0 = xmin - STATIC_MARGIN_M, ymax + STATIC_MARGIN_M
+        w = int(math.ceil((xmax - xmin + 2 * STATIC_MARGIN_M) * ppm)) + 1
+        h = int(math.ceil((ymax - ymin + 2 * STATIC_MARGIN_M) * ppm)) + 1
+        road = np.zeros((h, w), np.uint8)
+        lane = np.zeros((h, w), np.uint8)
+        # Road: junction areas less their sidewalk corners (walking areas), then every car lane
+        # (internal lanes included). One fillPoly per polygon: one call with many XORs overlaps.
+        for polys, value in ((roadmap.junctions, 1), (roadmap.walking_areas, 0), (roadmap.road_quads, 1)):
+            for poly in polys:
+                cv2.fillPoly(road, [self._static_px(poly)], value, cv2.LINE_8, _SHIFT)
+        lines = [self._static_px(line) for line in [*roadmap.lane_lines, *roadmap.centre_lines]]
+        cv2.polylines(lane, lines, False, 1, LANE_LINE_PX, cv2.LINE_8, _SHIFT)
+        # Packed: bit 0 road, bit 1 lane -> one warp per frame for both static channels.
+        self.static_packed = road | (lane << 1)
+        widths = [s.width_m for s in roadmap.stop_lines]
+        radius_m = float(np.median(widths)) / 2 if widths else DEFAULT_LIGHT_RADIUS_M
+        self.light_radius_px = max(1, int(round(radius_m * ppm)))
+
+    def world_to_static_px(self, xy: np.ndarray) -> np.ndarray:
+        """World metres (N, 2) -> float (col, row) pixels of the static town image (north up)."""
+        xy = np.asarray(xy, dtype=np.float64)
+        ppm = self.cfg.px_per_m
+        return np.stack([(xy[..., 0] - self._x0) * ppm, (self._y0 - xy[..., 1]) * ppm], axis=-1)
+
+    def _static_px(self, xy: np.ndarray) -> np.ndarray:
+        return np.round(self.world_to_static_px(xy) * _ONE).astype(np.int32)
+
+    def warp_matrix(self, ego_pose: tuple[float, float, float]) -> np.ndarray:
+        """2x3 affine: BEV pixel (col, row) -> static-image pixel (for WARP_INVERSE_MAP)."""
+        x, y, yaw = ego_pose
+        c, s = math.cos(yaw), math.sin(yaw)
+        cfg = self.cfg
+        # BEV pixel -> ego metres: ex = (ego_row - row)/ppm, ey = (ego_col - col)/ppm; then ego -> world
+        # -> static pixel scales by ppm again, so the linear part is a pure rotation.
+        ex0, ey0 = cfg.ego_row_px / cfg.px_per_m, cfg.ego_col_px / cfg.px_per_m
+        wx0 = x + ex0 * c - ey0 * s  # world point of BEV pixel (0, 0)
+        wy0 = y + ex0 * s + ey0 * c
+        return np.array([[s, -c, (wx0 - self._x0) * cfg.px_per_m],
+                         [c, s, (self._y0 - wy0) * cfg.px_per_m]])
+
+    def render(self, snapshot: WorldSnapshot) -> np.ndarray:
+        """The (7, size, size) uint8 0/1 BEV of ``snapshot`` in :data:`BEV_CHANNELS` order."""
+        cfg = self.cfg
+        n = cfg.size_px
+        ego = snapshot.ego.pose
+        out = np.zeros((len(BEV_CHANNELS), n, n), np.uint8)
+        static = cv2.warpAffine(self.static_packed, self.warp_matrix(ego), (n, n),
+                                flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP,
+                                borderMode=cv2.BORDER_CONSTANT, borderValue=0)
+        np.bitwise_and(static, 1, out=out[ROAD])
+        np.right_shift(static, 1, out=out[LANE])
+        self._draw_signals(out, snapshot.signals, ego)
+        self._draw_boxes(out[VEHICLE], snapshot.vehicles, ego, 0.0)
+        self._draw_boxes(out[PEDESTRIAN], snapshot.pedestrians, ego, MIN_PEDESTRIAN_PX / cfg.px_per_m)
+        return out
+
+    def _visible(self, centres_px: np.ndarray, reach_px: np.ndarray | float) -> np.ndarray:
+        n = self.cfg.size_px
+        return ((centres_px[:, 0] > -reach_px) & (centres_px[:, 0] < n + reach_px)
+                & (centres_px[:, 1] > -reach_px) & (centres_px[:, 1] < n + reach_px))
+
+    def _draw_signals(self, out: np.ndarray, signals: np.ndarray, ego: tuple[float, float, float]) -> None:
+        if not len(signals):
+            return
+        px = world_to_bev_pixel(signals[:, :2], ego, self.cfg)
+        keep = self._visible(px, self.light_radius_px)
+        for (col, row), state in zip(np.round(px[keep] * _ONE).astype(np.int64), signals[keep, 3]):
+            channel = SIGNAL_CHANNEL.get(int(state))
+            if channel is not None:
+                cv2.circle(out[channel], (int(col), int(row)), self.light_radius_px * _ONE, 1, -1, cv2.LINE_8, _SHIFT)
+
+    def _draw_boxes(self, channel: np.ndarray, actors: np.ndarray, ego: tuple[float, float, float],
+                    min_size_m: float) -> None:
+        """Fill the oriented footprints of ``actors`` (rows x, y, yaw, length, width, ...)."""
+        if not len(actors):
+            return
+        ppm = self.cfg.px_per_m
+        centres = world_to_bev_pixel(actors[:, :2], ego, self.cfg)
+        reach_px = 0.5 * np.hypot(actors[:, 3], actors[:, 4]) * ppm + 2.0
+        keep = self._visible(centres, reach_px)
+        if not keep.any():
+            return
+        boxes = actors[keep, :5].copy()
+        if min_size_m > 0:
+            np.maximum(boxes[:, 3:5], min_size_m, out=boxes[:, 3:5])
+        corners = world_to_bev_pixel(boxes_corners(boxes), ego, self.cfg)
+        for quad in np.round(corners * _ONE).astype(np.int32):
+            cv2.fillConvexPoly(channel, quad, 1, cv2.LINE_8, _SHIFT)
+
+
+_RENDERERS: "weakref.WeakKeyDictionary[RoadMap, dict[BevConfig, BevRenderer]]" = weakref.WeakKeyDictionary()
+
+
+def render_bev(snapshot: WorldSnapshot, roadmap: RoadMap, cfg: BevConfig = BevConfig()) -> np.ndarray:
+    """:meth:`BevRenderer.render` with one cached renderer per (roadmap, cfg)."""
+    per_map = _RENDERERS.setdefault(roadmap, {})
+    renderer = per_map.get(cfg)
+    if renderer is None:
+        renderer = per_map[cfg] = BevRenderer(roadmap, cfg)
+    return renderer.render(snapshot)
+
+
+# Colours (RGB) of :func:`bev_to_rgb`, painted in this order over a dark background.
+BEV_COLOURS_RGB: dict[str, tuple[int, int, int]] = {
+    "road": (90, 90, 90), "lane": (235, 235, 235), "red_light": (230, 40, 40), "yellow_light": (240, 210, 40),
+    "green_light": (40, 200, 60), "vehicle": (50, 110, 255), "pedestrian": (255, 60, 220),
+}
+BACKGROUND_RGB = (20, 20, 24)
+EGO_RGB = (255, 150, 30)
+
+
+def bev_to_rgb(bev: np.ndarray, cfg: BevConfig = BevConfig(), ego_size_m: tuple[float, float] = (4.6, 1.9)) -> np.ndarray:
+    """A colour picture (H, W, 3) uint8 of a full or :func:`crop`-ped BEV, for people.
+
+    The ego box (length, width ``ego_size_m``) is drawn at the ego position when the shape
+    tells which it is (full ``size_px`` square or the crop); it is not part of the BEV itself.
+    """
+    bev = np.asarray(bev)
+    h, w = bev.shape[-2:]
+    rgb = np.empty((h, w, 3), np.uint8)
+    rgb[:] = BACKGROUND_RGB
+    for name, layer in zip(BEV_CHANNELS, bev):
+        rgb[layer > 0] = BEV_COLOURS_RGB[name]
+    if (h, w) == (cfg.size_px, cfg.size_px):
+        to_px = ego_to_bev_pixel
+    elif (h, w) == (CROP_ROWS[1] - CROP_ROWS[0], CROP_COLS[1] - CROP_COLS[0]):
+        to_px = ego_to_crop_pixel
+    else:
+        return rgb
+    length, width = ego_size_m
+    quad = to_px(boxes_corners(np.array([[0.0, 0.0, 0.0, length, width]]))[0], cfg)
+    cv2.fillConvexPoly(rgb, np.round(quad * _ONE).astype(np.int32), EGO_RGB, cv2.LINE_8, _SHIFT)
+    return rgb

@@ -1,0 +1,240 @@
+"""Routes on the lane graph, the high-level command at each point, and progress along a route."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from enum import IntEnum
+
+import numpy as np
+
+from lbc.errors import LbcError
+from lbc.sim.roadmap import CAR_CLASS, RoadMap
+
+
+class Command(IntEnum):
+    """High-level commands, with the official LBC ids 1..4."""
+
+    LEFT = 1
+    RIGHT = 2
+    STRAIGHT = 3
+    FOLLOW = 4
+
+
+COMMAND_LOOKAHEAD_M = 15.0  # a junction's command is given from this far before its stop line
+_DIRECTION_COMMANDS = {"s": Command.STRAIGHT, "l": Command.LEFT, "L": Command.LEFT, "t": Command.LEFT,
+                       "r": Command.RIGHT, "R": Command.RIGHT}
+
+
+@dataclass(frozen=True)
+class RouteJunction:
+    """One junction passage on a route: where it starts/ends along the route and what it asks."""
+
+    node_id: str
+    s_entry_m: float  # the stop line (end of the incoming lane)
+    s_exit_m: float
+    command: Command
+    tls_id: str  # "" when unsignalised
+    link_index: int  # index into the signal's state string, -1 when unsignalised
+
+
+@dataclass(frozen=True)
+class Route:
+    """A drivable path: its edges and lanes, centre-line polyline with arc lengths, junctions."""
+
+    edges: tuple[str, ...]
+    lanes: tuple[str, ...]
+    xy: np.ndarray  # (P, 2) world metres
+    s_m: np.ndarray  # (P,) arc length at each point
+    junctions: tuple[RouteJunction, ...]
+    start_pos_m: float  # position on the first edge's lane
+    goal_pos_m: float  # position on the last edge's lane
+
+    @property
+    def length_m(self) -> float:
+        return float(self.s_m[-1])
+
+    @property
+    def goal_xy(self) -> np.ndarray:
+        return self.xy[-1]
+
+    def command_at(self, s_m: float) -> Command:
+        """The command at arc length ``s_m`` (the next junction's within the lookahead, else FOLLOW)."""
+        for j in self.junctions:
+            if s_m <= j.s_exit_m:
+                return j.command if s_m >= j.s_entry_m - COMMAND_LOOKAHEAD_M else Command.FOLLOW
+        return Command.FOLLOW
+
+    def point_at(self, s_m: float) -> tuple[float, float, float]:
+        """(x, y, yaw) on the route at arc length ``s_m``."""
+        s = float(np.clip(s_m, 0.0, self.length_m))
+        i = int(np.clip(np.searchsorted(self.s_m, s, side="right") - 1, 0, len(self.s_m) - 2))
+        seg = self.xy[i + 1] - self.xy[i]
+        t = (s - self.s_m[i]) / max(self.s_m[i + 1] - self.s_m[i], 1e-9)
+        p = self.xy[i] + t * seg
+        return float(p[0]), float(p[1]), math.atan2(seg[1], seg[0])
+
+
+def junction_legs(roadmap: RoadMap, node_id: str) -> int:
+    """Number of distinct neighbouring nodes reached by drivable edges (sidewalk-only edges ignored)."""
+    node = roadmap.net.getNode(node_id)
+    others = {e.getToNode().getID() for e in node.getOutgoing() if e.getFunction() == "" and e.allows(CAR_CLASS)}
+    others |= {e.getFromNode().getID() for e in node.getIncoming() if e.getFunction() == "" and e.allows(CAR_CLASS)}
+    return len(others)
+
+
+def _car_connection(edge, next_edge):
+    best = None
+    for lane in edge.getLanes():
+        if not lane.allows(CAR_CLASS):
+            continue
+        for conn in lane.getOutgoing():
+            if conn.getTo() is next_edge and conn.getToLane().allows(CAR_CLASS):
+                if best is None or conn.getDirection() == "s":
+                    best = conn
+    return best
+
+
+def _append(points: list, shape, start_from: int = 0) -> None:
+    for p in shape[start_from:]:
+        if not points or math.dist(points[-1], p) > 1e-3:
+            points.append(tuple(p))
+
+
+def _cut(shape: np.ndarray, start_m: float, end_m: float) -> np.ndarray:
+    """Part of a polyline between arc lengths start_m and end_m."""
+    seg = np.linalg.norm(np.diff(shape, axis=0), axis=1)
+    s = np.concatenate([[0.0], np.cumsum(seg)])
+    start_m, end_m = np.clip([start_m, end_m], 0.0, s[-1])
+    inner = shape[(s > start_m) & (s < end_m)]
+    at = lambda d: np.array([np.interp(d, s, shape[:, 0]), np.interp(d, s, shape[:, 1])])
+    return np.vstack([at(start_m), inner, at(end_m)])
+
+
+def build_route(roadmap: RoadMap, edges: list[str], start_pos_m: float | None = None,
+                goal_pos_m: float | None = None) -> Route:
+    """The :class:`Route` along ``edges`` (consecutive, connected), from ``start_pos_m`` on the first
+    edge (default 10% in) to ``goal_pos_m`` on the last (default its middle)."""
+    net = roadmap.net
+    try:
+        edge_objs = [net.getEdge(e) for e in edges]
+    except KeyError as exc:
+        raise LbcError(f"route edge {exc.args[0]!r} is not in the net") from None
+    conns = []
+    for a, b in zip(edge_objs[:-1], edge_objs[1:]):
+        conn = _car_connection(a, b)
+        if conn is None:
+            raise LbcError(f"route edges {a.getID()!r} -> {b.getID()!r} are not connected for cars")
+        conns.append(conn)
+    first_lane = conns[0].getFromLane() if conns else next(l for l in edge_objs[0].getLanes() if l.allows(CAR_CLASS))
+    lanes = [first_lane]
+    for conn in conns:
+        lanes.append(conn.getToLane())
+    start = first_lane.getLength() * 0.1 if start_pos_m is None else float(start_pos_m)
+    last = lanes[-1]
+    goal = last.getLength() * 0.5 if goal_pos_m is None else float(goal_pos_m)
+    if len(lanes) == 1 and goal <= start + 1.0:
+        raise LbcError("goal lies behind the start on the same edge; choose a goal further along")
+    points: list = []
+    lane_ids: list[str] = []
+    junctions: list[RouteJunction] = []
+    for i, lane in enumerate(lanes):
+        shape = np.asarray(lane.getShape(), dtype=np.float64)
+        lo = start if i == 0 else 0.0
+        hi = goal if i == len(lanes) - 1 else lane.getLength() * 10
+        _append(points, _cut(shape, lo * _geometry_factor(lane, shape), hi * _geometry_factor(lane, shape)))
+        lane_ids.append(lane.getID())
+        if i == len(lanes) - 1:
+            break
+        conn = conns[i]
+        s_entry = _polyline_length(points)
+        via = conn.getViaLaneID()
+        while via:  # a junction passage may chain several internal lanes (internal junctions)
+            via_lane = net.getLane(via)
+            _append(points, np.asarray(via_lane.getShape()))
+            lane_ids.append(via)
+            via = next((c.getViaLaneID() for c in via_lane.getOutgoing() if c.getTo() is edge_objs[i + 1]), "")
+        node_id = edge_objs[i].getToNode().getID()
+        command = _DIRECTION_COMMANDS.get(conn.getDirection(), Command.FOLLOW)
+        if junction_legs(roadmap, node_id) < 3:
+            command = Command.FOLLOW
+        tls = conn.getTLSID() or ""
+        junctions.append(RouteJunction(node_id, s_entry, _polyline_length(points), command, tls,
+                                       conn.getTLLinkIndex() if tls else -1))
+    xy = np.asarray(points, dtype=np.float64)
+    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))])
+    xy.flags.writeable = False
+    s.flags.writeable = False
+    return Route(tuple(edges), tuple(lane_ids), xy, s, tuple(junctions), start, goal)
+
+
+def _geometry_factor(lane, shape: np.ndarray) -> float:
+    """SUMO lane positions are in lane-length units; convert them to shape arc length."""
+    geo = float(np.linalg.norm(np.diff(shape, axis=0), axis=1).sum())
+    return geo / lane.getLength() if lane.getLength() > 0 else 1.0
+
+
+def _polyline_length(points: list) -> float:
+    p = np.asarray(points)
+    return float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum()) if len(p) > 1 else 0.0
+
+
+def shortest_route(roadmap: RoadMap, start_edge: str, goal_edge: str, start_pos_m: float | None = None,
+                   goal_pos_m: float | None = None) -> Route:
+    """Shortest drivable route between two edges; LbcError when the goal cannot be reached."""
+    net = roadmap.net
+    for e in (start_edge, goal_edge):
+        if not net.hasEdge(e) or not net.getEdge(e).allows(CAR_CLASS) or net.getEdge(e).getFunction():
+            raise LbcError(f"edge {e!r} is not a drivable edge of {roadmap.net_path.name}")
+    path, _ = net.getShortestPath(net.getEdge(start_edge), net.getEdge(goal_edge), vClass=CAR_CLASS)
+    if not path:
+        raise LbcError(f"goal edge {goal_edge!r} cannot be reached from {start_edge!r} by car")
+    return build_route(roadmap, [e.getID() for e in path], start_pos_m, goal_pos_m)
+
+
+def random_route(roadmap: RoadMap, rng: np.random.Generator, min_length_m: float = 200.0,
+                 max_length_m: float = 800.0, tries: int = 200) -> Route:
+    """A random route whose length lies in [min_length_m, max_length_m] (seeded by ``rng``)."""
+    edges = [e.getID() for e in roadmap.car_edges if e.getLength() > 12.0]
+    best = None
+    for _ in range(tries):
+        a, b = rng.choice(len(edges), size=2, replace=False)
+        try:
+            route = shortest_route(roadmap, edges[a], edges[b])
+        except LbcError:
+            continue
+        if min_length_m <= route.length_m <= max_length_m:
+            return route
+        if best is None or abs(route.length_m - min_length_m) < abs(best.length_m - min_length_m):
+            best = route
+    if best is None:
+        raise LbcError(f"no drivable route found in {roadmap.net_path.name}")
+    return best
+
+
+class RouteTracker:
+    """Projects positions onto a route, searching near the last match (routes may cross themselves)."""
+
+    def __init__(self, route: Route, window_m: float = 30.0):
+        self.route = route
+        self.window_m = window_m
+        self.s_m = 0.0
+
+    def project(self, xy: tuple[float, float], lookahead_m: float | None = None) -> tuple[float, float]:
+        """(arc length s, lateral distance) of the closest route point within the search window."""
+        r = self.route
+        win = self.window_m if lookahead_m is None else lookahead_m
+        lo = max(int(np.searchsorted(r.s_m, self.s_m - 5.0)) - 1, 0)
+        hi = min(int(np.searchsorted(r.s_m, self.s_m + win)) + 1, len(r.s_m) - 1)
+        a, b = r.xy[lo:hi], r.xy[lo + 1:hi + 1]
+        if len(a) == 0:
+            return self.s_m, 0.0
+        d = b - a
+        L2 = np.maximum((d * d).sum(1), 1e-12)
+        t = np.clip(((np.asarray(xy) - a) * d).sum(1) / L2, 0.0, 1.0)
+        proj = a + t[:, None] * d
+        dist = np.linalg.norm(proj - xy, axis=1)
+        k = int(np.argmin(dist))
+        s = float(r.s_m[lo + k] + t[k] * math.sqrt(L2[k]))
+        self.s_m = max(self.s_m, s) if s >= self.s_m - 5.0 else s
+        return s, float(dist[k])

@@ -1,0 +1,279 @@
+"""The world: one libsumo simulation with the ego car, NPC traffic, signals and per-step events.
+
+``World.step`` reads as its parts: drive the ego, simulate, read the state, detect events,
+replenish traffic. Everything visible is returned as an immutable :class:`WorldSnapshot`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import libsumo
+import numpy as np
+
+from lbc.errors import LbcError, choose
+from lbc.geometry import CONTROL_DT_S, sumo_angle_from_yaw, wrap_angle, yaw_from_sumo_angle
+from lbc.sim.ego import Control, VehicleModel, control_from_motion, step_bicycle
+from lbc.sim.events import Collision, ContactTracker, RedLightViolation, find_contacts, static_contacts
+from lbc.sim.roadmap import CAR_CLASS, RoadMap, load_roadmap
+from lbc.sim.routes import Command, Route, RouteTracker, random_route
+from lbc.sim.snapshot import SIGNAL_RED, SIGNAL_STATE_CODES, EgoState, WorldSnapshot
+from lbc.sim.towns import Town, cache_dir, resolve_town
+from lbc.sim.traffic import (PEDESTRIAN_LENGTH_M, PEDESTRIAN_WIDTH_M, Population, TrafficConfig, additional_file,
+                              traffic_counts)
+
+EGO_ID = "ego"
+EGO_DRIVERS: tuple[str, ...] = ("agent", "autopilot")
+CONTEXT_RADIUS_M = 80.0  # actors farther than this from the ego are not read (sensors see less)
+ARRIVAL_RADIUS_M = 5.0
+REPLENISH_EVERY_STEPS = 10
+_PERSON_VARS = [libsumo.VAR_POSITION, libsumo.VAR_ANGLE, libsumo.VAR_SPEED]
+_VEHICLE_VARS = _PERSON_VARS + [libsumo.VAR_LENGTH, libsumo.VAR_WIDTH]
+_EGO_VARS = [libsumo.VAR_POSITION, libsumo.VAR_ANGLE, libsumo.VAR_SPEED, libsumo.VAR_ROAD_ID]
+
+_owner: "World | None" = None  # libsumo runs one simulation per process
+_started = False
+
+
+@dataclass(frozen=True)
+class WorldConfig:
+    """What world to build: town, weather name (for the sensors), traffic, who drives the ego."""
+
+    town: str = "town01"
+    weather: str = "ClearNoon"
+    traffic: TrafficConfig = field(default_factory=TrafficConfig)
+    ego_driver: str = "agent"  # "agent": our bicycle model; "autopilot": SUMO's driver model
+    add_signals: bool = True  # signalise 3+-leg junctions of nets that have no signals
+    vehicle: VehicleModel = field(default_factory=VehicleModel)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "ego_driver", choose("ego driver", self.ego_driver, EGO_DRIVERS))
+
+
+@dataclass(frozen=True)
+class StepEvents:
+    """What happened during one step (the env copies it into ``info``)."""
+
+    collisions: tuple[Collision, ...]
+    red_lights: tuple[RedLightViolation, ...]
+    arrived: bool
+    distance_m: float  # driven during this step
+    route_s_m: float
+    route_completion: float
+    distance_to_goal_m: float
+    command: Command
+    ego_lost: bool = False
+
+
+class World:
+    """A running town. ``reset`` (re)starts SUMO; ``step`` advances 0.1 s."""
+
+    def __init__(self, cfg: WorldConfig = WorldConfig()):
+        self.cfg = cfg
+        self.town: Town = resolve_town(cfg.town, cfg.add_signals)
+        self.roadmap: RoadMap = load_roadmap(self.town.net_path)
+        self.n_vehicles, self.n_pedestrians = traffic_counts(cfg.traffic, self.town.name, self.roadmap)
+        self.weather = cfg.weather
+        self.route: Route | None = None
+        self._tls_ids: list[str] = []
+
+    # ----------------------------------------------------------------- lifecycle
+    def reset(self, seed: int, route: Route | None = None, weather: str | None = None) -> WorldSnapshot:
+        """Start a fresh simulation seeded by ``seed`` with the ego at the start of ``route``
+        (a random 200-800 m route when None)."""
+        global _owner, _started
+        self.rng = np.random.default_rng(seed)
+        self.weather = weather or self.cfg.weather
+        self.route = route if route is not None else random_route(self.roadmap, self.rng)
+        args = ["-n", str(self.town.net_path), "-a", str(additional_file(cache_dir())),
+                "--step-length", str(CONTROL_DT_S), "--seed", str(int(seed) % 2**31), "--time-to-teleport", "-1",
+                "--no-warnings", "--no-step-log", "--collision.action", "warn", "--device.rerouting.probability", "0"]
+        if _started:
+            libsumo.load(args)
+        else:
+            libsumo.start(["sumo", *args])
+            _started = True
+        _owner = self
+        self._tls_ids = list(libsumo.trafficlight.getIDList())
+        self._add_ego()
+        self.population = Population(self.roadmap, self.n_vehicles, self.n_pedestrians,
+                                     self.cfg.traffic.jaywalk_share, self.rng)
+        self.population.replenish(self._pose[:2])
+        self.tracker = RouteTracker(self.route)
+        self.contacts = ContactTracker()
+        self.distance_m = 0.0
+        self.step_count = 0
+        self.applied = Control()
+        libsumo.simulationStep()
+        libsumo.vehicle.subscribe(EGO_ID, _EGO_VARS)
+        libsumo.vehicle.subscribeContext(EGO_ID, libsumo.CMD_GET_VEHICLE_VARIABLE, CONTEXT_RADIUS_M, _VEHICLE_VARS)
+        libsumo.vehicle.subscribeContext(EGO_ID, libsumo.CMD_GET_PERSON_VARIABLE, CONTEXT_RADIUS_M, _PERSON_VARS)
+        self._read_state()
+        return self.snapshot()
+
+    def close(self) -> None:
+        """Stop SUMO if this world owns it."""
+        global _owner, _started
+        if _owner is self and _started:
+            libsumo.close()
+            _started = False
+            _owner = None
+
+    def _check_owner(self) -> None:
+        if _owner is not self:
+            raise RuntimeError("another World took over libsumo in this process (one simulation per process); "
+                               "reset this world before stepping it")
+
+    # ----------------------------------------------------------------- ego
+    def _add_ego(self) -> None:
+        model, route = self.cfg.vehicle, self.route
+        libsumo.vehicletype.copy("DEFAULT_VEHTYPE", "ego_type")
+        libsumo.vehicletype.setLength("ego_type", model.length_m)
+        libsumo.vehicletype.setWidth("ego_type", model.width_m)
+        libsumo.vehicletype.setColor("ego_type", (220, 30, 30, 255))
+        libsumo.vehicletype.setAccel("ego_type", 2.6)
+        libsumo.vehicletype.setDecel("ego_type", 4.5)
+        libsumo.vehicletype.setImperfection("ego_type", 0.0)
+        edges = list(route.edges)
+        last = self.roadmap.net.getEdge(edges[-1])
+        onward = [e for e in last.getOutgoing() if e.getFunction() == "" and e.allows(CAR_CLASS)]
+        if onward:  # drive on past the goal so SUMO never removes the ego on arrival
+            edges.append(sorted(onward, key=lambda e: e.getID())[0].getID())
+        libsumo.route.add("ego_route", edges)
+        self._sumo_route = tuple(edges)
+        lane_index = int(route.lanes[0].rsplit("_", 1)[1])
+        x, y, yaw = route.point_at(0.0)
+        front_pos = route.start_pos_m + model.length_m
+        libsumo.vehicle.add(EGO_ID, "ego_route", typeID="ego_type", departPos=str(front_pos),
+                            departLane=str(lane_index), departSpeed="0")
+        # the ego's centre starts half a length ahead of the route start (its rear at the start)
+        self._pose = (x + 0.5 * model.length_m * math.cos(yaw), y + 0.5 * model.length_m * math.sin(yaw), yaw)
+        self._speed = 0.0
+        if self.cfg.ego_driver == "agent":
+            libsumo.vehicle.setSpeedMode(EGO_ID, 0)
+            libsumo.vehicle.setLaneChangeMode(EGO_ID, 0)
+
+    def _drive_agent(self, control: Control) -> None:
+        model = self.cfg.vehicle
+        self._pose, self._speed = step_bicycle(self._pose, self._speed, control, model, CONTROL_DT_S)
+        x, y, yaw = self._pose
+        fx, fy = x + 0.5 * model.length_m * math.cos(yaw), y + 0.5 * model.length_m * math.sin(yaw)
+        libsumo.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, sumo_angle_from_yaw(yaw), 2)
+        self.applied = control
+
+    def _restore_route(self, road_id: str) -> None:
+        """moveToXY past the centre line remaps the ego and cuts its SUMO route: put ours back."""
+        if road_id in self._sumo_route and not road_id.startswith(":"):
+            rest = list(self._sumo_route[self._sumo_route.index(road_id):])
+            if tuple(libsumo.vehicle.getRoute(EGO_ID)[-len(rest):]) != tuple(rest):
+                libsumo.vehicle.setRoute(EGO_ID, rest)
+
+    # ----------------------------------------------------------------- step
+    def step(self, control: Control | None = None) -> StepEvents:
+        """Advance 0.1 s. ``control`` drives the ego when ego_driver == 'agent' (ignored otherwise)."""
+        self._check_owner()
+        prev_xy, prev_speed, prev_yaw = self._pose[:2], self._speed, self._pose[2]
+        if self.cfg.ego_driver == "agent":
+            self._drive_agent(control or Control())
+        libsumo.simulationStep()
+        self.step_count += 1
+        lost = self._read_state()
+        if self.cfg.ego_driver == "autopilot":
+            yaw_rate = wrap_angle(self._pose[2] - prev_yaw) / CONTROL_DT_S
+            self.applied = control_from_motion(prev_speed, self._speed, yaw_rate, self.cfg.vehicle, CONTROL_DT_S)
+        step_m = math.dist(prev_xy, self._pose[:2])
+        self.distance_m += step_m
+        events = self._events(step_m, lost)
+        if self.step_count % REPLENISH_EVERY_STEPS == 0:
+            self.population.replenish(self._pose[:2])
+        return events
+
+    def _read_state(self) -> bool:
+        """Read ego, nearby actors and signals from SUMO; returns True when the ego is gone."""
+        ego = libsumo.vehicle.getSubscriptionResults(EGO_ID)
+        if not ego:
+            self._vehicles, self._vehicle_ids, self._pedestrians = np.zeros((0, 6)), (), np.zeros((0, 6))
+            self._signal_states = {t: libsumo.trafficlight.getRedYellowGreenState(t) for t in self._tls_ids}
+            return True
+        if self.cfg.ego_driver == "autopilot":
+            (fx, fy), yaw = ego[libsumo.VAR_POSITION], yaw_from_sumo_angle(ego[libsumo.VAR_ANGLE])
+            half = 0.5 * self.cfg.vehicle.length_m
+            self._pose = (fx - half * math.cos(yaw), fy - half * math.sin(yaw), yaw)
+            self._speed = ego[libsumo.VAR_SPEED]
+        else:
+            self._restore_route(ego[libsumo.VAR_ROAD_ID])
+        ctx = libsumo.vehicle.getContextSubscriptionResults(EGO_ID)
+        vehicles, vids, peds = [], [], []
+        for aid, v in ctx.items():
+            if aid == EGO_ID or libsumo.VAR_POSITION not in v:
+                continue
+            (fx, fy), yaw = v[libsumo.VAR_POSITION], math.radians(90.0 - v[libsumo.VAR_ANGLE])
+            # person results carry no size: pedestrians use the one footprint of their vType
+            length = v.get(libsumo.VAR_LENGTH, PEDESTRIAN_LENGTH_M)
+            row = (fx - 0.5 * length * math.cos(yaw), fy - 0.5 * length * math.sin(yaw), yaw, length,
+                   v.get(libsumo.VAR_WIDTH, PEDESTRIAN_WIDTH_M), v[libsumo.VAR_SPEED])
+            if aid.startswith("ped"):
+                peds.append(row)
+            else:
+                vehicles.append(row)
+                vids.append(aid)
+        self._vehicles = np.array(vehicles, dtype=np.float64).reshape(-1, 6)
+        self._vehicle_ids = tuple(vids)
+        self._pedestrians = np.array(peds, dtype=np.float64).reshape(-1, 6)
+        self._ped_ids = [a for a in ctx if a.startswith("ped")]
+        self._signal_states = {t: libsumo.trafficlight.getRedYellowGreenState(t) for t in self._tls_ids}
+        return False
+
+    def _ego_row(self) -> np.ndarray:
+        m = self.cfg.vehicle
+        return np.array([*self._pose, m.length_m, m.width_m, self._speed])
+
+    def _events(self, step_m: float, lost: bool) -> StepEvents:
+        route, t = self.route, self.time_s
+        prev_s = self.tracker.s_m
+        s, _lateral = self.tracker.project(self._pose[:2])
+        ego_row = self._ego_row()
+        contacts = {f"vehicle:{self._vehicle_ids[i]}": r for i, r in find_contacts(ego_row, self._vehicles).items()}
+        contacts.update({f"pedestrian:{self._ped_ids[i]}": r for i, r in find_contacts(ego_row, self._pedestrians).items()})
+        contacts.update(static_contacts(ego_row, self.roadmap))
+        collisions = tuple(self.contacts.update(contacts, self._pose[:2], t))
+        red = []
+        half = 0.5 * self.cfg.vehicle.length_m
+        for j in route.junctions:
+            if j.tls_id and prev_s + half < j.s_entry_m <= s + half:
+                state = self._signal_states.get(j.tls_id, "")
+                if j.link_index < len(state) and SIGNAL_STATE_CODES.get(state[j.link_index]) == SIGNAL_RED:
+                    x, y, _ = route.point_at(j.s_entry_m)
+                    red.append(RedLightViolation(j.tls_id, x, y, t))
+        to_goal = math.dist(self._pose[:2], route.goal_xy)
+        arrived = to_goal <= ARRIVAL_RADIUS_M and s >= route.length_m - 2 * ARRIVAL_RADIUS_M
+        return StepEvents(collisions, tuple(red), arrived, step_m, s, min(s / max(route.length_m, 1e-6), 1.0),
+                          to_goal, route.command_at(s + half), lost)
+
+    # ----------------------------------------------------------------- views
+    @property
+    def time_s(self) -> float:
+        return self.step_count * CONTROL_DT_S
+
+    @property
+    def speed_mps(self) -> float:
+        return self._speed
+
+    def signal_rows(self) -> np.ndarray:
+        """One row (x, y, yaw, state) per signalised stop line."""
+        rows = []
+        for sl in self.roadmap.stop_lines:
+            state = self._signal_states.get(sl.tls_id, "")
+            chars = [state[i] for i in sl.link_indices if i < len(state)]
+            codes = [SIGNAL_STATE_CODES.get(c, SIGNAL_RED) for c in chars] or [SIGNAL_RED]
+            rows.append((sl.x_m, sl.y_m, sl.yaw_rad, max(codes)))
+        return np.array(rows, dtype=np.float64).reshape(-1, 4)
+
+    def snapshot(self) -> WorldSnapshot:
+        """The immutable state every sensor renders from."""
+        m, c = self.cfg.vehicle, self.applied
+        ego = EgoState(*self._pose, self._speed, m.length_m, m.width_m, c.steer, c.throttle, c.brake)
+        s = self.tracker.s_m + 0.5 * m.length_m
+        return WorldSnapshot(self.town.name, self.weather, self.time_s, ego, self._vehicles, self._pedestrians,
+                             self.signal_rows(), self.route.xy, int(self.route.command_at(s)), self._vehicle_ids)
