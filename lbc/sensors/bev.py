@@ -74,6 +74,15 @@ def bev_pixel_to_world(colrow: np.ndarray, ego_pose: tuple[float, float, float],
     return ego_to_world(bev_pixel_to_ego(colrow, cfg), ego_pose)
 
 
+def world_to_bev_matrix(ego_pose: tuple[float, float, float], cfg: BevConfig = BevConfig()) -> np.ndarray:
+    """The 2x3 affine of :func:`world_to_bev_pixel`: ``colrow = m[:, :2] @ xy + m[:, 2]``."""
+    x, y, yaw = ego_pose
+    ps, pc = cfg.px_per_m * math.sin(yaw), cfg.px_per_m * math.cos(yaw)
+    # col = ego_col - ppm * y_ego, row = ego_row - ppm * x_ego, with the ego frame of world_to_ego.
+    return np.array([[ps, -pc, cfg.ego_col_px - ps * x + pc * y],
+                     [-pc, -ps, cfg.ego_row_px + pc * x + ps * y]])
+
+
 def ego_to_crop_pixel(points_ego_xy: np.ndarray, cfg: BevConfig = BevConfig()) -> np.ndarray:
     """Ego-frame metres (N, 2) -> (col, row) pixels of the :func:`crop`-ped BEV."""
     return ego_to_bev_pixel(points_ego_xy, cfg) - (CROP_COLS[0], CROP_ROWS[0])
@@ -110,6 +119,9 @@ class BevRenderer:
         widths = [s.width_m for s in roadmap.stop_lines]
         radius_m = float(np.median(widths)) / 2 if widths else DEFAULT_LIGHT_RADIUS_M
         self.light_radius_px = max(1, int(round(radius_m * ppm)))
+        # Signs of the two axis rows of _quads_fixed_point (each minus a half axis) per corner, in the
+        # order of geometry.boxes_corners: front-left, rear-left, rear-right, front-right.
+        self._corner_signs = np.array([[-1.0, -1.0], [1.0, -1.0], [1.0, 1.0], [-1.0, 1.0]]) * (0.5 * ppm * _ONE)
 
     def world_to_static_px(self, xy: np.ndarray) -> np.ndarray:
         """World metres (N, 2) -> float (col, row) pixels of the static town image (north up)."""
@@ -121,66 +133,75 @@ class BevRenderer:
         return np.round(self.world_to_static_px(xy) * _ONE).astype(np.int32)
 
     def warp_matrix(self, ego_pose: tuple[float, float, float]) -> np.ndarray:
-        """2x3 affine: BEV pixel (col, row) -> static-image pixel (for WARP_INVERSE_MAP)."""
-        x, y, yaw = ego_pose
-        c, s = math.cos(yaw), math.sin(yaw)
-        cfg = self.cfg
-        # BEV pixel -> ego metres: ex = (ego_row - row)/ppm, ey = (ego_col - col)/ppm; then ego -> world
-        # -> static pixel scales by ppm again, so the linear part is a pure rotation.
-        ex0, ey0 = cfg.ego_row_px / cfg.px_per_m, cfg.ego_col_px / cfg.px_per_m
-        wx0 = x + ex0 * c - ey0 * s  # world point of BEV pixel (0, 0)
-        wy0 = y + ex0 * s + ey0 * c
-        return np.array([[s, -c, (wx0 - self._x0) * cfg.px_per_m],
-                         [c, s, (self._y0 - wy0) * cfg.px_per_m]])
+        """2x3 affine: BEV pixel (col, row) -> static-image pixel (for ``WARP_INVERSE_MAP``)."""
+        return self._warp_from(world_to_bev_matrix(ego_pose, self.cfg))
+
+    def _warp_from(self, world_to_bev: np.ndarray) -> np.ndarray:
+        (a, b, tc), (c, d, tr) = world_to_bev.tolist()
+        det = a * d - b * c  # invert world -> BEV pixel, then world -> static pixel
+        ia, ib, ic, id_ = d / det, -b / det, -c / det, a / det
+        wx, wy = -(ia * tc + ib * tr), -(ic * tc + id_ * tr)
+        ppm = self.cfg.px_per_m
+        return np.array([[ppm * ia, ppm * ib, ppm * (wx - self._x0)],
+                         [-ppm * ic, -ppm * id_, ppm * (self._y0 - wy)]])
 
     def render(self, snapshot: WorldSnapshot) -> np.ndarray:
         """The (7, size, size) uint8 0/1 BEV of ``snapshot`` in :data:`BEV_CHANNELS` order."""
-        cfg = self.cfg
-        n = cfg.size_px
-        ego = snapshot.ego.pose
-        out = np.zeros((len(BEV_CHANNELS), n, n), np.uint8)
-        static = cv2.warpAffine(self.static_packed, self.warp_matrix(ego), (n, n),
-                                flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP,
-                                borderMode=cv2.BORDER_CONSTANT, borderValue=0)
-        np.bitwise_and(static, 1, out=out[ROAD])
-        np.right_shift(static, 1, out=out[LANE])
-        self._draw_signals(out, snapshot.signals, ego)
-        self._draw_boxes(out[VEHICLE], snapshot.vehicles, ego, 0.0)
-        self._draw_boxes(out[PEDESTRIAN], snapshot.pedestrians, ego, MIN_PEDESTRIAN_PX / cfg.px_per_m)
+        n = self.cfg.size_px
+        m = world_to_bev_matrix(snapshot.ego.pose, self.cfg)
+        out = np.empty((len(BEV_CHANNELS), n, n), np.uint8)
+        road = out[ROAD]
+        cv2.warpAffine(self.static_packed, self._warp_from(m), (n, n), dst=road,
+                       flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP, borderMode=cv2.BORDER_CONSTANT, borderValue=0)
+        np.right_shift(road, 1, out=out[LANE])
+        np.bitwise_and(road, 1, out=road)
+        out[RED_LIGHT:] = 0
+        self._draw_dynamic(out, snapshot, m)
         return out
 
-    def _visible(self, centres_px: np.ndarray, reach_px: np.ndarray | float) -> np.ndarray:
-        n = self.cfg.size_px
-        return ((centres_px[:, 0] > -reach_px) & (centres_px[:, 0] < n + reach_px)
-                & (centres_px[:, 1] > -reach_px) & (centres_px[:, 1] < n + reach_px))
+    def _draw_dynamic(self, out: np.ndarray, snapshot: WorldSnapshot, m: np.ndarray) -> None:
+        """Lights, vehicles and pedestrians: one vectorised cull and corner pass, then C fills."""
+        cfg = self.cfg
+        veh, ped, sig = snapshot.vehicles, snapshot.pedestrians, snapshot.signals
+        nv, na = len(veh), len(veh) + len(ped)
+        if na + len(sig) == 0:
+            return
+        actors = np.concatenate((veh[:, :5], ped[:, :5]))
+        px = np.concatenate((actors[:, :2], sig[:, :2])) @ m[:, :2].T + m[:, 2]
+        reach_px = float(self.light_radius_px)
+        if nv:  # half-diagonal of the largest vehicle
+            reach_px = max(reach_px, math.sqrt(0.5) * float(veh[:, 3:5].max()) * cfg.px_per_m)
+        half = 0.5 * cfg.size_px
+        idx = np.flatnonzero((np.abs(px - (half - 0.5)) < half + reach_px + 1.0).all(axis=1))
+        kv, ka = np.searchsorted(idx, (nv, na)).tolist()
+        if ka:
+            boxes = actors[idx[:ka]]
+            if ka > kv:  # pedestrians never vanish
+                np.maximum(boxes[kv:, 3:5], MIN_PEDESTRIAN_PX / cfg.px_per_m, out=boxes[kv:, 3:5])
+            quads = self._quads_fixed_point(px[idx[:ka]], boxes, snapshot.ego.yaw_rad)
+            vehicle, pedestrian = out[VEHICLE], out[PEDESTRIAN]
+            for quad in quads[:kv]:
+                cv2.fillConvexPoly(vehicle, quad, 1, cv2.LINE_8, _SHIFT)
+            for quad in quads[kv:]:
+                cv2.fillConvexPoly(pedestrian, quad, 1, cv2.LINE_8, _SHIFT)
+        if len(idx) > ka:
+            radius = self.light_radius_px * _ONE
+            centres = np.rint(px[idx[ka:]] * _ONE).astype(np.int64).tolist()
+            for (col, row), state in zip(centres, sig[idx[ka:] - na, 3].tolist()):
+                channel = SIGNAL_CHANNEL.get(int(state))
+                if channel is not None:
+                    cv2.circle(out[channel], (col, row), radius, 1, -1, cv2.LINE_8, _SHIFT)
 
-    def _draw_signals(self, out: np.ndarray, signals: np.ndarray, ego: tuple[float, float, float]) -> None:
-        if not len(signals):
-            return
-        px = world_to_bev_pixel(signals[:, :2], ego, self.cfg)
-        keep = self._visible(px, self.light_radius_px)
-        for (col, row), state in zip(np.round(px[keep] * _ONE).astype(np.int64), signals[keep, 3]):
-            channel = SIGNAL_CHANNEL.get(int(state))
-            if channel is not None:
-                cv2.circle(out[channel], (int(col), int(row)), self.light_radius_px * _ONE, 1, -1, cv2.LINE_8, _SHIFT)
-
-    def _draw_boxes(self, channel: np.ndarray, actors: np.ndarray, ego: tuple[float, float, float],
-                    min_size_m: float) -> None:
-        """Fill the oriented footprints of ``actors`` (rows x, y, yaw, length, width, ...)."""
-        if not len(actors):
-            return
-        ppm = self.cfg.px_per_m
-        centres = world_to_bev_pixel(actors[:, :2], ego, self.cfg)
-        reach_px = 0.5 * np.hypot(actors[:, 3], actors[:, 4]) * ppm + 2.0
-        keep = self._visible(centres, reach_px)
-        if not keep.any():
-            return
-        boxes = actors[keep, :5].copy()
-        if min_size_m > 0:
-            np.maximum(boxes[:, 3:5], min_size_m, out=boxes[:, 3:5])
-        corners = world_to_bev_pixel(boxes_corners(boxes), ego, self.cfg)
-        for quad in np.round(corners * _ONE).astype(np.int32):
-            cv2.fillConvexPoly(channel, quad, 1, cv2.LINE_8, _SHIFT)
+    def _quads_fixed_point(self, centres_px: np.ndarray, boxes: np.ndarray, ego_yaw_rad: float) -> np.ndarray:
+        """Corners (k, 4, 2) int32, fixed point, of boxes (x, y, yaw, length, width) with BEV centres."""
+        rel = boxes[:, 2] - ego_yaw_rad  # heading in the ego frame
+        sn, cs = np.sin(rel), np.cos(rel)
+        length, width = boxes[:, 3], boxes[:, 4]
+        # Unit axes in BEV pixels: forward (ego x) = -(sin, cos), left (ego y) = -(cos, -sin).
+        axes = np.stack((sn * length, cs * length, cs * width, -sn * width), axis=1).reshape(-1, 2, 2)
+        corners = self._corner_signs @ axes
+        corners += centres_px[:, None, :] * _ONE
+        return np.rint(corners, out=corners).astype(np.int32)
 
 
 _RENDERERS: "weakref.WeakKeyDictionary[RoadMap, dict[BevConfig, BevRenderer]]" = weakref.WeakKeyDictionary()

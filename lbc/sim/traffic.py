@@ -99,8 +99,8 @@ class Population:
         self.n_vehicles = n_vehicles
         self.jaywalk_share = jaywalk_share
         self.car_edges = [e for e in roadmap.car_edges if e.getLength() > 8.0]
-        self.walk_edges = [e for e in roadmap.net.getEdges()
-                           if e.getFunction() == "" and e.allows("pedestrian") and e.getLength() > 5.0]
+        self.walk_edges = [e for e in roadmap.net.getEdges() if e.getFunction() == "" and e.getLength() > 5.0
+                           and any(l.allows("pedestrian") and not l.allows(CAR_CLASS) for l in e.getLanes())]
         if n_pedestrians and not self.walk_edges:
             warnings.warn(f"{roadmap.net_path.name} has no sidewalks: pedestrians are skipped", stacklevel=2)
             n_pedestrians = 0

@@ -193,7 +193,7 @@ class World:
         """Read ego, nearby actors and signals from SUMO; returns True when the ego is gone."""
         ego = libsumo.vehicle.getSubscriptionResults(EGO_ID)
         if not ego:
-            self._vehicles, self._vehicle_ids, self._pedestrians = np.zeros((0, 6)), (), np.zeros((0, 6))
+            self._vehicles, self._vehicle_ids, self._pedestrians, self._ped_ids = np.zeros((0, 6)), (), np.zeros((0, 6)), []
             self._signal_states = {t: libsumo.trafficlight.getRedYellowGreenState(t) for t in self._tls_ids}
             return True
         if self.cfg.ego_driver == "autopilot":
@@ -204,24 +204,26 @@ class World:
         else:
             self._restore_route(ego[libsumo.VAR_ROAD_ID])
         ctx = libsumo.vehicle.getContextSubscriptionResults(EGO_ID)
-        vehicles, vids, peds = [], [], []
+        vehicles, vids, peds, ped_ids = [], [], [], []
         for aid, v in ctx.items():
             if aid == EGO_ID or libsumo.VAR_POSITION not in v:
                 continue
             (fx, fy), yaw = v[libsumo.VAR_POSITION], math.radians(90.0 - v[libsumo.VAR_ANGLE])
-            # person results carry no size: pedestrians use the one footprint of their vType
-            length = v.get(libsumo.VAR_LENGTH, PEDESTRIAN_LENGTH_M)
-            row = (fx - 0.5 * length * math.cos(yaw), fy - 0.5 * length * math.sin(yaw), yaw, length,
-                   v.get(libsumo.VAR_WIDTH, PEDESTRIAN_WIDTH_M), v[libsumo.VAR_SPEED])
-            if aid.startswith("ped"):
-                peds.append(row)
-            else:
+            is_vehicle = libsumo.VAR_LENGTH in v  # person results carry no size (see _PERSON_VARS)
+            length = v[libsumo.VAR_LENGTH] if is_vehicle else PEDESTRIAN_LENGTH_M
+            width = v[libsumo.VAR_WIDTH] if is_vehicle else PEDESTRIAN_WIDTH_M
+            row = (fx - 0.5 * length * math.cos(yaw), fy - 0.5 * length * math.sin(yaw), yaw, length, width,
+                   v[libsumo.VAR_SPEED])
+            if is_vehicle:
                 vehicles.append(row)
                 vids.append(aid)
+            else:
+                peds.append(row)
+                ped_ids.append(aid)
         self._vehicles = np.array(vehicles, dtype=np.float64).reshape(-1, 6)
         self._vehicle_ids = tuple(vids)
         self._pedestrians = np.array(peds, dtype=np.float64).reshape(-1, 6)
-        self._ped_ids = [a for a in ctx if a.startswith("ped")]
+        self._ped_ids = ped_ids
         self._signal_states = {t: libsumo.trafficlight.getRedYellowGreenState(t) for t in self._tls_ids}
         return False
 

@@ -1,0 +1,1 @@
+"""Agents (obs -> control), the models they use, projection and PID control."""

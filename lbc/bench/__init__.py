@@ -1,0 +1,1 @@
+"""Benchmarks: driving suites (CoRL2017, NoCrash) and speed measurements."""

@@ -1,0 +1,118 @@
+"""The ``lbc`` command: one entry point with subcommands."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import warnings
+from pathlib import Path
+
+from lbc.errors import LbcError
+
+
+def _add_world_args(p: argparse.ArgumentParser) -> None:
+    from lbc.sim.traffic import TRAFFIC_LEVELS
+
+    p.add_argument("--town", default="town01",
+                   help="built-in town (town01, town02) or a path to any SUMO .net.xml (default: town01)")
+    p.add_argument("--keep-net", action="store_true",
+                   help="use the net as it is (do not add signals to a net that has none)")
+    p.add_argument("--weather", default="ClearNoon", help="weather name, e.g. ClearNoon, WetSunset (default: ClearNoon)")
+    p.add_argument("--traffic", default="regular", help=f"traffic level: {', '.join(TRAFFIC_LEVELS)} (default: regular)")
+    p.add_argument("--vehicles", type=int, default=None, help="number of NPC vehicles (overrides --traffic)")
+    p.add_argument("--pedestrians", type=int, default=None, help="number of pedestrians (overrides --traffic)")
+    p.add_argument("--jaywalk-share", type=float, default=0.1,
+                   help="share of pedestrians that cross against the signal (default: 0.1)")
+
+
+def _world_config(args: argparse.Namespace):
+    from lbc.sim.traffic import TrafficConfig
+    from lbc.sim.world import WorldConfig
+
+    traffic = TrafficConfig(args.traffic, args.vehicles, args.pedestrians, args.jaywalk_share)
+    return WorldConfig(town=args.town, weather=args.weather, traffic=traffic, add_signals=not args.keep_net)
+
+
+def cmd_drive(args: argparse.Namespace) -> int:
+    from lbc.agents.registry import make_agent
+    from lbc.drive import drive, write_json_atomic
+    from lbc.env.urban import EnvConfig
+
+    agent = make_agent(args.agent, args.checkpoint)
+    if args.steps is not None and args.steps <= 0:
+        raise LbcError(f"--steps must be positive, got {args.steps}")
+    route = [args.start_edge, args.goal_edge] if args.start_edge or args.goal_edge else None
+    if route is not None and not (args.start_edge and args.goal_edge):
+        raise LbcError("give both --start-edge and --goal-edge, or neither (a random route)")
+    metrics = drive(agent, EnvConfig(world=_world_config(args)), args.seed, args.steps, args.video, route,
+                    progress=not args.quiet)
+    if args.metrics:
+        write_json_atomic(args.metrics, metrics)
+    summary = {k: metrics[k] for k in ("steps", "distance_m", "arrived", "route_completion", "wall_s", "steps_per_s")}
+    summary.update(collisions=len(metrics["collisions"]), red_lights=len(metrics["red_lights"]))
+    print(json.dumps(summary))
+    return 0
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    from lbc.bench.world_speed import run_world_benchmark
+
+    records = run_world_benchmark(town=args.town, steps=args.steps, seed=args.seed,
+                                  traffic_levels=tuple(args.traffic), sensor_sets=tuple(args.sensors),
+                                  progress=not args.json)
+    print(json.dumps(records, indent=None if args.json else 2))
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from lbc.agents.registry import AGENT_NAMES
+
+    parser = argparse.ArgumentParser(prog="lbc", description="Learning by Cheating on an embedded SUMO world")
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("drive", help="drive one episode with an agent; optional video and metrics",
+                       formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    p.add_argument("--agent", default="autopilot", help=f"agent: {', '.join(AGENT_NAMES)}")
+    p.add_argument("--checkpoint", type=Path, default=None, help="checkpoint of a learned agent")
+    _add_world_args(p)
+    p.add_argument("--seed", type=int, default=0, help="seed of route, traffic and SUMO")
+    p.add_argument("--steps", type=int, default=None,
+                   help="stop after this many 0.1 s steps (default: the route's time limit)")
+    p.add_argument("--start-edge", default=None, help="route start edge id (default: random route)")
+    p.add_argument("--goal-edge", default=None, help="route goal edge id")
+    p.add_argument("--video", type=Path, default=None, help="write camera | BEV video here (.mp4)")
+    p.add_argument("--metrics", type=Path, default=None, help="write the metrics JSON here")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=cmd_drive)
+
+    b = sub.add_parser("bench", help="speed benchmarks (JSON)")
+    bsub = b.add_subparsers(dest="bench", required=True)
+    w = bsub.add_parser("world", help="steps/s for traffic x sensors, beside the raw libsumo step",
+                        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    w.add_argument("--town", default="town01", help="town name or .net.xml path")
+    w.add_argument("--steps", type=int, default=300, help="timed steps per configuration")
+    w.add_argument("--seed", type=int, default=0)
+    w.add_argument("--traffic", nargs="+", default=["empty", "regular", "dense"], help="traffic levels")
+    w.add_argument("--sensors", nargs="+", default=["none", "bev", "camera", "both"], help="sensor sets")
+    w.add_argument("--json", action="store_true", help="print only the JSON list (one line)")
+    w.set_defaults(func=cmd_bench)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    warnings.formatwarning = lambda msg, cat, *a, **k: f"lbc: warning: {msg}\n"
+    try:
+        return args.func(args)
+    except LbcError as exc:
+        print(f"lbc: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("lbc: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,55 @@
+import numpy as np
+import pytest
+
+from lbc.errors import LbcError
+from lbc.sim.routes import Command, RouteTracker, random_route, shortest_route
+
+
+def test_commands_on_a_route_with_left_and_right_turns(town01_map):
+    # a0 -> a1 (left at a1, T), b1 (right, 4-way), b2 (left), c2 (right), c3 (straight)
+    route = shortest_route(town01_map, "a0a1", "c3c4")
+    assert [j.command for j in route.junctions] == [Command.LEFT, Command.RIGHT, Command.LEFT, Command.RIGHT,
+                                                     Command.STRAIGHT]
+    first = route.junctions[0]
+    assert route.command_at(first.s_entry_m - 40.0) == Command.FOLLOW
+    assert route.command_at(first.s_entry_m - 5.0) == Command.LEFT
+    assert route.command_at(first.s_exit_m - 1.0) == Command.LEFT
+    assert route.command_at(first.s_exit_m + 20.0) == Command.FOLLOW
+    assert all(j.tls_id for j in route.junctions)
+
+
+def test_corner_bend_is_follow(town01_map):
+    route = shortest_route(town01_map, "a1a0", "a0b0")  # the corner at a0 has two legs
+    assert [j.command for j in route.junctions] == [Command.FOLLOW]
+    assert not route.junctions[0].tls_id
+
+
+@pytest.mark.parametrize("seed", [3, 4, 5])
+def test_route_polyline_stays_on_the_road(town01_map, seed):
+    route = random_route(town01_map, np.random.default_rng(seed))
+    samples = np.array([route.point_at(s)[:2] for s in np.arange(0.0, route.length_m, 1.0)])
+    assert town01_map.is_drivable(samples).all()
+    assert 200.0 <= route.length_m <= 800.0
+
+
+def test_random_route_is_seeded(town01_map):
+    a = random_route(town01_map, np.random.default_rng(7))
+    b = random_route(town01_map, np.random.default_rng(7))
+    assert a.edges == b.edges
+
+
+def test_tracker_projects_progress(town01_map):
+    route = shortest_route(town01_map, "a0a1", "c3c4")
+    tracker = RouteTracker(route)
+    for s in np.arange(0.0, route.length_m, 3.0):
+        x, y, _ = route.point_at(s)
+        s_hat, lateral = tracker.project((x, y + 0.5))
+        assert abs(s_hat - s) < 1.0 and lateral < 1.0
+
+
+def test_unreachable_and_unknown_edges(town01_map):
+    with pytest.raises(LbcError, match="not a drivable edge"):
+        shortest_route(town01_map, "a0a1", "nope")
+    with pytest.raises(LbcError, match="not connected"):
+        from lbc.sim.routes import build_route
+        build_route(town01_map, ["a0a1", "c3c4"])

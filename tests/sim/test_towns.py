@@ -1,0 +1,68 @@
+import pytest
+
+from lbc.errors import LbcError
+from lbc.sim.roadmap import load_roadmap
+from lbc.sim.routes import junction_legs
+from lbc.sim.towns import resolve_town
+from tests.conftest import carla_net
+
+
+@pytest.mark.parametrize("name, min_junctions", [("town01", 12), ("town02", 6)])
+def test_builtin_towns_have_signals_sidewalks_crossings(name, min_junctions):
+    town = resolve_town(name)
+    rm = load_roadmap(town.net_path)
+    tls = {sl.tls_id for sl in rm.stop_lines}
+    legs = [n.getID() for n in rm.net.getNodes() if not n.getID().startswith(":") and junction_legs(rm, n.getID()) >= 3]
+    assert len(legs) >= min_junctions
+    assert set(legs) == tls  # every 3+-leg junction is signalised, bends are not
+    assert rm.has_sidewalks and rm.crossings
+    assert len(rm.buildings) > 50
+
+
+def test_build_is_cached():
+    assert resolve_town("town02").net_path == resolve_town("town02").net_path
+
+
+def test_carla_town01_gets_signals_unless_kept():
+    path = carla_net("Town01")
+    signalised = load_roadmap(resolve_town(str(path)).net_path)
+    assert len({sl.tls_id for sl in signalised.stop_lines}) >= 10
+    kept = load_roadmap(resolve_town(str(path), add_signals=False).net_path)
+    assert not kept.stop_lines
+
+
+def test_carla_town02_sidewalk_lanes_are_not_drivable():
+    rm = load_roadmap(resolve_town(str(carla_net("Town02"))).net_path)
+    for edge in rm.car_edges:
+        assert not edge.getLanes()[0].allows("passenger")  # lane 0 is typed sidewalk
+
+
+@pytest.mark.parametrize("bad, message", [
+    ("town99", "valid choices: town01, town02"),
+    ("/nonexistent/x.net.xml", "does not exist"),
+])
+def test_bad_town_names(bad, message):
+    with pytest.raises(LbcError, match=message):
+        resolve_town(bad)
+
+
+def test_not_a_net(tmp_path):
+    junk = tmp_path / "junk.net.xml"
+    junk.write_text("this is not xml")
+    with pytest.raises(LbcError, match="not a SUMO net"):
+        resolve_town(str(junk))
+    other = tmp_path / "routes.xml"
+    other.write_text("<routes/>")
+    with pytest.raises(LbcError, match="not a SUMO net"):
+        resolve_town(str(other))
+
+
+def test_net_without_drivable_lanes(tmp_path):
+    net = tmp_path / "walk.net.xml"
+    net.write_text('<net version="1.20"><location netOffset="0,0" convBoundary="0,0,10,0" origBoundary="0,0,10,0" '
+                   'projParameter="!"/><edge id="e" from="a" to="b"><lane id="e_0" index="0" allow="pedestrian" '
+                   'speed="1" length="10" shape="0,0 10,0"/></edge><junction id="a" type="dead_end" x="0" y="0" '
+                   'incLanes="" intLanes="" shape="0,0"/><junction id="b" type="dead_end" x="10" y="0" incLanes="e_0" '
+                   'intLanes="" shape="10,0"/></net>')
+    with pytest.raises(LbcError, match="no drivable lanes"):
+        resolve_town(str(net))

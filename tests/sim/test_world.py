@@ -1,0 +1,140 @@
+"""Real SUMO: determinism, scripted crashes and red-light runs, the autopilot completing routes."""
+
+import libsumo
+import numpy as np
+import pytest
+
+from lbc.sim.ego import Control
+from lbc.sim.routes import shortest_route
+from lbc.sim.traffic import TrafficConfig
+from lbc.sim.world import World, WorldConfig
+from tests.conftest import carla_net
+from tests.sim.follow import follow
+
+
+def _run(world, steps, speed=8.0):
+    events = []
+    for _ in range(steps):
+        ev = world.step(follow(world, speed))
+        events.append(ev)
+        if ev.arrived:
+            break
+    return events
+
+
+def test_same_seed_same_trajectories():
+    tracks = []
+    for _ in range(2):
+        world = World(WorldConfig(town="town02", traffic=TrafficConfig("regular")))
+        world.reset(seed=11)
+        for _ in range(150):
+            world.step(follow(world, 6.0))
+        snap = world.snapshot()
+        tracks.append((snap.ego.pose, snap.vehicles.copy(), snap.pedestrians.copy(), world.route.edges))
+        world.close()
+    (p1, v1, w1, r1), (p2, v2, w2, r2) = tracks
+    assert r1 == r2 and p1 == p2
+    assert v1.shape == v2.shape and np.array_equal(v1, v2) and np.array_equal(w1, w2)
+    assert len(v1) > 0
+
+
+def test_different_seed_different_traffic():
+    routes = []
+    for seed in (1, 2):
+        world = World(WorldConfig(town="town02", traffic=TrafficConfig("empty")))
+        world.reset(seed=seed)
+        routes.append(world.route.edges)
+    assert routes[0] != routes[1]
+
+
+def test_crash_into_stopped_car_detected():
+    world = World(WorldConfig(town="town01", traffic=TrafficConfig("empty")))
+    route = shortest_route(world.roadmap, "a0a1", "a1a2")
+    world.reset(seed=0, route=route)
+    libsumo.route.add("blocker_route", ["a0a1", "a1a2"])
+    libsumo.vehicle.add("blocker", "blocker_route", departPos="60", departSpeed="0")
+    libsumo.simulationStep()
+    libsumo.vehicle.setSpeed("blocker", 0.0)
+    events = _run(world, 200)
+    hits = [c for e in events for c in e.collisions]
+    assert hits and hits[0].kind == "vehicle" and hits[0].other == "blocker"
+    assert hits[0].relative_speed_mps > 3.0
+    assert len(hits) == 1  # onset only, not one event per overlapping step
+
+
+def test_crash_into_pedestrian_detected():
+    world = World(WorldConfig(town="town01", traffic=TrafficConfig("empty")))
+    world.reset(seed=0, route=shortest_route(world.roadmap, "a0a1", "a1a2"))
+    libsumo.person.add("standing", ":a1_c2", 5.2)  # on the crossing, in the ego's lane
+    libsumo.person.appendWaitingStage("standing", 1000)
+    events = _run(world, 250)
+    hits = [c for e in events for c in e.collisions if c.kind == "pedestrian"]
+    assert hits and hits[0].other == "standing"
+
+
+def _wait_then_go(world, want_red: bool):
+    """Stand near the first stop line until the signal is (not) red, then drive through."""
+    j = world.route.junctions[0]
+    go = False
+    events = []
+    for _ in range(900):
+        state = libsumo.trafficlight.getRedYellowGreenState(j.tls_id)[j.link_index]
+        near = world.tracker.s_m + world.cfg.vehicle.length_m >= j.s_entry_m - 8.0
+        if not go and near:
+            go = (state == "r") == want_red and state in "rGg"
+        ev = world.step(follow(world, 9.0, brake=near and not go))
+        events.append(ev)
+        if world.tracker.s_m > j.s_exit_m + 5.0:
+            break
+    return events
+
+
+def test_red_light_run_detected():
+    world = World(WorldConfig(town="town01", traffic=TrafficConfig("empty")))
+    world.reset(seed=0, route=shortest_route(world.roadmap, "a0a1", "a1a2", start_pos_m=40.0))
+    red = [r for e in _wait_then_go(world, want_red=True) for r in e.red_lights]
+    assert len(red) == 1 and red[0].tls_id == "a1"
+
+
+def test_green_light_is_not_a_violation():
+    world = World(WorldConfig(town="town01", traffic=TrafficConfig("empty")))
+    world.reset(seed=0, route=shortest_route(world.roadmap, "a0a1", "a1a2", start_pos_m=40.0))
+    assert not [r for e in _wait_then_go(world, want_red=False) for r in e.red_lights]
+
+
+def _autopilot_completes(town, seed, traffic="regular"):
+    world = World(WorldConfig(town=town, traffic=TrafficConfig(traffic), ego_driver="autopilot"))
+    world.reset(seed=seed)
+    for _ in range(3000):
+        ev = world.step()
+        if ev.arrived:
+            return world, True
+    return world, False
+
+
+def test_autopilot_completes_route_on_town01():
+    world, arrived = _autopilot_completes("town01", seed=3)
+    assert arrived and world.distance_m > 150.0
+    assert abs(world.applied.steer) <= 1.0
+
+
+def test_autopilot_completes_route_on_carla_town01():
+    world, arrived = _autopilot_completes(str(carla_net("Town01")), seed=5)
+    assert arrived
+
+
+def test_pedestrians_skipped_without_sidewalks(tmp_path):
+    import subprocess, os, sumo
+    (tmp_path / "n.nod.xml").write_text('<nodes><node id="a" x="0" y="0"/><node id="b" x="200" y="0"/>'
+                                        '<node id="c" x="200" y="200"/></nodes>')
+    (tmp_path / "n.edg.xml").write_text('<edges><edge id="ab" from="a" to="b"/><edge id="ba" from="b" to="a"/>'
+                                        '<edge id="bc" from="b" to="c"/><edge id="cb" from="c" to="b"/></edges>')
+    subprocess.run([os.path.join(sumo.SUMO_HOME, "bin", "netconvert"), "-n", str(tmp_path / "n.nod.xml"),
+                    "-e", str(tmp_path / "n.edg.xml"), "-o", str(tmp_path / "plain.net.xml")], check=True,
+                   capture_output=True)
+    with pytest.warns(UserWarning, match="no sidewalks"):
+        world = World(WorldConfig(town=str(tmp_path / "plain.net.xml"), traffic=TrafficConfig("dense")))
+        world.reset(seed=0)
+    for _ in range(20):
+        world.step(follow(world, 5.0))
+    assert libsumo.person.getIDCount() == 0
