@@ -36,7 +36,7 @@ def compose_frame(snapshot: WorldSnapshot, rgb: np.ndarray | None, bev: np.ndarr
                 cv2.circle(cam, (int(u * scale), int(v * scale)), 4, WAYPOINT_RGB, -1, cv2.LINE_AA)
         panels.append(cam)
     if bev is not None:
-        top = bev_to_rgb(bev)
+        top = bev_to_rgb(bev, bev_cfg)
         if len(snapshot.route_xy) > 1:
             pts = world_to_bev_pixel(snapshot.route_xy, snapshot.ego.pose, bev_cfg)
             cv2.polylines(top, [np.round(pts).astype(np.int32)], False, ROUTE_BGR[::-1], 1, cv2.LINE_AA)

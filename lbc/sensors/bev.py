@@ -28,11 +28,11 @@ CROP_ROWS: tuple[int, int] = (58, 250)
 CROP_COLS: tuple[int, int] = (64, 256)
 
 STATIC_MARGIN_M = 20.0  # free border around the town in the pre-rendered static image
-LANE_LINE_PX = 2  # lane-boundary thickness in the static image (stays 1-2 px after warping)
 MIN_PEDESTRIAN_PX = 2.0  # a pedestrian box is at least this many pixels on each side
 DEFAULT_LIGHT_RADIUS_M = 1.75  # light disc radius when the net has no stop lines
 _SHIFT = 4  # fixed-point bits for sub-pixel polygon/circle drawing
 _ONE = 1 << _SHIFT
+_AXIS_PHASES = np.array([0.0, 0.5 * math.pi, 0.5 * math.pi, math.pi])  # sin(h + .) = sin, cos, cos, -sin
 
 
 @dataclass(frozen=True)
@@ -97,12 +97,12 @@ class BevRenderer:
     """Renders snapshots of one town; the static layers are rasterised once at construction."""
 
     def __init__(self, roadmap: RoadMap, cfg: BevConfig = BevConfig()):
-        self.cfg = cfg
-        self.roadmap = roadmap
+        self.cfg = cfg  # (no reference to the roadmap: render_bev's cache is weak on it)
         xmin, ymin, xmax, ymax = roadmap.bounds_m
         ppm = cfg.px_per_m
-        # Static image: col = (x - x0) * ppm, row = (y0 - y) * ppm (north up), pixel centres at integers.
-        self._x0, self._y0 = xmin - STATIC_MARGIN_M, ymax + STATIC_MARGIN_M
+        # Static image, north up: col = ppm * (x - x0), row = ppm * (y0 - y); pixel centres at integers.
+        x0, y0 = xmin - STATIC_MARGIN_M, ymax + STATIC_MARGIN_M
+        self._world_to_static = np.array([[ppm, 0.0, -ppm * x0], [0.0, -ppm, ppm * y0]])
         w = int(math.ceil((xmax - xmin + 2 * STATIC_MARGIN_M) * ppm)) + 1
         h = int(math.ceil((ymax - ymin + 2 * STATIC_MARGIN_M) * ppm)) + 1
         road = np.zeros((h, w), np.uint8)
@@ -112,8 +112,11 @@ class BevRenderer:
         for polys, value in ((roadmap.junctions, 1), (roadmap.walking_areas, 0), (roadmap.road_quads, 1)):
             for poly in polys:
                 cv2.fillPoly(road, [self._static_px(poly)], value, cv2.LINE_8, _SHIFT)
-        lines = [self._static_px(line) for line in [*roadmap.lane_lines, *roadmap.centre_lines]]
-        cv2.polylines(lane, lines, False, 1, LANE_LINE_PX, cv2.LINE_8, _SHIFT)
+        # Lane boundaries 2 px wide: a 1 px line half a pixel up-left, grown by a 2x2 dilation
+        # (cv2 thickness 2 gives 3 px); the warp keeps them 1-2 px and unbroken at any heading.
+        lines = [self._static_px(line) - _ONE // 2 for line in [*roadmap.lane_lines, *roadmap.centre_lines]]
+        cv2.polylines(lane, lines, False, 1, 1, cv2.LINE_8, _SHIFT)
+        lane = cv2.dilate(lane, np.ones((2, 2), np.uint8))
         # Packed: bit 0 road, bit 1 lane -> one warp per frame for both static channels.
         self.static_packed = road | (lane << 1)
         widths = [s.width_m for s in roadmap.stop_lines]
@@ -124,10 +127,9 @@ class BevRenderer:
         self._corner_signs = np.array([[-1.0, -1.0], [1.0, -1.0], [1.0, 1.0], [-1.0, 1.0]]) * (0.5 * ppm * _ONE)
 
     def world_to_static_px(self, xy: np.ndarray) -> np.ndarray:
-        """World metres (N, 2) -> float (col, row) pixels of the static town image (north up)."""
-        xy = np.asarray(xy, dtype=np.float64)
-        ppm = self.cfg.px_per_m
-        return np.stack([(xy[..., 0] - self._x0) * ppm, (self._y0 - xy[..., 1]) * ppm], axis=-1)
+        """World metres (N, 2) -> float (col, row) pixels of the static town image."""
+        s = self._world_to_static
+        return np.asarray(xy, dtype=np.float64) @ s[:, :2].T + s[:, 2]
 
     def _static_px(self, xy: np.ndarray) -> np.ndarray:
         return np.round(self.world_to_static_px(xy) * _ONE).astype(np.int32)
@@ -137,13 +139,13 @@ class BevRenderer:
         return self._warp_from(world_to_bev_matrix(ego_pose, self.cfg))
 
     def _warp_from(self, world_to_bev: np.ndarray) -> np.ndarray:
+        """world->static composed with the inverse of world->BEV, in plain floats (a few us)."""
         (a, b, tc), (c, d, tr) = world_to_bev.tolist()
-        det = a * d - b * c  # invert world -> BEV pixel, then world -> static pixel
+        det = a * d - b * c
         ia, ib, ic, id_ = d / det, -b / det, -c / det, a / det
-        wx, wy = -(ia * tc + ib * tr), -(ic * tc + id_ * tr)
-        ppm = self.cfg.px_per_m
-        return np.array([[ppm * ia, ppm * ib, ppm * (wx - self._x0)],
-                         [-ppm * ic, -ppm * id_, ppm * (self._y0 - wy)]])
+        tx, ty = -(ia * tc + ib * tr), -(ic * tc + id_ * tr)  # BEV pixel -> world: [[ia, ib, tx], [ic, id_, ty]]
+        (sx, _, ox), (_, sy, oy) = self._world_to_static.tolist()  # axis-aligned scale + offset
+        return np.array([[sx * ia, sx * ib, sx * tx + ox], [sy * ic, sy * id_, sy * ty + oy]])
 
     def render(self, snapshot: WorldSnapshot) -> np.ndarray:
         """The (7, size, size) uint8 0/1 BEV of ``snapshot`` in :data:`BEV_CHANNELS` order."""
@@ -166,13 +168,14 @@ class BevRenderer:
         nv, na = len(veh), len(veh) + len(ped)
         if na + len(sig) == 0:
             return
-        actors = np.concatenate((veh[:, :5], ped[:, :5]))
-        px = np.concatenate((actors[:, :2], sig[:, :2])) @ m[:, :2].T + m[:, 2]
+        # Few numpy calls on small arrays: per-call overhead, not arithmetic, is the cost here.
+        actors = np.concatenate((veh, ped))
+        px = cv2.transform(np.concatenate((actors[:, :2], sig[:, :2]))[:, None, :], m)[:, 0]
         reach_px = float(self.light_radius_px)
         if nv:  # half-diagonal of the largest vehicle
             reach_px = max(reach_px, math.sqrt(0.5) * float(veh[:, 3:5].max()) * cfg.px_per_m)
-        half = 0.5 * cfg.size_px
-        idx = np.flatnonzero((np.abs(px - (half - 0.5)) < half + reach_px + 1.0).all(axis=1))
+        lo, hi = -reach_px - 1.0, cfg.size_px + reach_px
+        idx = np.flatnonzero(cv2.inRange(px[:, None, :], (lo, lo), (hi, hi)))
         kv, ka = np.searchsorted(idx, (nv, na)).tolist()
         if ka:
             boxes = actors[idx[:ka]]
@@ -180,7 +183,7 @@ class BevRenderer:
                 np.maximum(boxes[kv:, 3:5], MIN_PEDESTRIAN_PX / cfg.px_per_m, out=boxes[kv:, 3:5])
             quads = self._quads_fixed_point(px[idx[:ka]], boxes, snapshot.ego.yaw_rad)
             vehicle, pedestrian = out[VEHICLE], out[PEDESTRIAN]
-            for quad in quads[:kv]:
+            for quad in quads[:kv]:  # one call per box: a multi-polygon fillPoly XORs overlaps
                 cv2.fillConvexPoly(vehicle, quad, 1, cv2.LINE_8, _SHIFT)
             for quad in quads[kv:]:
                 cv2.fillConvexPoly(pedestrian, quad, 1, cv2.LINE_8, _SHIFT)
@@ -193,13 +196,11 @@ class BevRenderer:
                     cv2.circle(out[channel], (col, row), radius, 1, -1, cv2.LINE_8, _SHIFT)
 
     def _quads_fixed_point(self, centres_px: np.ndarray, boxes: np.ndarray, ego_yaw_rad: float) -> np.ndarray:
-        """Corners (k, 4, 2) int32, fixed point, of boxes (x, y, yaw, length, width) with BEV centres."""
-        rel = boxes[:, 2] - ego_yaw_rad  # heading in the ego frame
-        sn, cs = np.sin(rel), np.cos(rel)
-        length, width = boxes[:, 3], boxes[:, 4]
-        # Unit axes in BEV pixels: forward (ego x) = -(sin, cos), left (ego y) = -(cos, -sin).
-        axes = np.stack((sn * length, cs * length, cs * width, -sn * width), axis=1).reshape(-1, 2, 2)
-        corners = self._corner_signs @ axes
+        """Corners (k, 4, 2) int32, fixed point, of boxes (x, y, yaw, length, width) at BEV centres."""
+        # In BEV pixels the unit axes of a box at ego-frame heading h are forward = -(sin h, cos h),
+        # left = -(cos h, -sin h): rows of R = [[sin h, cos h], [cos h, -sin h]], one sin call.
+        rot = np.sin(boxes[:, 2:3] + (_AXIS_PHASES - ego_yaw_rad)).reshape(-1, 2, 2)
+        corners = (self._corner_signs * boxes[:, None, 3:5]) @ rot
         corners += centres_px[:, None, :] * _ONE
         return np.rint(corners, out=corners).astype(np.int32)
 

@@ -40,6 +40,13 @@ class SkyMap:
         return int(math.floor((yaw_rad + self.window_left_rad) * self.cols_per_rad)) % self.pano_cols
 
 
+def sky_gradient(weather: Weather, elevation_rad: np.ndarray) -> np.ndarray:
+    """Cloudless sky colour (..., 3) float32 at the given elevations."""
+    top, horizon = np.array(weather.sky_top_rgb, np.float32), np.array(weather.sky_horizon_rgb, np.float32)
+    t = np.clip(np.asarray(elevation_rad, np.float32) / math.radians(35.0), 0, 1)[..., None] ** 0.65
+    return horizon + (top - horizon) * t
+
+
 def sky_map(rays_ego: np.ndarray, f_px: float) -> SkyMap:
     """Map for sky rays ``(rows, W, 3)`` (ego frame, pointing at or above the horizon)."""
     rows = rays_ego.shape[0]
@@ -78,9 +85,7 @@ def sky_panorama(weather: Weather, sm: SkyMap) -> np.ndarray:
     az = np.arange(n_cols, dtype=np.float32) / sm.cols_per_rad
     el = np.clip(sm.el_max_rad - (np.arange(n_rows, dtype=np.float32) - 1.0) / sm.rows_per_rad, 0.0, math.pi / 2)
     az, el = np.meshgrid(az, el)
-    top, horizon = np.array(weather.sky_top_rgb, np.float32), np.array(weather.sky_horizon_rgb, np.float32)
-    t = np.clip(el / math.radians(35.0), 0, 1)[..., None] ** 0.65
-    sky = horizon + (top - horizon) * t
+    sky = sky_gradient(weather, el)
 
     # Clouds on a plane above the camera: cover thins out and streaks towards the horizon.
     r = CLOUD_HEIGHT / np.tan(np.maximum(el, math.radians(1.0)))

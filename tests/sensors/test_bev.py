@@ -10,7 +10,8 @@ import pytest
 from lbc.geometry import ego_to_world, world_to_ego
 from lbc.sensors.bev import (
     BEV_CHANNELS, CROP_COLS, CROP_ROWS, BevConfig, BevRenderer, bev_pixel_to_ego, bev_pixel_to_world,
-    bev_to_rgb, crop, crop_pixel_to_ego, ego_to_bev_pixel, ego_to_crop_pixel, render_bev, world_to_bev_pixel)
+    bev_to_rgb, crop, crop_pixel_to_ego, ego_to_bev_pixel, ego_to_crop_pixel, render_bev, world_to_bev_matrix,
+    world_to_bev_pixel)
 from lbc.sim.roadmap import load_roadmap
 from lbc.sim.snapshot import SIGNAL_GREEN, SIGNAL_RED, SIGNAL_YELLOW, EgoState, WorldSnapshot
 from lbc.sim.towns import resolve_town
@@ -80,6 +81,17 @@ def test_pixel_round_trips():
         np.testing.assert_allclose(bev_pixel_to_world(px, pose), world, atol=1e-9)
 
 
+def test_world_to_bev_matrix_matches_transform():
+    rng = np.random.default_rng(3)
+    cfg = BevConfig(size_px=160, px_per_m=2.5, ego_row_px=130, ego_col_px=80)
+    for c in (CFG, cfg):
+        for _ in range(10):
+            pose = (*rng.uniform(-500, 500, 2), rng.uniform(-4, 4))
+            world = rng.uniform(-500, 500, (20, 2))
+            m = world_to_bev_matrix(pose, c)
+            np.testing.assert_allclose(world @ m[:, :2].T + m[:, 2], world_to_bev_pixel(world, pose, c), atol=1e-8)
+
+
 def test_pixel_axes():
     # Ego centre, forward decreases the row, left decreases the column.
     np.testing.assert_allclose(ego_to_bev_pixel(np.array([[0.0, 0.0], [10.0, 0.0], [0.0, 5.0]])),
@@ -121,11 +133,16 @@ def test_road_mostly_empty_off_road(renderer, roadmap):
     assert bev[CH["road"]].mean() < 0.05
 
 
-def test_lane_lines_are_thin(renderer, roadmap):
-    bev = renderer.render(snapshot(car_lane_pose(roadmap)))
-    row = bev[CH["lane"], 200]
-    runs = np.diff(np.flatnonzero(np.diff(np.r_[0, row, 0])))[::2]
-    assert runs.size >= 2 and runs.max() <= 3
+def test_lane_lines_two_px_on_the_boundaries(renderer):
+    # Ego on the centre of b1b2 (eastbound, y = 108.25): its lane's boundaries are 1.75 m to each side.
+    for yaw in (0.0, math.pi):
+        bev = renderer.render(snapshot((150.0, 108.25, yaw)))
+        row = bev[CH["lane"], 200].astype(int)
+        edges = np.flatnonzero(np.diff(np.r_[0, row, 0]))
+        runs, centres = edges[1::2] - edges[::2], (edges[::2] + edges[1::2] - 1) / 2
+        assert (runs == 2).all()
+        for offset_px in (-8.75, 8.75):
+            assert np.abs(centres - (160 + offset_px)).min() <= 0.5
 
 
 # --- dynamic layers ------------------------------------------------------------------------
@@ -267,3 +284,25 @@ def test_bev_to_rgb(renderer, roadmap):
     col, row = ego_to_crop_pixel(np.array([[0.0, 0.0]]))[0]
     assert row > 192 and tuple(small[191, int(col)]) == ego_colour
     assert bev_to_rgb(bev[:, :100, :50]).shape == (100, 50, 3)  # other shapes: no ego box, no error
+
+
+def test_render_bev_cache_does_not_keep_roadmap_alive():
+    import gc
+    import weakref
+
+    from lbc.sim.roadmap import RoadMap
+    rm = RoadMap(resolve_town("town02").net_path)
+    render_bev(snapshot((50.0, 50.0, 0.0)), rm)
+    ref = weakref.ref(rm)
+    del rm
+    gc.collect()
+    assert ref() is None
+
+
+def test_empty_and_signal_only_snapshots(renderer, roadmap):
+    stop = roadmap.stop_lines[0]
+    pose = (stop.x_m - 20 * math.cos(stop.yaw_rad), stop.y_m - 20 * math.sin(stop.yaw_rad), stop.yaw_rad)
+    bev = renderer.render(snapshot(pose))
+    assert not bev[CH["red_light"]:].any() and bev[CH["road"]].any()
+    bev = renderer.render(snapshot(pose, signals=[[stop.x_m, stop.y_m, stop.yaw_rad, SIGNAL_RED]]))
+    assert bev[CH["red_light"]].any() and not bev[CH["vehicle"]:].any()

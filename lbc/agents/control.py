@@ -1,0 +1,124 @@
+"""Waypoints -> control: LBC's two PID controllers (one implementation for both agents).
+
+Waypoints are in the ego frame (x forward, y left, metres), ``WAYPOINT_GAP_S`` apart in time.
+Target speed = mean gap between consecutive waypoints / gap time; lateral control steers toward
+the command's chosen waypoint projected on the least-squares circle through the origin and
+the waypoints; brake when the target speed is below a threshold.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from lbc.sim.ego import Control
+from lbc.sim.routes import Command
+
+N_WAYPOINTS = 5
+WAYPOINT_GAP_S = 0.5  # 5 frames at 10 Hz
+
+
+@dataclass(frozen=True)
+class PIDGains:
+    kp: float
+    ki: float
+    kd: float
+
+
+@dataclass(frozen=True)
+class ControllerConfig:
+    """Gains and choices of one controller (official LBC defaults; see DESIGN §3)."""
+
+    # 1-based waypoint index per command (LEFT, RIGHT, STRAIGHT, FOLLOW)
+    waypoint_index: dict[int, int] = field(default_factory=lambda: {1: 3, 2: 2, 3: 2, 4: 2})
+    lateral: dict[int, PIDGains] = field(default_factory=lambda: {
+        1: PIDGains(1.0, 0.1, 0.0), 2: PIDGains(1.0, 0.1, 0.0), 3: PIDGains(0.8, 0.1, 0.0), 4: PIDGains(0.8, 0.1, 0.0)})
+    speed: PIDGains = PIDGains(1.0, 0.1, 2.5)
+    brake_below_mps: float = 1.0
+    lateral_window: int = 10
+    speed_window: int = 30
+    max_throttle: float = 0.75
+
+
+PRIVILEGED_CONTROLLER = ControllerConfig()
+CAMERA_CONTROLLER = ControllerConfig(
+    waypoint_index={1: 4, 2: 3, 3: 2, 4: 2},
+    lateral={1: PIDGains(0.5, 0.2, 0.0), 2: PIDGains(0.7, 0.1, 0.0), 3: PIDGains(1.0, 0.1, 0.0),
+             4: PIDGains(1.0, 0.5, 0.0)},
+    speed=PIDGains(0.8, 0.08, 0.0),
+    brake_below_mps=2.0,
+)
+
+
+class PID:
+    """PID with a sliding-window integral (mean of the last ``window`` errors), as the official code."""
+
+    def __init__(self, gains: PIDGains, window: int):
+        self.gains = gains
+        self._errors: deque[float] = deque([0.0] * window, maxlen=window)
+
+    def step(self, error: float) -> float:
+        self._errors.append(error)
+        integral = float(np.mean(self._errors))
+        derivative = self._errors[-1] - self._errors[-2] if len(self._errors) > 1 else 0.0
+        g = self.gains
+        return g.kp * error + g.ki * integral + g.kd * derivative
+
+
+def fit_circle_through_origin(points: np.ndarray) -> tuple[np.ndarray, float] | None:
+    """Least-squares circle through (0, 0) and ``points``: (centre, radius), None if nearly straight."""
+    p = np.asarray(points, dtype=np.float64)
+    # x^2 + y^2 = 2 a x + 2 b y  (circle through the origin with centre (a, b))
+    A = 2.0 * p
+    rhs = (p * p).sum(1)
+    sol, *_ = np.linalg.lstsq(A, rhs, rcond=None)
+    r = float(np.hypot(*sol))
+    if not np.isfinite(r) or r > 1e3:
+        return None
+    return sol, r
+
+
+def project_on_circle(point: np.ndarray, centre: np.ndarray, radius: float) -> np.ndarray:
+    d = np.asarray(point) - centre
+    n = np.linalg.norm(d)
+    return centre + d / max(n, 1e-9) * radius
+
+
+def target_speed_mps(waypoints: np.ndarray) -> float:
+    """Mean gap between consecutive waypoints divided by the gap time."""
+    w = np.asarray(waypoints, dtype=np.float64)
+    return float(np.linalg.norm(np.diff(w, axis=0), axis=1).mean() / WAYPOINT_GAP_S)
+
+
+class WaypointController:
+    """Turns predicted ego-frame waypoints + command + speed into a :class:`Control`."""
+
+    def __init__(self, cfg: ControllerConfig = PRIVILEGED_CONTROLLER):
+        self.cfg = cfg
+        self.reset()
+
+    def reset(self) -> None:
+        self.lateral = {c: PID(g, self.cfg.lateral_window) for c, g in self.cfg.lateral.items()}
+        self.speed = PID(self.cfg.speed, self.cfg.speed_window)
+
+    def steer_angle_rad(self, waypoints: np.ndarray, command: int) -> float:
+        """Signed angle (left positive) to the command's waypoint projected on the fitted arc."""
+        w = np.asarray(waypoints, dtype=np.float64)
+        target = w[min(self.cfg.waypoint_index[int(command)], len(w)) - 1]
+        circle = fit_circle_through_origin(w)
+        if circle is not None:
+            target = project_on_circle(target, *circle)
+        return math.atan2(target[1], max(target[0], 1e-3))
+
+    def step(self, waypoints: np.ndarray, command: int, speed_mps: float) -> Control:
+        command = int(command) if int(command) in self.cfg.lateral else int(Command.FOLLOW)
+        target = target_speed_mps(waypoints)
+        alpha = self.steer_angle_rad(waypoints, command)
+        steer = self.lateral[command].step(alpha)
+        throttle = self.speed.step(target - speed_mps)
+        if target < self.cfg.brake_below_mps:
+            return Control(0.0, 0.0, 1.0)
+        return Control(steer, min(max(throttle, 0.0), self.cfg.max_throttle), 0.0)

@@ -1,0 +1,259 @@
+"""Front RGB camera without OpenGL: perspective-correct ground by remapping a top-down town
+texture, objects as shaded prisms filled far-to-near, weather as parameters of the same pass.
+
+Conventions (see :mod:`lbc.sensors.camera_geometry`): continuous pixel coordinates, the centre
+of pixel (col i, row j) is ``(i + 0.5, j + 0.5)``; ``(c_x, c_y) = (w/2, h/2)``; mount in the ego
+frame (x forward, y left, z up from the ground under the vehicle centre); pitch > 0 looks up.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import OrderedDict
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from lbc.errors import LbcError
+from lbc.geometry import ego_to_world
+from lbc.sensors import camera_geometry as cg
+from lbc.sensors.camera_light import GAIN_ONE, GroundShading, ground_shading, shade_faces
+from lbc.sensors.camera_rain import add_rain, rain_layer
+from lbc.sensors.camera_raster import fill_polys, project_quads
+from lbc.sensors.camera_scene import StaticScene, View, scene_faces, signal_poles
+from lbc.sensors.camera_sky import SkyMap, render_sky, sky_map, sky_panorama
+from lbc.sensors.camera_texture import TEXTURE_LEVELS, GroundTexture, ground_texture
+from lbc.sensors.weather import Weather, weather_params
+from lbc.sim.roadmap import RoadMap
+from lbc.sim.snapshot import WorldSnapshot
+
+PIXEL_CENTRE_OFFSET = cg.PIXEL_CENTRE_OFFSET
+MAX_GROUND_M = 3000.0  # rays hitting the ground farther than this are drawn as sky
+DEFAULT_KERB_OFFSET_M = 1.75  # half a lane: used for signal rows not found among the map's stop lines
+
+
+@dataclass(frozen=True)
+class CameraConfig:
+    """Image size, field of view and mounting of the front camera (LBC: 384x160, 90 deg, (2, 0, 1.4) m)."""
+
+    width_px: int = 384
+    height_px: int = 160
+    fov_deg: float = 90.0  # horizontal
+    mount_x_m: float = 2.0
+    mount_y_m: float = 0.0
+    mount_z_m: float = 1.4
+    pitch_deg: float = 0.0  # > 0 looks up
+
+    def __post_init__(self) -> None:
+        if self.width_px < 8 or self.height_px < 8:
+            raise LbcError(f"camera image must be at least 8x8 pixels, got {self.width_px}x{self.height_px}")
+        if not 1.0 <= self.fov_deg <= 170.0:
+            raise LbcError(f"camera fov_deg must be within [1, 170], got {self.fov_deg}")
+        if self.mount_z_m <= 0.05:
+            raise LbcError(f"camera mount_z_m must be above the ground (> 0.05 m), got {self.mount_z_m}")
+        if not -60.0 <= self.pitch_deg <= 60.0:
+            raise LbcError(f"camera pitch_deg must be within [-60, 60], got {self.pitch_deg}")
+
+    @property
+    def mount_xyz(self) -> np.ndarray:
+        return np.array([self.mount_x_m, self.mount_y_m, self.mount_z_m])
+
+
+def camera_intrinsics(cfg: CameraConfig = CameraConfig()) -> tuple[float, float, float]:
+    """(f_px, c_x, c_y): f = w / (2 tan(fov / 2)), (c_x, c_y) = (w/2, h/2), the image centre."""
+    return cg.intrinsics(cfg.width_px, cfg.height_px, cfg.fov_deg)
+
+
+def ego_to_pixel(points_ego_xyz: np.ndarray, cfg: CameraConfig = CameraConfig()) -> np.ndarray:
+    """Ego-frame points (N, 3) -> image points (N, 2) ``(u, v)``; NaN for points behind the camera."""
+    f, cx, cy = camera_intrinsics(cfg)
+    cam = (np.asarray(points_ego_xyz, dtype=np.float64).reshape(-1, 3) - cfg.mount_xyz) @ cg.camera_axes(cfg.pitch_deg).T
+    z = np.where(cam[:, 2] > 1e-9, cam[:, 2], np.nan)
+    return np.stack([cx + f * cam[:, 0] / z, cy + f * cam[:, 1] / z], axis=1)
+
+
+def pixel_to_ground(uv: np.ndarray, cfg: CameraConfig = CameraConfig()) -> np.ndarray:
+    """Image points (N, 2) -> ego-frame ground points (N, 2) ``(x, y)`` on z = 0, any pitch.
+
+    Pitch 0: ``x = mount_x + f h / (v - c_y)``, ``y = mount_y - (u - c_x) h / (v - c_y)`` (y left).
+    NaN for points at or above the horizon (their ray never meets the ground).
+    """
+    f, cx, cy = camera_intrinsics(cfg)
+    rays = cg.pixel_rays_ego(np.asarray(uv, dtype=np.float64).reshape(-1, 2), f, cx, cy, cg.camera_axes(cfg.pitch_deg))
+    rz = np.where(rays[:, 2] < -1e-12, rays[:, 2], np.nan)
+    t = -cfg.mount_z_m / rz
+    return np.stack([cfg.mount_x_m + t * rays[:, 0], cfg.mount_y_m + t * rays[:, 1]], axis=1)
+
+
+@dataclass(frozen=True)
+class _WeatherAssets:
+    weather: Weather
+    sky: np.ndarray
+    shading: GroundShading
+    rain: np.ndarray | None
+
+
+class CameraRenderer:
+    """Renders :class:`WorldSnapshot` s of one town; everything static is prepared here once."""
+
+    def __init__(self, roadmap: RoadMap, cfg: CameraConfig = CameraConfig()):
+        self.roadmap, self.cfg = roadmap, cfg
+        self.f_px, self.cx, self.cy = camera_intrinsics(cfg)
+        self._axes = cg.camera_axes(cfg.pitch_deg)
+        self._mount = cfg.mount_xyz
+        self.texture: GroundTexture = ground_texture(roadmap)
+        self._init_ground()
+        self._sky_map: SkyMap = sky_map(self._rays[:self.horizon_row], self.f_px)
+        self._static = StaticScene.from_buildings(roadmap.buildings)
+        self._kerbs = {(round(s.x_m, 1), round(s.y_m, 1)): self._kerb_offset(s) for s in roadmap.stop_lines}
+        self._kerb_cache: tuple[np.ndarray, np.ndarray] | None = None
+        self._assets: dict[str, _WeatherAssets] = {}
+
+    # ---- static preparation -------------------------------------------------------------------
+    def _init_ground(self) -> None:
+        w, h = self.cfg.width_px, self.cfg.height_px
+        u, v = np.meshgrid(np.arange(w) + PIXEL_CENTRE_OFFSET, np.arange(h) + PIXEL_CENTRE_OFFSET)
+        self._rays = cg.pixel_rays_ego(np.stack([u, v], axis=-1), self.f_px, self.cx, self.cy, self._axes)
+        rz = self._rays[:, 0, 2]
+        with np.errstate(divide="ignore"):
+            t_row = np.where(rz < 0, -self._mount[2] / np.where(rz < 0, rz, -1.0), np.inf)
+        far = t_row * np.linalg.norm(self._rays[:, 0], axis=1) > MAX_GROUND_M
+        ground_rows = np.flatnonzero(~far)
+        self.horizon_row = int(ground_rows[0]) if len(ground_rows) else h  # first ground row
+        rays = self._rays[self.horizon_row:]
+        t = -self._mount[2] / rays[..., 2]
+        hit = self._mount + t[..., None] * rays  # ego-frame ground points (Hg, W, 3)
+        self._ground_xy = np.ascontiguousarray(hit[..., :2].astype(np.float32))
+        self._ground_dist = t * np.linalg.norm(rays, axis=-1)
+        self._ground_cos = self._mount[2] / self._ground_dist
+        self._depression = np.arcsin(np.clip(self._ground_cos[:, w // 2], 0, 1))
+        self._bands = self._mip_bands(t[:, w // 2], rays[:, w // 2])
+
+    def _mip_bands(self, t_col: np.ndarray, rays_col: np.ndarray) -> list[tuple[int, int, int]]:
+        """Row bands (r0, r1, level) of the ground: coarser texture levels for farther rows."""
+        if len(t_col) == 0:
+            return []
+        pts = self._mount[:2] + t_col[:, None] * rays_col[:, :2]
+        depth_fp = np.abs(np.gradient(pts[:, 0])) if len(pts) > 1 else np.ones(1)
+        lateral_fp = t_col / self.f_px  # metres per column at the image centre
+        footprint = np.sqrt(depth_fp * lateral_fp)
+        level = np.clip(np.round(np.log2(np.maximum(footprint * self.texture.px_per_m, 1e-9))), 0,
+                        TEXTURE_LEVELS - 1).astype(int)
+        bands, r0 = [], 0
+        for r in range(1, len(level) + 1):
+            if r == len(level) or level[r] != level[r0]:
+                bands.append((self.horizon_row + r0, self.horizon_row + r, int(level[r0])))
+                r0 = r
+        return bands
+
+    def _kerb_offset(self, stop) -> float:
+        right = np.array([math.sin(stop.yaw_rad), -math.cos(stop.yaw_rad)])
+        offsets = np.arange(0.25, 12.0, 0.25)
+        drivable = self.roadmap.is_drivable(np.array([stop.x_m, stop.y_m]) + offsets[:, None] * right)
+        off = np.flatnonzero(~drivable)
+        return float(offsets[off[0]]) if len(off) else stop.width_m / 2
+
+    def _weather_assets(self, name: str) -> _WeatherAssets:
+        assets = self._assets.get(name)
+        if assets is None:
+            w = weather_params(name)
+            shading = ground_shading(w, self._ground_dist, self._ground_cos, self._depression)
+            rain = rain_layer(self.cfg.height_px, self.cfg.width_px, w.rain_intensity) if w.rain_intensity > 0 else None
+            assets = _WeatherAssets(w, sky_panorama(w, self._sky_map), shading, rain)
+            self._assets[name] = assets
+        return assets
+
+    def _kerb_offsets(self, signals: np.ndarray) -> np.ndarray:
+        cached = self._kerb_cache
+        if cached is not None and cached[0].shape == signals[:, :2].shape and np.array_equal(cached[0], signals[:, :2]):
+            return cached[1]
+        offsets = np.array([self._kerbs.get((round(x, 1), round(y, 1)), DEFAULT_KERB_OFFSET_M)
+                            for x, y in signals[:, :2]]).reshape(-1)
+        self._kerb_cache = (signals[:, :2].copy(), offsets)
+        return offsets
+
+    # ---- per frame ------------------------------------------------------------------------------
+    def render(self, snapshot: WorldSnapshot) -> np.ndarray:
+        """The (H, W, 3) uint8 RGB image of the snapshot, in ``snapshot.weather``."""
+        assets = self._weather_assets(snapshot.weather)
+        pose = snapshot.ego.pose
+        img = np.empty((self.cfg.height_px, self.cfg.width_px, 3), np.uint8)
+        render_sky(img[:self.horizon_row], assets.sky, self._sky_map, pose[2])
+        self._render_ground(img, pose, assets)
+        self._render_objects(img, snapshot, assets.weather)
+        if assets.rain is not None:
+            add_rain(img, assets.rain, snapshot.time_s)
+        return img
+
+    def _render_ground(self, img: np.ndarray, pose: tuple[float, float, float], assets: _WeatherAssets) -> None:
+        if self.horizon_row >= img.shape[0]:
+            return
+        x, y, yaw = pose
+        c, s = math.cos(yaw), math.sin(yaw)
+        ego_to_world_m = np.array([[c, -s, x], [s, c, y], [0.0, 0.0, 1.0]])
+        sh = assets.shading
+        wet = sh.reflection is not None
+        mask = np.empty(img.shape[:2], np.uint8) if wet else None
+        tex = self.texture
+        for r0, r1, level in self._bands:
+            m = (tex.world_to_texel(level) @ ego_to_world_m).astype(np.float32)
+            maps = cv2.transform(self._ground_xy[r0 - self.horizon_row:r1 - self.horizon_row], m)
+            cv2.remap(tex.rgb_levels[level], maps, None, cv2.INTER_LINEAR, dst=img[r0:r1],
+                      borderMode=cv2.BORDER_REPLICATE)
+            if wet:
+                cv2.remap(tex.wet_levels[level], maps, None, cv2.INTER_LINEAR, dst=mask[r0:r1],
+                          borderMode=cv2.BORDER_REPLICATE)
+        g = img[self.horizon_row:]
+        cv2.multiply(g, sh.gain, dst=g, scale=1.0 / GAIN_ONE)
+        if wet:
+            m3 = cv2.merge([mask[self.horizon_row:]] * 3)
+            cv2.subtract(g, cv2.multiply(g, m3, scale=sh.wet_darkening / 255.0), dst=g)
+            cv2.add(g, cv2.multiply(m3, sh.reflection, scale=1.0 / 255.0), dst=g)
+            if sh.glare is not None:
+                self._add_glare(g, sh.glare, assets.weather, yaw)
+        cv2.add(g, sh.airlight, dst=g)
+
+    def _add_glare(self, g: np.ndarray, glare: np.ndarray, w: Weather, yaw: float) -> None:
+        rel = (math.radians(w.sun_azimuth_deg) - yaw + math.pi) % (2 * math.pi) - math.pi
+        if abs(rel) > math.radians(80):
+            return
+        u = int(round(self.cx - self.f_px * math.tan(rel)))
+        half = glare.shape[1] // 2
+        a, b = max(0, u - half), min(g.shape[1], u + half + 1)
+        if a < b:
+            cv2.add(g[:, a:b], glare[:, a - (u - half):b - (u - half)], dst=g[:, a:b])
+
+    def _render_objects(self, img: np.ndarray, snapshot: WorldSnapshot, weather: Weather) -> None:
+        pose = snapshot.ego.pose
+        cam_xy = ego_to_world(self._mount[None, :2], pose)[0]
+        a, b = cg.world_to_camera_matrix(pose, self._mount, self._axes)
+        view = View(np.array([cam_xy[0], cam_xy[1], self._mount[2]]), pose[2],
+                    (self.cfg.width_px / 2) / self.f_px, self.f_px, a, b)
+        poles = signal_poles(snapshot.signals, self._kerb_offsets(snapshot.signals))
+        faces = scene_faces(snapshot, self._static, poles, view, weather.wetness)
+        kept, polys, depth = project_quads(faces.verts, self.f_px, self.cx, self.cy,
+                                           self.cfg.width_px, self.cfg.height_px)
+        if len(kept) == 0:
+            return
+        colours = shade_faces(weather, faces.albedo[kept], faces.normal[kept], faces.emissive[kept], depth,
+                              a @ np.asarray(weather.sun_direction))
+        order = np.lexsort((faces.sub[kept], -faces.key[kept]))
+        fill_polys(img, polys, colours, order)
+
+
+_RENDERERS: "OrderedDict[tuple[int, CameraConfig], tuple[RoadMap, CameraRenderer]]" = OrderedDict()
+_MAX_RENDERERS = 4
+
+
+def render_camera(snapshot: WorldSnapshot, roadmap: RoadMap, cfg: CameraConfig = CameraConfig()) -> np.ndarray:
+    """Render with a renderer cached per (road map, config)."""
+    key = (id(roadmap), cfg)
+    hit = _RENDERERS.get(key)
+    if hit is None or hit[0] is not roadmap:
+        hit = (roadmap, CameraRenderer(roadmap, cfg))
+        _RENDERERS[key] = hit
+        while len(_RENDERERS) > _MAX_RENDERERS:
+            _RENDERERS.popitem(last=False)
+    _RENDERERS.move_to_end(key)
+    return hit[1].render(snapshot)

@@ -1,0 +1,52 @@
+"""The `lbc` command end to end: drive with video + metrics, and one-line errors on bad input."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+
+def _lbc(*args, timeout=300):
+    return subprocess.run([sys.executable, "-m", "lbc.cli", *args], capture_output=True, text=True, timeout=timeout)
+
+
+def test_drive_autopilot_writes_video_and_metrics(tmp_path):
+    video, metrics = tmp_path / "out.mp4", tmp_path / "m.json"
+    r = _lbc("drive", "--agent", "autopilot", "--town", "town02", "--weather", "WetSunset", "--traffic", "regular",
+             "--seed", "0", "--steps", "60", "--video", str(video), "--metrics", str(metrics), "--quiet")
+    assert r.returncode == 0, r.stderr
+    m = json.loads(metrics.read_text())
+    for key in ("steps", "distance_m", "collisions", "red_lights", "arrived", "wall_s", "steps_per_s"):
+        assert key in m
+    assert m["steps"] == 60 and m["distance_m"] > 1.0
+    assert video.stat().st_size > 10_000
+    import imageio.v2 as imageio
+
+    reader = imageio.get_reader(video)
+    first = reader.get_data(0)
+    assert first.shape[0] == 320 and first.shape[1] == 1088
+    reader.close()
+
+
+@pytest.mark.parametrize("args, expected", [
+    (["drive", "--town", "town99"], "unknown town 'town99'; valid choices: town01, town02"),
+    (["drive", "--weather", "Sunny"], "unknown weather 'Sunny'; valid choices: ClearNoon"),
+    (["drive", "--traffic", "heavy"], "unknown traffic level 'heavy'; valid choices: empty, regular, dense"),
+    (["drive", "--agent", "tesla"], "unknown agent 'tesla'; valid choices: autopilot"),
+    (["drive", "--town", "/no/such.net.xml"], "does not exist"),
+    (["drive", "--town", "town01", "--start-edge", "a0a1", "--goal-edge", "zz"], "not a drivable edge"),
+])
+def test_bad_input_is_one_clear_line(args, expected):
+    r = _lbc(*args, "--quiet", "--steps", "5")
+    assert r.returncode == 2
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("lbc: error: ") and expected in lines[0], r.stderr
+    assert "Traceback" not in r.stderr
+
+
+def test_non_net_file_is_one_clear_line(tmp_path):
+    junk = tmp_path / "junk.net.xml"
+    junk.write_text("<routes/>")
+    r = _lbc("drive", "--town", str(junk), "--quiet", "--steps", "5")
+    assert r.returncode == 2 and "is not a SUMO net" in r.stderr and len(r.stderr.strip().splitlines()) == 1
