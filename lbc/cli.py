@@ -36,7 +36,8 @@ def _world_config(args: argparse.Namespace):
 
 def cmd_drive(args: argparse.Namespace) -> int:
     from lbc.agents.registry import make_agent
-    from lbc.drive import drive, write_json_atomic
+    from lbc.drive import drive
+    from lbc.fileio import write_json_atomic
     from lbc.env.urban import EnvConfig
 
     agent = make_agent(args.agent, args.checkpoint)
@@ -65,6 +66,46 @@ def cmd_bench(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_collect(args: argparse.Namespace) -> int:
+    from lbc.data.collect import collect
+    from lbc.profiles import get_profile
+
+    stats = collect(args.out, get_profile(args.profile), town=args.town, weathers=args.weathers, traffic=args.traffic,
+                    episodes=args.episodes, workers=args.workers, seed=args.seed, progress=not args.quiet)
+    print(json.dumps(stats))
+    return 0
+
+
+def cmd_train(args: argparse.Namespace) -> int:
+    from lbc.profiles import get_profile
+
+    profile = get_profile(args.profile)
+    if args.workers < 0:
+        raise LbcError(f"--workers must be >= 0, got {args.workers}")
+    common = dict(seed=args.seed, workers=args.workers, progress=not args.quiet)
+    if args.stage in ("distill", "dagger") and args.teacher is None:
+        raise LbcError(f"`lbc train {args.stage}` needs --teacher (the privileged model.pt)")
+    if args.stage == "privileged":
+        from lbc.train.privileged import train_privileged
+
+        result = train_privileged(profile, args.data, args.out, **common)
+    elif args.stage in ("distill", "direct"):
+        from lbc.train.distill import train_camera
+
+        teacher = args.teacher if args.stage == "distill" else None
+        result = train_camera(profile, args.data, args.out, teacher_path=teacher, branches=args.branches,
+                              init=args.init, **common)
+    else:
+        from lbc.train.dagger import train_dagger
+
+        if args.init is None:
+            raise LbcError("`lbc train dagger` needs --init (the distilled camera model.pt)")
+        result = train_dagger(profile, args.data, args.out, teacher_path=args.teacher, init=args.init,
+                              town=args.town, **common)
+    print(json.dumps(result))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     from lbc.agents.registry import AGENT_NAMES
 
@@ -85,6 +126,37 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--metrics", type=Path, default=None, help="write the metrics JSON here")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=cmd_drive)
+
+    c = sub.add_parser("collect", help="record expert (autopilot) episodes for training; resumable",
+                       formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    c.add_argument("--profile", default="cpu", help="run profile: paper, cpu, smoke (sets camera size and defaults)")
+    c.add_argument("--town", default=None, help="town (default: the profile's, town01)")
+    c.add_argument("--weathers", default=None, help="weather split (train, all) or comma list (default: train)")
+    c.add_argument("--traffic", default=None, help="traffic level (default: the profile's, dense)")
+    c.add_argument("--episodes", type=int, default=None, help="episodes to keep (default: the profile's)")
+    c.add_argument("--workers", type=int, default=1, help="parallel worker processes (one SUMO each)")
+    c.add_argument("--seed", type=int, default=0, help="base seed (episode i uses a seed derived from it and i)")
+    c.add_argument("--out", type=Path, required=True, help="dataset folder (rerun the same command to resume)")
+    c.add_argument("--quiet", action="store_true", help="no progress bar")
+    c.set_defaults(func=cmd_collect)
+
+    t = sub.add_parser("train", help="train a stage: privileged, distill, dagger, direct; resumable",
+                       formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    t.add_argument("stage", choices=["privileged", "distill", "dagger", "direct"],
+                   help="privileged: BEV behaviour cloning; distill: camera net imitates the privileged net "
+                        "(off-policy, white-box); dagger: on-policy iterations; direct: the camera baseline "
+                        "imitating the expert directly")
+    t.add_argument("--profile", default="cpu", help="run profile: paper, cpu, smoke")
+    t.add_argument("--data", type=Path, required=True, help="expert dataset folder written by `lbc collect`")
+    t.add_argument("--out", type=Path, required=True, help="output folder: model.pt, config.json, last.pt, tb/")
+    t.add_argument("--teacher", type=Path, default=None, help="privileged model.pt (distill, dagger)")
+    t.add_argument("--init", type=Path, default=None, help="camera model.pt to start from (dagger: required)")
+    t.add_argument("--branches", default="all", help="distill: supervise all command branches or only the taken one")
+    t.add_argument("--town", default="town01", help="dagger: town the student drives in")
+    t.add_argument("--seed", type=int, default=0)
+    t.add_argument("--workers", type=int, default=1, help="data-loader worker processes (0 = in the main process)")
+    t.add_argument("--quiet", action="store_true", help="no progress bars")
+    t.set_defaults(func=cmd_train)
 
     b = sub.add_parser("bench", help="speed benchmarks (JSON)")
     bsub = b.add_subparsers(dest="bench", required=True)

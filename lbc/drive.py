@@ -10,17 +10,9 @@ from pathlib import Path
 from tqdm import tqdm
 
 from lbc.agents.base import Agent
+from lbc.fileio import write_json_atomic
 from lbc.env.urban import SENSORS, EnvConfig, UrbanDriveEnv
 from lbc.env.wrappers import VideoRecorder
-
-
-def write_json_atomic(path: Path, data: dict) -> None:
-    """Write JSON so a reader never sees a half-written file."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    tmp.write_text(json.dumps(data, indent=2) + "\n")
-    os.replace(tmp, path)
 
 
 def drive(agent: Agent, env_cfg: EnvConfig, seed: int, steps: int | None, video: Path | None = None,
@@ -29,7 +21,8 @@ def drive(agent: Agent, env_cfg: EnvConfig, seed: int, steps: int | None, video:
     import dataclasses
 
     sensors = SENSORS if video is not None else agent.sensors
-    env_cfg = dataclasses.replace(env_cfg, sensors=tuple(sensors),
+    camera = getattr(agent, "camera_config", None) or env_cfg.camera
+    env_cfg = dataclasses.replace(env_cfg, sensors=tuple(sensors), camera=camera,
                                   world=dataclasses.replace(env_cfg.world, ego_driver=agent.ego_driver))
     env = UrbanDriveEnv(env_cfg)
     if video is not None:

@@ -8,6 +8,7 @@ the waypoints; brake when the target speed is below a threshold.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections import deque
 from dataclasses import dataclass, field
@@ -19,6 +20,7 @@ from lbc.sim.routes import Command
 
 N_WAYPOINTS = 5
 WAYPOINT_GAP_S = 0.5  # 5 frames at 10 Hz
+STRAIGHT_TOLERANCE = 0.01  # waypoints this close to their chord (share of its length) count as straight
 
 
 @dataclass(frozen=True)
@@ -53,6 +55,22 @@ CAMERA_CONTROLLER = ControllerConfig(
 )
 
 
+def controller_to_dict(cfg: ControllerConfig) -> dict:
+    """JSON-ready form (command keys as strings), as recorded next to checkpoints."""
+    d = dataclasses.asdict(cfg)
+    return {**d, "waypoint_index": {str(k): v for k, v in cfg.waypoint_index.items()},
+            "lateral": {str(k): dataclasses.asdict(g) for k, g in cfg.lateral.items()}}
+
+
+def controller_from_dict(d: dict) -> ControllerConfig:
+    """Inverse of :func:`controller_to_dict`."""
+    return ControllerConfig(
+        waypoint_index={int(k): int(v) for k, v in d["waypoint_index"].items()},
+        lateral={int(k): PIDGains(**g) for k, g in d["lateral"].items()},
+        speed=PIDGains(**d["speed"]),
+        **{k: v for k, v in d.items() if k not in ("waypoint_index", "lateral", "speed")})
+
+
 class PID:
     """PID with a sliding-window integral (mean of the last ``window`` errors), as the official code."""
 
@@ -71,6 +89,13 @@ class PID:
 def fit_circle_through_origin(points: np.ndarray) -> tuple[np.ndarray, float] | None:
     """Least-squares circle through (0, 0) and ``points``: (centre, radius), None if nearly straight."""
     p = np.asarray(points, dtype=np.float64)
+    chord = p[-1]
+    length = float(np.hypot(*chord))
+    if length < 1e-6:
+        return None
+    off_chord = np.abs(p[:, 0] * chord[1] - p[:, 1] * chord[0]) / length
+    if off_chord.max() < STRAIGHT_TOLERANCE * length + 0.02:  # collinear: no arc to fit
+        return None
     # x^2 + y^2 = 2 a x + 2 b y  (circle through the origin with centre (a, b))
     A = 2.0 * p
     rhs = (p * p).sum(1)

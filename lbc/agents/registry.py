@@ -8,7 +8,7 @@ from lbc.agents.autopilot import AutopilotAgent
 from lbc.agents.base import Agent
 from lbc.errors import LbcError, choose
 
-AGENT_NAMES: tuple[str, ...] = ("autopilot",)
+AGENT_NAMES: tuple[str, ...] = ("autopilot", "privileged", "camera", "direct")
 
 
 def make_agent(name: str, checkpoint: Path | None = None) -> Agent:
@@ -18,4 +18,8 @@ def make_agent(name: str, checkpoint: Path | None = None) -> Agent:
         if checkpoint is not None:
             raise LbcError("the autopilot takes no --checkpoint")
         return AutopilotAgent()
-    raise AssertionError(name)
+    if checkpoint is None:
+        raise LbcError(f"the {name} agent needs --checkpoint (a model.pt written by `lbc train`)")
+    from lbc.agents.learned import load_learned_agent
+
+    return load_learned_agent(name, Path(checkpoint))

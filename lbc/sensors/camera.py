@@ -16,17 +16,18 @@ import cv2
 import numpy as np
 
 from lbc.errors import LbcError
-from lbc.geometry import ego_to_world
 from lbc.sensors import camera_geometry as cg
 from lbc.sensors.camera_light import GAIN_ONE, GroundShading, ground_shading, shade_faces
 from lbc.sensors.camera_rain import add_rain, rain_layer
 from lbc.sensors.camera_raster import fill_polys, project_quads
-from lbc.sensors.camera_scene import StaticScene, View, scene_faces, signal_poles
+from lbc.sensors.camera_meshes import Faces
+from lbc.sensors.camera_scene import (HEAD_DEPTH_M, LAMP_Z_M, StaticFaces, View, actor_faces, building_faces,
+                                      lit_signal_faces, signal_faces, signal_poles)
 from lbc.sensors.camera_sky import SkyMap, render_sky, sky_map, sky_panorama
 from lbc.sensors.camera_texture import TEXTURE_LEVELS, GroundTexture, ground_texture
 from lbc.sensors.weather import Weather, weather_params
 from lbc.sim.roadmap import RoadMap
-from lbc.sim.snapshot import WorldSnapshot
+from lbc.sim.snapshot import SIGNAL_YELLOW, WorldSnapshot
 
 PIXEL_CENTRE_OFFSET = cg.PIXEL_CENTRE_OFFSET
 MAX_GROUND_M = 3000.0  # rays hitting the ground farther than this are drawn as sky
@@ -105,9 +106,9 @@ class CameraRenderer:
         self.texture: GroundTexture = ground_texture(roadmap)
         self._init_ground()
         self._sky_map: SkyMap = sky_map(self._rays[:self.horizon_row], self.f_px)
-        self._static = StaticScene.from_buildings(roadmap.buildings)
+        self._buildings = building_faces(roadmap.buildings)
         self._kerbs = {(round(s.x_m, 1), round(s.y_m, 1)): self._kerb_offset(s) for s in roadmap.stop_lines}
-        self._kerb_cache: tuple[np.ndarray, np.ndarray] | None = None
+        self._signal_cache: tuple[np.ndarray, np.ndarray, StaticFaces] | None = None
         self._assets: dict[str, _WeatherAssets] = {}
 
     # ---- static preparation -------------------------------------------------------------------
@@ -124,14 +125,15 @@ class CameraRenderer:
         rays = self._rays[self.horizon_row:]
         t = -self._mount[2] / rays[..., 2]
         hit = self._mount + t[..., None] * rays  # ego-frame ground points (Hg, W, 3)
-        self._ground_xy = np.ascontiguousarray(hit[..., :2].astype(np.float32))
+        self._ground_xy = np.ascontiguousarray(hit[..., :2].astype(np.float32))  # rows from the horizon row
+        self._ground_buf = np.empty(self._ground_xy.shape[:2] + (4,), np.uint8)  # RGB + wet mask
         self._ground_dist = t * np.linalg.norm(rays, axis=-1)
         self._ground_cos = self._mount[2] / self._ground_dist
         self._depression = np.arcsin(np.clip(self._ground_cos[:, w // 2], 0, 1))
         self._bands = self._mip_bands(t[:, w // 2], rays[:, w // 2])
 
     def _mip_bands(self, t_col: np.ndarray, rays_col: np.ndarray) -> list[tuple[int, int, int]]:
-        """Row bands (r0, r1, level) of the ground: coarser texture levels for farther rows."""
+        """Row bands (r0, r1, level), rows counted from the horizon row: coarser levels for farther rows."""
         if len(t_col) == 0:
             return []
         pts = self._mount[:2] + t_col[:, None] * rays_col[:, :2]
@@ -143,7 +145,7 @@ class CameraRenderer:
         bands, r0 = [], 0
         for r in range(1, len(level) + 1):
             if r == len(level) or level[r] != level[r0]:
-                bands.append((self.horizon_row + r0, self.horizon_row + r, int(level[r0])))
+                bands.append((r0, r, int(level[r0])))
                 r0 = r
         return bands
 
@@ -164,14 +166,22 @@ class CameraRenderer:
             self._assets[name] = assets
         return assets
 
-    def _kerb_offsets(self, signals: np.ndarray) -> np.ndarray:
-        cached = self._kerb_cache
-        if cached is not None and cached[0].shape == signals[:, :2].shape and np.array_equal(cached[0], signals[:, :2]):
-            return cached[1]
+    def _signals(self, signals: np.ndarray) -> tuple[np.ndarray, StaticFaces]:
+        """Pole positions and static faces of the signal rows (cached: their positions rarely change)."""
+        cached = self._signal_cache
+        if cached is not None and cached[0].shape == signals[:, :3].shape and np.array_equal(cached[0], signals[:, :3]):
+            return cached[1], cached[2]
         offsets = np.array([self._kerbs.get((round(x, 1), round(y, 1)), DEFAULT_KERB_OFFSET_M)
                             for x, y in signals[:, :2]]).reshape(-1)
-        self._kerb_cache = (signals[:, :2].copy(), offsets)
-        return offsets
+        self._signal_cache = (signals[:, :3].copy(), signal_poles(signals, offsets), signal_faces(signals, offsets))
+        return self._signal_cache[1], self._signal_cache[2]
+
+    def signal_head_xyz(self, signals: np.ndarray) -> np.ndarray:
+        """World (x, y, z) of the centre of each signal row's head front (its middle lamp)."""
+        signals = np.asarray(signals, dtype=np.float64).reshape(-1, 4)
+        poles, _ = self._signals(signals)
+        front = (HEAD_DEPTH_M / 2 + 0.02) * np.column_stack([np.cos(signals[:, 2]), np.sin(signals[:, 2])])
+        return np.column_stack([poles - front, np.full(len(signals), LAMP_Z_M[SIGNAL_YELLOW])])
 
     # ---- per frame ------------------------------------------------------------------------------
     def render(self, snapshot: WorldSnapshot) -> np.ndarray:
@@ -189,32 +199,27 @@ class CameraRenderer:
     def _render_ground(self, img: np.ndarray, pose: tuple[float, float, float], assets: _WeatherAssets) -> None:
         if self.horizon_row >= img.shape[0]:
             return
-        x, y, yaw = pose
-        c, s = math.cos(yaw), math.sin(yaw)
-        ego_to_world_m = np.array([[c, -s, x], [s, c, y], [0.0, 0.0, 1.0]])
         sh = assets.shading
         wet = sh.reflection is not None
-        mask = np.empty(img.shape[:2], np.uint8) if wet else None
         tex = self.texture
+        buf = self._ground_buf
         for r0, r1, level in self._bands:
-            m = (tex.world_to_texel(level) @ ego_to_world_m).astype(np.float32)
-            maps = cv2.transform(self._ground_xy[r0 - self.horizon_row:r1 - self.horizon_row], m)
-            cv2.remap(tex.rgb_levels[level], maps, None, cv2.INTER_LINEAR, dst=img[r0:r1],
-                      borderMode=cv2.BORDER_REPLICATE)
-            if wet:
-                cv2.remap(tex.wet_levels[level], maps, None, cv2.INTER_LINEAR, dst=mask[r0:r1],
-                          borderMode=cv2.BORDER_REPLICATE)
+            maps = cv2.transform(self._ground_xy[r0:r1], tex.ego_to_texel(level, pose))
+            map1, map2 = cv2.convertMaps(maps, None, cv2.CV_16SC2)
+            cv2.remap(tex.levels[level], map1, map2, cv2.INTER_LINEAR, dst=buf[r0:r1], borderMode=cv2.BORDER_REPLICATE)
         g = img[self.horizon_row:]
+        cv2.cvtColor(buf, cv2.COLOR_RGBA2RGB, dst=g)
         cv2.multiply(g, sh.gain, dst=g, scale=1.0 / GAIN_ONE)
         if wet:
-            m3 = cv2.merge([mask[self.horizon_row:]] * 3)
+            m3 = cv2.cvtColor(cv2.extractChannel(buf, 3), cv2.COLOR_GRAY2RGB)
             cv2.subtract(g, cv2.multiply(g, m3, scale=sh.wet_darkening / 255.0), dst=g)
             cv2.add(g, cv2.multiply(m3, sh.reflection, scale=1.0 / 255.0), dst=g)
             if sh.glare is not None:
-                self._add_glare(g, sh.glare, assets.weather, yaw)
+                self._add_glare(g, m3, sh.glare, assets.weather, pose[2])
         cv2.add(g, sh.airlight, dst=g)
 
-    def _add_glare(self, g: np.ndarray, glare: np.ndarray, w: Weather, yaw: float) -> None:
+    def _add_glare(self, g: np.ndarray, wet_rgb: np.ndarray, glare: np.ndarray, w: Weather, yaw: float) -> None:
+        """Add the low sun's glare streak on wet surfaces below the sun's column."""
         rel = (math.radians(w.sun_azimuth_deg) - yaw + math.pi) % (2 * math.pi) - math.pi
         if abs(rel) > math.radians(80):
             return
@@ -222,23 +227,26 @@ class CameraRenderer:
         half = glare.shape[1] // 2
         a, b = max(0, u - half), min(g.shape[1], u + half + 1)
         if a < b:
-            cv2.add(g[:, a:b], glare[:, a - (u - half):b - (u - half)], dst=g[:, a:b])
+            streak = cv2.multiply(glare[:, a - (u - half):b - (u - half)], wet_rgb[:, a:b], scale=1.0 / 255.0)
+            cv2.add(g[:, a:b], streak, dst=g[:, a:b])
 
     def _render_objects(self, img: np.ndarray, snapshot: WorldSnapshot, weather: Weather) -> None:
         pose = snapshot.ego.pose
-        cam_xy = ego_to_world(self._mount[None, :2], pose)[0]
         a, b = cg.world_to_camera_matrix(pose, self._mount, self._axes)
-        view = View(np.array([cam_xy[0], cam_xy[1], self._mount[2]]), pose[2],
-                    (self.cfg.width_px / 2) / self.f_px, self.f_px, a, b)
-        poles = signal_poles(snapshot.signals, self._kerb_offsets(snapshot.signals))
-        faces = scene_faces(snapshot, self._static, poles, view, weather.wetness)
-        kept, polys, depth = project_quads(faces.verts, self.f_px, self.cx, self.cy,
-                                           self.cfg.width_px, self.cfg.height_px)
+        view = View(-a.T @ b, pose[2], (self.cfg.width_px / 2) / self.f_px, self.f_px)  # a is orthonormal
+        signal_set = self._signals(snapshot.signals)[1]
+        faces = Faces.concat([self._buildings.faces(view), actor_faces(snapshot, view),
+                              lit_signal_faces(signal_set, snapshot.signals[:, 3], view, weather.wetness)])
+        if len(faces.key) == 0:
+            return
+        cam = cv2.transform(faces.verts.reshape(-1, 1, 3), np.hstack([a, b[:, None]])).reshape(-1, 4, 3)
+        kept, polys = project_quads(cam, self.f_px, self.cx, self.cy, self.cfg.width_px, self.cfg.height_px)
         if len(kept) == 0:
             return
-        colours = shade_faces(weather, faces.albedo[kept], faces.normal[kept], faces.emissive[kept], depth,
-                              a @ np.asarray(weather.sun_direction))
-        order = np.lexsort((faces.sub[kept], -faces.key[kept]))
+        colours = shade_faces(weather, faces.albedo[kept], faces.normal[kept], faces.emissive[kept],
+                              faces.key[kept], faces.fade[kept])
+        sub = faces.sub[kept]
+        order = np.lexsort((sub, -faces.key[kept], sub >= 0))  # ground decals, then far-to-near objects
         fill_polys(img, polys, colours, order)
 
 

@@ -64,7 +64,7 @@ def ground_shading(weather: Weather, dist_m: np.ndarray, cos_view: np.ndarray, s
         refl = sky * (weather.wetness * fresnel * 1.1)[..., None] * t
         reflection = np.clip(refl, 0, 255).astype(np.uint8)
         if weather.sun_elevation_deg < 20 and weather.cloudiness < 0.9:
-            glare = _glare_strip(weather, sun_col_offset_rad, t[:, :1])
+            glare = _glare_strip(weather, sun_col_offset_rad, t[:, :1, 0])
     return GroundShading(gain, airlight, WET_DARKENING * weather.wetness, reflection, glare)
 
 
@@ -76,7 +76,7 @@ def _glare_strip(weather: Weather, depression_rad: np.ndarray, t_rows: np.ndarra
     down = np.exp(-depression_rad / 0.12)[:, None]
     rng = np.random.default_rng(3)
     ripples = cv2.GaussianBlur(rng.uniform(0.4, 1.0, (rows, x.size)).astype(np.float32), (0, 0), sigmaX=0.5, sigmaY=1.5)
-    strength = weather.wetness * (1 - weather.cloudiness) * 1.4
+    strength = weather.wetness * (1 - weather.cloudiness) * 2.2
     sun = np.array([255, 205, 150]) * np.array(weather.sun_rgb) / max(weather.sun_rgb)
     img = (across * down * ripples * t_rows * strength)[..., None] * sun
     return np.clip(img, 0, 255).astype(np.uint8)
@@ -85,22 +85,24 @@ def _glare_strip(weather: Weather, depression_rad: np.ndarray, t_rows: np.ndarra
 BILLBOARD_SUN = 0.4  # share of the sun a camera-facing billboard (zero normal) receives
 
 
-def face_light(weather: Weather, normals: np.ndarray, sun_dir: np.ndarray) -> np.ndarray:
-    """Light (F, 3) on faces with unit normals (F, 3) in the frame of ``sun_dir``; zero normal = billboard."""
-    cos = np.maximum(normals @ sun_dir, 0.0)
+def face_light(weather: Weather, normals: np.ndarray) -> np.ndarray:
+    """Light (F, 3) on faces with unit world normals (F, 3); a zero normal is a camera-facing billboard."""
+    cos = np.maximum(normals @ np.asarray(weather.sun_direction), 0.0)
     cos[~normals.any(axis=1)] = BILLBOARD_SUN
     return np.asarray(weather.ambient_rgb)[None] + cos[:, None] * np.asarray(weather.sun_rgb)[None]
 
 
 def shade_faces(weather: Weather, albedo: np.ndarray, normals: np.ndarray, emissive: np.ndarray,
-                dist_m: np.ndarray, sun_dir: np.ndarray) -> np.ndarray:
+                dist_m: np.ndarray, fade: np.ndarray | None = None) -> np.ndarray:
     """Final colours (F, 3) uint8 of faces: albedo x light, lamps self-lit, hazed by distance.
 
-    ``normals`` and ``sun_dir`` (towards the sun) in the same frame (e.g. the camera's).
+    ``fade`` (F,) scales the haze transmission (0 = the haze colour), for objects at the view limit.
     """
-    lit = albedo * face_light(weather, normals, sun_dir)
+    lit = albedo * face_light(weather, normals)
     lit = np.where(emissive[:, None], albedo, lit)
     t = transmission(weather, dist_m)[:, None]
     t = np.where(emissive[:, None], t + (1 - t) * EMISSIVE_FOG_GLOW, t)
+    if fade is not None:
+        t = t * fade[:, None]
     out = lit * t + np.asarray(weather.haze_rgb)[None] * (1 - t)
     return np.clip(out, 0, 255).astype(np.uint8)

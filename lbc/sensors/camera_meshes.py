@@ -74,41 +74,52 @@ def upright_quad(x: float, y0: float, y1: float, z0: float, z1: float, normal_x:
 
 @dataclass
 class Faces:
-    """Visible faces in camera coordinates (x right, y down, z forward) with their material."""
+    """Visible faces in world coordinates with their material."""
 
     verts: np.ndarray  # (F, 4, 3)
-    normal: np.ndarray  # (F, 3) camera frame; zeros for billboards
+    normal: np.ndarray  # (F, 3) unit; zeros for billboards
     albedo: np.ndarray  # (F, 3)
     emissive: np.ndarray  # (F,) bool
     key: np.ndarray  # (F,) painter key: larger is drawn first
     sub: np.ndarray  # (F,) order of the parts of one object
-    instance: np.ndarray  # (F,) index of the instance
-    face: np.ndarray  # (F,) index of the face in the mesh
+    instance: np.ndarray  # (F,) index of the instance (-1: none)
+    face: np.ndarray  # (F,) index of the face in its mesh (-1: none)
+    fade: np.ndarray  # (F,) 1 = seen through the haze as usual .. 0 = lost in it (objects at the view limit)
 
     @staticmethod
     def concat(parts: list["Faces"]) -> "Faces":
-        fields = ("verts", "normal", "albedo", "emissive", "key", "sub", "instance", "face")
+        fields = ("verts", "normal", "albedo", "emissive", "key", "sub", "instance", "face", "fade")
         return Faces(*(np.concatenate([getattr(p, k) for p in parts]) for k in fields))
 
 
-def instance(mesh: Mesh, kind: np.ndarray, xy: np.ndarray, yaw: np.ndarray, scale_xyz: np.ndarray,
-             paint: np.ndarray, key: np.ndarray, a: np.ndarray, b: np.ndarray) -> Faces:
-    """Camera-facing faces of instances (N,) of ``mesh``, world -> camera by ``cam = a @ world + b``."""
-    c, s = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
-    # Columns of the instance's local axes in the camera frame: a[:, :2] @ R(yaw), then a[:, 2].
-    rot = np.empty((len(xy), 3, 3))
-    rot[:, :, 0] = a[None, :, 0] * c + a[None, :, 1] * s
-    rot[:, :, 1] = a[None, :, 1] * c - a[None, :, 0] * s
-    rot[:, :, 2] = a[None, :, 2]
-    offset = xy @ a[:, :2].T + b  # (N, 3)
-    n, t_count = len(xy), len(mesh.sub)
-    scaled = (rot * scale_xyz[:, None, :]).reshape(-1, 3)
-    cam = (scaled @ mesh.verts.reshape(-1, 3).T).reshape(n, 3, t_count, 4) + offset[:, :, None, None]
-    normal = (rot.reshape(-1, 3) @ mesh.normal.T).reshape(n, 3, t_count)
-    facing = (normal * cam[..., 0]).sum(1) < 0  # the camera is at the origin
+def instance(mesh: Mesh, kind: np.ndarray, pose: np.ndarray, scale_xyz: np.ndarray, paint: np.ndarray,
+             key: np.ndarray, cam_xyz: np.ndarray | None, fade: np.ndarray | None = None) -> Faces:
+    """Faces facing ``cam_xyz`` (all faces if None) of instances of ``mesh`` at world poses (N, 3) ``(x, y, yaw)``."""
+    c, s = np.cos(pose[:, 2:3]), np.sin(pose[:, 2:3])
+    x, y = pose[:, 0:1], pose[:, 1:2]
+    # Cull with the first vertex and the normal of every (instance, face) ...
+    v0 = mesh.verts[None, :, 0]
+    lx, ly = v0[..., 0] * scale_xyz[:, 0:1], v0[..., 1] * scale_xyz[:, 1:2]
+    n = mesh.normal[None]
+    nx, ny = c * n[..., 0] - s * n[..., 1], s * n[..., 0] + c * n[..., 1]
+    if cam_xyz is None:
+        facing = np.ones(nx.shape, bool)
+    else:
+        facing = (nx * (cam_xyz[0] - x - c * lx + s * ly) + ny * (cam_xyz[1] - y - s * lx - c * ly)
+                  + n[..., 2] * (cam_xyz[2] - v0[..., 2] * scale_xyz[:, 2:3])) > 0
     i, t = np.nonzero((kind[:, None] == mesh.kind[None]) & (facing | mesh.always[None]))
-    verts = cam[i, :, t, :].transpose(0, 2, 1)  # (F, 4, 3)
-    normal = normal[i, :, t]
+    # ... then place the kept faces only.
+    local = mesh.verts[t]  # (F, 4, 3)
+    ci, si, sc = c[i], s[i], scale_xyz[i]
+    lx, ly = local[..., 0] * sc[:, 0:1], local[..., 1] * sc[:, 1:2]
+    verts = np.empty(local.shape)
+    verts[..., 0] = x[i] + ci * lx - si * ly
+    verts[..., 1] = y[i] + si * lx + ci * ly
+    verts[..., 2] = local[..., 2] * sc[:, 2:3]
+    nl = mesh.normal[t]
+    normal = np.column_stack([ci[:, 0] * nl[:, 0] - si[:, 0] * nl[:, 1], si[:, 0] * nl[:, 0] + ci[:, 0] * nl[:, 1],
+                              nl[:, 2]])
     normal[mesh.always[t]] = 0.0
     albedo = np.where(mesh.paint[t, None], paint[i], mesh.albedo[t])
-    return Faces(verts, normal, albedo, mesh.emissive[t].copy(), key[i], mesh.sub[t], i, t)
+    fade_f = np.ones(len(i)) if fade is None else fade[i]
+    return Faces(verts, normal, albedo, mesh.emissive[t].copy(), key[i], mesh.sub[t], i, t, fade_f)

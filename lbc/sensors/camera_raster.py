@@ -15,69 +15,56 @@ SHIFT = 4  # fixed-point bits of polygon vertices
 GUARD_PX = 2048  # projected polygons are clipped to the image +- this margin
 
 
-def _clip(poly: np.ndarray, axis: int, limit: float, keep_greater: bool) -> np.ndarray:
-    """Clip a convex polygon (n, d) against the half-space ``x[axis] >= limit`` (or <=)."""
+def _clip(poly: list[tuple[float, ...]], axis: int, limit: float, keep_greater: bool) -> list[tuple[float, ...]]:
+    """Clip a convex polygon (list of points) against the half-space ``p[axis] >= limit`` (or <=)."""
     out = []
     n = len(poly)
-    for i in range(n):
-        a, b = poly[i], poly[(i + 1) % n]
-        ina = (a[axis] >= limit) if keep_greater else (a[axis] <= limit)
-        inb = (b[axis] >= limit) if keep_greater else (b[axis] <= limit)
+    for k in range(n):
+        a, b = poly[k], poly[(k + 1) % n]
+        ina = (a[axis] >= limit) == keep_greater
+        inb = (b[axis] >= limit) == keep_greater
         if ina:
             out.append(a)
         if ina != inb:
             t = (limit - a[axis]) / (b[axis] - a[axis])
-            out.append(a + t * (b - a))
-    return np.array(out).reshape(-1, poly.shape[1])
+            out.append(tuple(pa + t * (pb - pa) for pa, pb in zip(a, b)))
+    return out
 
 
-def _guard_clip(uv: np.ndarray, w: int, h: int) -> np.ndarray:
+def _clip_face(face: list[tuple[float, float, float]], f: float, cx: float, cy: float, w: int,
+               h: int) -> np.ndarray | None:
+    """Near-plane clip, project and guard-band clip one face; None when nothing is left."""
+    poly = _clip(face, 2, NEAR_M, True)
+    uv = [(cx + f * x / z, cy + f * y / z) for x, y, z in poly]
     for axis, lo, hi in ((0, -GUARD_PX, w + GUARD_PX), (1, -GUARD_PX, h + GUARD_PX)):
-        uv = _clip(uv, axis, lo, True)
-        if len(uv):
-            uv = _clip(uv, axis, hi, False)
-        if not len(uv):
-            break
-    return uv
+        uv = _clip(_clip(uv, axis, lo, True), axis, hi, False)
+    if len(uv) < 3:
+        return None
+    return (np.array(uv) * (1 << SHIFT)).astype(np.int32)
 
 
-def project_quads(cam: np.ndarray, f: float, cx: float, cy: float,
-                  w: int, h: int) -> tuple[np.ndarray, list[np.ndarray], np.ndarray]:
+def project_quads(cam: np.ndarray, f: float, cx: float, cy: float, w: int, h: int) -> tuple[np.ndarray, list[np.ndarray]]:
     """Visible quads of (F, 4, 3) camera-frame vertices (x right, y down, z forward).
 
     Returns (kept face indices (K,), fixed-point int32 polygons (K) for ``cv2.fillConvexPoly``
-    with ``shift=SHIFT``, camera distance of each kept face's centroid (K,)).
+    with ``shift=SHIFT``).
     """
-    if len(cam) == 0:
-        return np.zeros(0, np.int64), [], np.zeros(0)
     z = cam[..., 2]
     front = z > NEAR_M
     all_front = front.all(axis=1)
-    zs = np.where(front, z, 1.0)
-    u = cx + f * cam[..., 0] / zs
-    v = cy + f * cam[..., 1] / zs
-    on_screen = ~((u.max(1) < 0) | (u.min(1) > w) | (v.max(1) < 0) | (v.min(1) > h))
-    simple = all_front & on_screen & (np.abs(u) < w + GUARD_PX).all(1) & (np.abs(v) < h + GUARD_PX).all(1)
+    uv = cam[..., :2] * (f / np.where(front, z, 1.0))[..., None]  # relative to the principal point
+    inside = (np.abs(uv) < np.array([cx + GUARD_PX, cy + GUARD_PX])).all(axis=(1, 2))
+    simple = all_front & inside
     idx = np.flatnonzero(simple)
-    fixed = np.round(np.stack([u[idx], v[idx]], axis=-1) * (1 << SHIFT)).astype(np.int32)
+    fixed = ((uv[idx] + np.array([cx, cy])) * (1 << SHIFT)).astype(np.int32)
     polys = list(fixed)
-    kept = [idx]
-    hard = np.flatnonzero(front.any(axis=1) & ~simple & (on_screen | ~all_front))
     extra = []
-    for i in hard:  # rare: crosses the near plane or projects far outside the image
-        poly = _clip(cam[i], 2, NEAR_M, True)
-        if len(poly) < 3:
-            continue
-        uv = np.stack([cx + f * poly[:, 0] / poly[:, 2], cy + f * poly[:, 1] / poly[:, 2]], axis=1)
-        uv = _guard_clip(uv, w, h)
-        if len(uv) < 3:
-            continue
-        polys.append(np.round(uv * (1 << SHIFT)).astype(np.int32))
-        extra.append(i)
-    kept.append(np.array(extra, np.int64))
-    kept_idx = np.concatenate(kept)
-    depth = np.linalg.norm(cam[kept_idx].mean(axis=1), axis=1)
-    return kept_idx, polys, depth
+    for i in np.flatnonzero(front.any(axis=1) & ~simple).tolist():  # rare: near plane or far outside
+        poly = _clip_face([tuple(p) for p in cam[i].tolist()], f, cx, cy, w, h)
+        if poly is not None:
+            polys.append(poly)
+            extra.append(i)
+    return (np.concatenate([idx, np.array(extra, np.int64)]) if extra else idx), polys
 
 
 def fill_polys(img: np.ndarray, polys: list[np.ndarray], colours: np.ndarray, order: np.ndarray) -> None:

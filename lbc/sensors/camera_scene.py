@@ -1,8 +1,10 @@
 """World objects of the camera: vehicles, pedestrians, signals and buildings as mesh instances.
 
-One vectorised pass per frame: gather every object's pose/size/colour, cull them to the view
-wedge, instance the joined mesh library into camera coordinates, keep faces facing the camera.
-``key`` (object distance) orders objects far-to-near; ``sub`` orders the parts of one object.
+Buildings and signals are static: their faces are placed once (:class:`StaticFaces`) and only
+culled per frame. Vehicles and pedestrians are culled to the view wedge and instanced in one
+vectorised pass per frame; only faces facing the camera are kept.
+``key`` (object distance) orders objects far-to-near; ``sub`` orders the parts of one object;
+decals (``sub`` = DECAL_SUB) lie on the ground and are drawn before everything else.
 """
 
 from __future__ import annotations
@@ -18,7 +20,8 @@ from lbc.sim.snapshot import SIGNAL_GREEN, SIGNAL_RED, SIGNAL_YELLOW, WorldSnaps
 
 ACTOR_VIEW_M = 90.0  # vehicles, pedestrians and signals farther than this are not drawn
 BUILDING_VIEW_M = 150.0
-DECAL_KEY = 1e9  # ground decals (wet reflections) are drawn before every object
+FADE_M = 25.0  # objects dissolve into the haze over this last stretch before their view limit
+DECAL_SUB = -1  # part order of ground decals (wet reflections): drawn before every object
 
 VEHICLE_PALETTE = np.array([(200, 202, 206), (28, 28, 32), (232, 232, 230), (150, 22, 24), (28, 58, 140),
                             (92, 96, 102), (32, 84, 52), (206, 164, 36), (112, 64, 34), (120, 150, 190)], float)
@@ -77,17 +80,15 @@ _LIT = np.array([LAMP_LIT_RGB[c] for c in _LAMP_CODES], float)
 
 @dataclass(frozen=True)
 class View:
-    """The camera for scene building: world pose and the world -> camera transform."""
+    """The camera as the scene builders see it (world frame)."""
 
-    cam_xyz: np.ndarray  # (3,) world
+    cam_xyz: np.ndarray  # (3,)
     yaw_rad: float
     tan_half_fov: float  # horizontal
     f_px: float
-    a: np.ndarray  # (3, 3): camera = a @ world + b
-    b: np.ndarray  # (3,)
 
 
-def _cull(view: View, xy: np.ndarray, radius_m: np.ndarray, max_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _cull(view: View, xy: np.ndarray, radius_m: np.ndarray | float, max_m: float) -> tuple[np.ndarray, np.ndarray]:
     """(indices, distances) of objects (centre, bounding radius) that may be in the view wedge."""
     d = xy - view.cam_xyz[:2]
     c, s = math.cos(view.yaw_rad), math.sin(view.yaw_rad)
@@ -100,6 +101,10 @@ def _cull(view: View, xy: np.ndarray, radius_m: np.ndarray, max_m: np.ndarray) -
     return idx, np.sqrt(dist2[idx])
 
 
+def _fade(dist_m: np.ndarray, view_m: float) -> np.ndarray:
+    return np.clip((view_m - dist_m) / FADE_M, 0.0, 1.0)
+
+
 def _stable_palette_index(ids: tuple[str, ...], n_rows: int, n: int) -> np.ndarray:
     if ids and len(ids) == n_rows:
         return np.array([zlib.crc32(i.encode()) % n for i in ids], np.int64)
@@ -107,23 +112,51 @@ def _stable_palette_index(ids: tuple[str, ...], n_rows: int, n: int) -> np.ndarr
 
 
 @dataclass(frozen=True)
-class StaticScene:
-    """Per-town instance rows that never change: buildings (x, y, yaw, scale xyz, colour)."""
+class StaticFaces:
+    """Faces of static objects with the same mesh (buildings, or signals), world frame, built once."""
 
-    xy: np.ndarray
-    yaw: np.ndarray
-    scale: np.ndarray
-    paint: np.ndarray
-    radius_m: np.ndarray
+    verts: np.ndarray  # (O, K, 4, 3)
+    normal: np.ndarray  # (O, K, 3)
+    albedo: np.ndarray  # (O, K, 3)
+    emissive: np.ndarray  # (K,)
+    sub: np.ndarray  # (K,)
+    face: np.ndarray  # (K,) face index in MESHES
+    centre_xy: np.ndarray  # (O, 2)
+    radius_m: np.ndarray  # (O,)
+    view_m: float
 
     @staticmethod
-    def from_buildings(rows: np.ndarray) -> "StaticScene":
-        rows = np.asarray(rows, dtype=np.float64).reshape(-1, 6)
-        pick = np.array([zlib.crc32(f"{x:.1f},{y:.1f}".encode()) for x, y in rows[:, :2]], np.int64)
-        tint = 0.9 + 0.2 * ((pick // 7) % 5) / 4.0
-        paint = np.clip(BUILDING_PALETTE[pick % len(BUILDING_PALETTE)] * tint[:, None], 0, 255)
-        return StaticScene(rows[:, :2].copy(), rows[:, 2].copy(), rows[:, 3:6].copy(), paint,
-                           0.5 * np.hypot(rows[:, 3], rows[:, 4]))
+    def build(kind: int, pose: np.ndarray, scale_xyz: np.ndarray, paint: np.ndarray, radius_m: np.ndarray,
+              view_m: float) -> "StaticFaces":
+        n = len(pose)
+        f = instance(MESHES, np.full(n, kind), pose, scale_xyz, paint, np.zeros(n), None)
+        k = int(np.sum(MESHES.kind == kind))
+        return StaticFaces(f.verts.reshape(n, k, 4, 3), f.normal.reshape(n, k, 3), f.albedo.reshape(n, k, 3),
+                           f.emissive[:k].copy(), f.sub[:k].copy(), f.face[:k].copy(), pose[:, :2].copy(),
+                           np.asarray(radius_m, float), view_m)
+
+    def visible(self, view: View) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(owner, face, owner distance) of the faces that may be seen from the view."""
+        sel, dist = _cull(view, self.centre_xy, self.radius_m, self.view_m)
+        v0, n = self.verts[sel, :, 0], self.normal[sel]
+        facing = ((view.cam_xyz - v0) * n).sum(-1) > 0
+        o, k = np.nonzero(facing)
+        return sel[o], k, dist[o]
+
+    def faces(self, view: View) -> Faces:
+        owner, k, dist = self.visible(view)
+        return Faces(self.verts[owner, k], self.normal[owner, k], self.albedo[owner, k], self.emissive[k].copy(),
+                     dist, self.sub[k], owner, self.face[k], _fade(dist, self.view_m))
+
+
+def building_faces(rows: np.ndarray) -> StaticFaces:
+    """The buildings of a road map (rows x, y, yaw, length, width, height) with colours from their position."""
+    rows = np.asarray(rows, dtype=np.float64).reshape(-1, 6)
+    pick = np.array([zlib.crc32(f"{x:.1f},{y:.1f}".encode()) for x, y in rows[:, :2]], np.int64)
+    tint = 0.9 + 0.2 * ((pick // 7) % 5) / 4.0
+    paint = np.clip(BUILDING_PALETTE[pick % len(BUILDING_PALETTE)] * tint[:, None], 0, 255)
+    return StaticFaces.build(BUILDING, rows[:, :3], rows[:, 3:6], paint, 0.5 * np.hypot(rows[:, 3], rows[:, 4]),
+                             BUILDING_VIEW_M)
 
 
 def signal_poles(signals: np.ndarray, kerb_offset_m: np.ndarray) -> np.ndarray:
@@ -133,40 +166,22 @@ def signal_poles(signals: np.ndarray, kerb_offset_m: np.ndarray) -> np.ndarray:
     return signals[:, :2] + np.column_stack([POLE_PAST_STOP_M * c + off * s, POLE_PAST_STOP_M * s - off * c])
 
 
-def scene_faces(snapshot: WorldSnapshot, static: StaticScene, pole_xy: np.ndarray, view: View,
-                wetness: float) -> Faces:
-    """All camera-facing faces of the snapshot's objects (+ wet lamp reflections) in camera coordinates."""
-    veh, ped, sig = snapshot.vehicles, snapshot.pedestrians, snapshot.signals
-    nv, npd, ns, nb = len(veh), len(ped), len(sig), len(static.xy)
-    kind = np.concatenate([np.full(nb, BUILDING), np.full(nv, CAR), np.full(npd, PEDESTRIAN), np.full(ns, SIGNAL)])
-    xy = np.concatenate([static.xy, veh[:, :2], ped[:, :2], pole_xy])
-    radius = np.concatenate([static.radius_m, 0.5 * np.hypot(veh[:, 3], veh[:, 4]), np.full(npd + ns, 0.6)])
-    max_m = np.where(kind == BUILDING, BUILDING_VIEW_M, ACTOR_VIEW_M)
-    sel, dist = _cull(view, xy, radius, max_m)
-    kind, xy = kind[sel], xy[sel]
-
-    ped_scale = np.column_stack([np.ones(npd), np.maximum(ped[:, 4], MIN_PEDESTRIAN_WIDTH_M), np.ones(npd)])
-    scale = np.concatenate([static.scale, np.column_stack([veh[:, 3:5], np.ones(nv)]), ped_scale,
-                            np.ones((ns, 3))])[sel]
-    yaw = np.concatenate([static.yaw, veh[:, 2], np.zeros(npd), sig[:, 2]])[sel]
-    is_ped = kind == PEDESTRIAN
-    yaw[is_ped] = np.arctan2(view.cam_xyz[1] - xy[is_ped, 1], view.cam_xyz[0] - xy[is_ped, 0])
-    paint = np.concatenate([static.paint,
-                            VEHICLE_PALETTE[_stable_palette_index(snapshot.vehicle_ids, nv, len(VEHICLE_PALETTE))],
-                            SHIRT_PALETTE[np.arange(npd) * 5 % len(SHIRT_PALETTE)], np.zeros((ns, 3))])[sel]
-    faces = instance(MESHES, kind, xy, yaw, scale, paint, dist, view.a, view.b)
-    return _light_lamps(faces, sel, nb + nv + npd, sig, view, wetness)
+def signal_faces(signals: np.ndarray, kerb_offset_m: np.ndarray) -> StaticFaces:
+    """Poles, heads and (unlit) lamps of signal rows (x, y, yaw, state), facing their approach."""
+    poles = signal_poles(signals, kerb_offset_m)
+    n = len(signals)
+    return StaticFaces.build(SIGNAL, np.column_stack([poles, signals[:, 2]]), np.ones((n, 3)), np.zeros((n, 3)),
+                             np.full(n, 0.6), ACTOR_VIEW_M)
 
 
-def _light_lamps(faces: Faces, sel: np.ndarray, first_signal: int, signals: np.ndarray, view: View,
-                 wetness: float) -> Faces:
-    """Colour the signal lamps by state, enlarge far ones, add their wet-road reflections."""
+def lit_signal_faces(sf: StaticFaces, states: np.ndarray, view: View, wetness: float) -> Faces:
+    """Visible signal faces with the lamp of each signal's state lit; far lamps enlarged; wet reflections."""
+    faces = sf.faces(view)
     code = _LAMP_CODE[faces.face]
     lamp = np.flatnonzero(code >= 0)
     if len(lamp) == 0:
         return faces
-    state = signals[sel[faces.instance[lamp]] - first_signal, 3].astype(np.int64)
-    lit = code[lamp] == state
+    lit = code[lamp] == states[faces.instance[lamp]].astype(np.int64)
     faces.albedo[lamp[lit]] = _LIT[code[lamp[lit]]]
     faces.emissive[lamp[lit]] = True
     grow = np.clip(LAMP_MIN_PX / 2 * np.maximum(faces.key[lamp], 1.0) / view.f_px / LAMP_HALF_M, 1.0,
@@ -175,23 +190,59 @@ def _light_lamps(faces: Faces, sel: np.ndarray, first_signal: int, signals: np.n
     faces.verts[lamp] = centre + (faces.verts[lamp] - centre) * grow[:, None, None]
     if wetness <= 0 or not lit.any():
         return faces
-    lamp_world = (centre[lit, 0] - view.b) @ view.a  # a is orthonormal: world = a.T (cam - b)
-    return Faces.concat([faces, _lamp_streaks(lamp_world, faces.albedo[lamp[lit]], wetness, view)])
+    return Faces.concat([faces, _lamp_streaks(centre[lit, 0], faces.albedo[lamp[lit]], wetness, view)])
+
+
+_PALETTE_CACHE: dict[tuple, np.ndarray] = {}
+
+
+def _paints(ids: tuple[str, ...], nv: int, npd: int) -> np.ndarray:
+    """Colours of (vehicles, pedestrians) rows: per vehicle id when given, else per row (cached)."""
+    key = (ids if ids and len(ids) == nv else nv, npd)
+    out = _PALETTE_CACHE.get(key)
+    if out is None:
+        if len(_PALETTE_CACHE) > 64:
+            _PALETTE_CACHE.clear()
+        out = np.concatenate([VEHICLE_PALETTE[_stable_palette_index(ids, nv, len(VEHICLE_PALETTE))],
+                              SHIRT_PALETTE[np.arange(npd) * 5 % len(SHIRT_PALETTE)]])
+        _PALETTE_CACHE[key] = out
+    return out
+
+
+def actor_faces(snapshot: WorldSnapshot, view: View) -> Faces:
+    """Faces of vehicles and pedestrians (camera-facing billboards), instanced in one pass."""
+    veh, ped = snapshot.vehicles, snapshot.pedestrians
+    nv, npd = len(veh), len(ped)
+    rows = np.empty((nv + npd, 7))  # x, y, yaw, scale xyz, bounding radius
+    rows[:nv, :5], rows[:nv, 5] = veh[:, :5], 1.0
+    rows[:nv, 6] = 0.5 * np.hypot(veh[:, 3], veh[:, 4])
+    rows[nv:, :2], rows[nv:, 3], rows[nv:, 5], rows[nv:, 6] = ped[:, :2], 1.0, 1.0, 0.6
+    rows[nv:, 4] = np.maximum(ped[:, 4], MIN_PEDESTRIAN_WIDTH_M)
+    sel, dist = _cull(view, rows[:, :2], rows[:, 6], ACTOR_VIEW_M)
+    rows = rows[sel]
+    is_ped = sel >= nv
+    rows[is_ped, 2] = np.arctan2(view.cam_xyz[1] - rows[is_ped, 1], view.cam_xyz[0] - rows[is_ped, 0])
+    kind = np.where(is_ped, PEDESTRIAN, CAR)
+    return instance(MESHES, kind, rows[:, :3], rows[:, 3:6], _paints(snapshot.vehicle_ids, nv, npd)[sel], dist,
+                    view.cam_xyz, _fade(dist, ACTOR_VIEW_M))
+
+
+_STREAK_ALONG = np.array([-0.18, 0.22, 0.22, -0.18])  # quad corners along the bounce -> camera line ...
+_STREAK_SIDE = np.array([-1.0, -1.0, 1.0, 1.0])  # ... and across it
+STREAK_HALF_WIDTH_M = 0.06
 
 
 def _lamp_streaks(lamp_xyz: np.ndarray, rgb: np.ndarray, wetness: float, view: View) -> Faces:
     """Reflections of lamps (L, 3) on the wet road: thin strips around the mirror bounce point."""
     cam = view.cam_xyz[:2]
     bounce = cam + (lamp_xyz[:, :2] - cam) * (view.cam_xyz[2] / (view.cam_xyz[2] + lamp_xyz[:, 2:3]))
-    to_cam = cam - bounce
-    dist = np.linalg.norm(to_cam, axis=1, keepdims=True).clip(1e-6)
-    along = to_cam / dist
-    side = np.column_stack([-along[:, 1], along[:, 0]]) * 0.08
-    p, q = bounce - along * dist * 0.18, bounce + along * dist * 0.22
-    z = np.full((len(p), 1), 0.02)
-    world = np.stack([np.hstack([p - side, z]), np.hstack([q - side, z]), np.hstack([q + side, z]),
-                      np.hstack([p + side, z])], axis=1)
-    n = len(p)
-    albedo = STREAK_ROAD_RGB + (rgb - STREAK_ROAD_RGB) * (0.2 + 0.25 * wetness)
-    return Faces(world @ view.a.T + view.b, np.zeros((n, 3)), albedo, np.ones(n, bool), np.full(n, DECAL_KEY),
-                 np.zeros(n, np.int64), np.full(n, -1), np.full(n, -1))
+    to_cam = cam - bounce  # (L, 2)
+    side = np.column_stack([-to_cam[:, 1], to_cam[:, 0]])
+    side *= STREAK_HALF_WIDTH_M / np.maximum(np.hypot(side[:, 0], side[:, 1]), 1e-6)[:, None]
+    n = len(bounce)
+    world = np.full((n, 4, 3), 0.02)
+    world[..., :2] = bounce[:, None] + to_cam[:, None] * _STREAK_ALONG[None, :, None] + side[:, None] * _STREAK_SIDE[None, :, None]
+    albedo = STREAK_ROAD_RGB + (rgb - STREAK_ROAD_RGB) * (0.12 + 0.2 * wetness)
+    key = np.hypot(to_cam[:, 0], to_cam[:, 1])
+    return Faces(world, np.zeros((n, 3)), albedo, np.ones(n, bool), key, np.full(n, DECAL_SUB),
+                 np.full(n, -1), np.full(n, -1), np.ones(n))

@@ -24,8 +24,7 @@ _HORIZON_BAND_RAD = math.radians(2.5)  # the sky fades into the haze colour belo
 class SkyMap:
     """Fixed sampling map of the sky rows of the image into a panorama window."""
 
-    map1: np.ndarray  # CV_16SC2 fixed-point map for rows [0, rows)
-    map2: np.ndarray
+    map1: np.ndarray  # CV_16SC2 integer map for rows [0, rows) (nearest sampling)
     rows: int
     cols_per_rad: float
     pano_cols: int  # columns of a full turn
@@ -60,11 +59,8 @@ def sky_map(rays_ego: np.ndarray, f_px: float) -> SkyMap:
     pano_rows = int(math.ceil(el_max * rows_per_rad)) + 3
     mx = ((az - left) * cols_per_rad).astype(np.float32)
     my = ((el_max - el) * rows_per_rad + 1.0).astype(np.float32)
-    if rows:
-        map1, map2 = cv2.convertMaps(mx, my, cv2.CV_16SC2)
-    else:
-        map1 = map2 = np.zeros((0, 0), np.int16)
-    return SkyMap(map1, map2, rows, cols_per_rad, pano_cols, min(width, pano_cols), left, pano_rows,
+    map1 = cv2.convertMaps(mx, my, cv2.CV_16SC2, nninterpolation=True)[0] if rows else np.zeros((0, 0, 2), np.int16)
+    return SkyMap(map1, rows, cols_per_rad, pano_cols, min(width, pano_cols), left, pano_rows,
                   rows_per_rad, el_max)
 
 
@@ -119,4 +115,5 @@ def render_sky(out_rows: np.ndarray, pano: np.ndarray, sm: SkyMap, yaw_rad: floa
         return
     start = sm.window_start(yaw_rad)
     window = pano[:, start:start + sm.window_cols]
-    cv2.remap(window, sm.map1, sm.map2, cv2.INTER_LINEAR, dst=out_rows, borderMode=cv2.BORDER_REPLICATE)
+    # Nearest is enough: the panorama has about one texel per image pixel and no sharp detail.
+    cv2.remap(window, sm.map1, None, cv2.INTER_NEAREST, dst=out_rows, borderMode=cv2.BORDER_REPLICATE)

@@ -3,7 +3,7 @@
 Built once per road map. Texel (col, row) of level ``k`` covers world x from
 ``x0 + col / s_k`` and y down from ``y1 - row / s_k`` with ``s_k = px_per_m / 2**k``; the
 texel centre convention is OpenCV's (integer coordinate = texel centre), hence the ``- 0.5``
-in :meth:`GroundTexture.world_to_texel`. Levels 1.. are area-averaged copies for far rows.
+in :meth:`GroundTexture.ego_to_texel`. Levels 1.. are area-averaged copies for far rows.
 """
 
 from __future__ import annotations
@@ -30,7 +30,7 @@ PAINT_RGB = (226, 226, 220)
 
 LINE_WIDTH_M = 0.18
 KERB_WIDTH_M = 0.25
-EDGE_LINE_INSET_M = 0.35  # solid edge line this far inside the kerb
+EDGE_LINE_INSET_M = 0.45  # solid edge line this far inside the kerb
 DASH_M, DASH_PERIOD_M = 3.0, 7.0  # dashed centre lines
 ZEBRA_BAR_M, ZEBRA_PERIOD_M = 0.5, 1.0
 STOP_LINE_M = 0.4
@@ -41,18 +41,20 @@ WET_ROAD, WET_PUDDLE, WET_SIDEWALK, WET_GRASS = 150, 255, 100, 25
 
 @dataclass(frozen=True)
 class GroundTexture:
-    """Mip levels of the RGB ground texture and of its single-channel wet-response mask."""
+    """Mip levels of the ground texture: RGBA, A = wet response (255 = mirror-like puddle)."""
 
-    rgb_levels: tuple[np.ndarray, ...]
-    wet_levels: tuple[np.ndarray, ...]
+    levels: tuple[np.ndarray, ...]
     x0_m: float  # world x of the left texture edge
     y1_m: float  # world y of the top texture edge
     px_per_m: float  # texels per metre of level 0
 
-    def world_to_texel(self, level: int) -> np.ndarray:
-        """(2, 3) affine matrix: world (x, y, 1) -> texel (col, row) of ``level`` (OpenCV centres)."""
-        s = self.px_per_m / 2**level
-        return np.array([[s, 0.0, -s * self.x0_m - 0.5], [0.0, -s, s * self.y1_m - 0.5]])
+    def ego_to_texel(self, level: int, pose: tuple[float, float, float]) -> np.ndarray:
+        """(2, 3) float32 affine map: ego-frame ground (x, y, 1) of an ego at world ``pose`` -> texel (col, row)."""
+        x, y, yaw = pose
+        k = self.px_per_m / 2**level
+        c, s = math.cos(yaw), math.sin(yaw)
+        return np.array([[k * c, -k * s, k * (x - self.x0_m) - 0.5],
+                         [-k * s, -k * c, k * (self.y1_m - y) - 0.5]], np.float32)
 
 
 class _Canvas:
@@ -126,10 +128,11 @@ def _classify_lane_lines(rm: RoadMap) -> tuple[list[np.ndarray], list[np.ndarray
     """Split ``rm.lane_lines`` into kerbs, inset edge lines and dashed separators (road on both sides)."""
     kerbs, edges, separators = [], [], []
     for line in rm.lane_lines:
-        mid = len(line) // 2
-        probe = line[max(mid - 1, 0):mid + 1] if len(line) > 2 else line
-        left = rm.is_drivable(offset_polyline(probe, 1.0)).all()
-        right = rm.is_drivable(offset_polyline(probe, -1.0)).all()
+        k = max(len(line) // 2 - 1, 0)  # probe beside the middle of the middle segment (ends touch junctions)
+        a, b = line[k], line[k + 1]
+        d = (b - a) / max(float(np.linalg.norm(b - a)), 1e-9)
+        mid, left_dir = (a + b) / 2, np.array([-d[1], d[0]])
+        left, right = rm.is_drivable(np.array([mid + left_dir, mid - left_dir]))
         if left and right:
             separators.append(line)
         else:
@@ -151,7 +154,7 @@ def _stop_bars(rm: RoadMap) -> list[np.ndarray]:
 
 @functools.lru_cache(maxsize=2)
 def ground_texture(rm: RoadMap) -> GroundTexture:
-    """The ground texture of a road map (built once per map; ~0.3 s and ~40 MB for town01)."""
+    """The ground texture of a road map (built once per map; ~1 s and ~70 MB for town01)."""
     xmin, ymin, xmax, ymax = rm.bounds_m
     x0, y1 = xmin - TEXTURE_MARGIN_M, ymax + TEXTURE_MARGIN_M
     w_m, h_m = xmax - xmin + 2 * TEXTURE_MARGIN_M, ymax - ymin + 2 * TEXTURE_MARGIN_M
@@ -191,10 +194,10 @@ def ground_texture(rm: RoadMap) -> GroundTexture:
     wet[puddles] = WET_PUDDLE
     wet = cv2.GaussianBlur(wet, (0, 0), 0.4 * s)
 
-    rgb_levels, wet_levels = [rgb], [wet]
+    levels = [np.dstack([rgb, wet])]
+    del rgb, wet
     for _ in range(1, TEXTURE_LEVELS):
-        rgb_levels.append(cv2.resize(rgb_levels[-1], None, fx=0.5, fy=0.5, interpolation=cv2.INTER_AREA))
-        wet_levels.append(cv2.resize(wet_levels[-1], None, fx=0.5, fy=0.5, interpolation=cv2.INTER_AREA))
-    for level in rgb_levels + wet_levels:
+        levels.append(cv2.resize(levels[-1], None, fx=0.5, fy=0.5, interpolation=cv2.INTER_AREA))
+    for level in levels:
         level.flags.writeable = False
-    return GroundTexture(tuple(rgb_levels), tuple(wet_levels), x0, y1, s)
+    return GroundTexture(tuple(levels), x0, y1, s)

@@ -1,0 +1,92 @@
+"""The learned agents: predicted waypoints of the commanded branch -> PID controller."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from lbc.agents.control import (CAMERA_CONTROLLER, PRIVILEGED_CONTROLLER, ControllerConfig, WaypointController,
+                                controller_from_dict)
+from lbc.agents.projection import GroundProjection, crop_norm_to_ego, norm_to_pixel
+from lbc.data.dataset import bev_input, rgb_input
+from lbc.profiles import Profile
+from lbc.sensors.bev import ego_to_bev_pixel
+from lbc.sensors.camera import PIXEL_CENTRE_OFFSET, CameraConfig
+
+
+class _WaypointAgent:
+    ego_driver = "agent"
+    controller_config: ControllerConfig
+
+    def __init__(self, net: torch.nn.Module, profile: Profile, controller: ControllerConfig | None = None):
+        self.net = net.eval()
+        self.profile = profile
+        self.controller = WaypointController(controller or self.controller_config)
+        self.device = next(net.parameters()).device
+        self.waypoints_bev_px: np.ndarray | None = None
+        self.waypoints_rgb_px: np.ndarray | None = None
+
+    def reset(self) -> None:
+        self.controller.reset()
+
+    def _control(self, waypoints_ego: np.ndarray, obs: dict[str, Any]) -> np.ndarray:
+        self.waypoints_bev_px = ego_to_bev_pixel(waypoints_ego)
+        c = self.controller.step(waypoints_ego, int(obs["command"]), float(obs["speed_mps"][0]))
+        return np.array([c.steer, c.throttle, c.brake], np.float32)
+
+    @torch.no_grad()
+    def predict_all(self, image: np.ndarray, speed_mps: float) -> torch.Tensor:
+        """All branches (C, K, 2) in the net's normalised frame for one input array (C, H, W)."""
+        x = torch.from_numpy(image)[None].to(self.device)
+        return self.net(x, torch.tensor([speed_mps], device=self.device))[0].cpu()
+
+
+class PrivilegedAgent(_WaypointAgent):
+    """Drives from the ground-truth BEV (the teacher)."""
+
+    name = "privileged"
+    sensors: tuple[str, ...] = ("bev",)
+    camera_config: CameraConfig | None = None
+    controller_config = PRIVILEGED_CONTROLLER
+
+    def waypoints(self, obs: dict[str, Any]) -> np.ndarray:
+        """Ego-frame waypoints (K, 2) of the commanded branch."""
+        allb = self.predict_all(bev_input(obs["bev"], self.profile), float(obs["speed_mps"][0]))
+        return crop_norm_to_ego(allb[int(obs["command"]) - 1]).numpy()
+
+    def act(self, obs: dict[str, Any]) -> np.ndarray:
+        return self._control(self.waypoints(obs), obs)
+
+
+class CameraAgent(_WaypointAgent):
+    """Drives from the camera alone (the student)."""
+
+    name = "camera"
+    sensors: tuple[str, ...] = ("rgb",)
+    controller_config = CAMERA_CONTROLLER
+
+    def __init__(self, net: torch.nn.Module, profile: Profile, controller: ControllerConfig | None = None):
+        super().__init__(net, profile, controller)
+        self.camera_config = profile.camera
+        self.projection = GroundProjection(profile.camera)
+
+    def act(self, obs: dict[str, Any]) -> np.ndarray:
+        allb = self.predict_all(rgb_input(obs["rgb"]), float(obs["speed_mps"][0]))
+        branch = allb[int(obs["command"]) - 1]
+        self.waypoints_rgb_px = (norm_to_pixel(branch, self.projection.size) + PIXEL_CENTRE_OFFSET).numpy()
+        return self._control(self.projection.image_norm_to_ego(branch).numpy(), obs)
+
+
+def load_learned_agent(name: str, checkpoint: Path) -> _WaypointAgent:
+    """A privileged or camera agent from its checkpoint (the kind must match the name)."""
+    from lbc.train.common import load_checkpoint, net_from_checkpoint
+
+    payload = load_checkpoint(checkpoint, "privileged" if name == "privileged" else "camera")
+    net, profile = net_from_checkpoint(payload)
+    cfg = controller_from_dict(payload["controller"]) if payload.get("controller") else None
+    agent = (PrivilegedAgent if name == "privileged" else CameraAgent)(net, profile, cfg)
+    agent.name = name
+    return agent

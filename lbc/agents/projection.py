@@ -1,0 +1,82 @@
+"""Coordinate frames of the networks, each transform defined once, in torch (differentiable).
+
+- normalised image coords in [-1, 1] (-1 = left/top edge, +1 = right/bottom edge of the image):
+  the BEV crop's pixel i has its centre at coordinate i (OpenCV drawing), the camera's at
+  u = i + 0.5 (see ``lbc.sensors.camera.PIXEL_CENTRE_OFFSET``);
+- BEV crop pixels <-> ego metres (through the BEV sensor's convention);
+- camera pixels <-> ego ground plane (pinhole at the camera mount, pitch 0) with LBC's 4 m
+  offset: the camera is treated as 4 m further back, so waypoints close to the car stay in view.
+"""
+
+from __future__ import annotations
+
+import torch
+
+from lbc.sensors.bev import CROP_COLS, CROP_ROWS, BevConfig
+from lbc.sensors.camera import PIXEL_CENTRE_OFFSET, CameraConfig, camera_intrinsics
+
+PROJECTION_OFFSET_M = 4.0
+_MIN_DEPTH_M = 0.5  # clamp so a point at/above the horizon does not project to infinity
+CROP_SIZE_PX = CROP_ROWS[1] - CROP_ROWS[0]
+
+
+def norm_to_pixel(n: torch.Tensor, size: torch.Tensor | tuple[float, float]) -> torch.Tensor:
+    """[-1, 1] -> pixel-index coordinates (pixel i's centre at i); ``size`` is (width, height)."""
+    size_t = torch.as_tensor(size, dtype=n.dtype, device=n.device)
+    return (n + 1) / 2 * size_t - 0.5
+
+
+def pixel_to_norm(p: torch.Tensor, size: torch.Tensor | tuple[float, float]) -> torch.Tensor:
+    """Inverse of :func:`norm_to_pixel`."""
+    size_t = torch.as_tensor(size, dtype=p.dtype, device=p.device)
+    return (p + 0.5) / size_t * 2 - 1
+
+
+def crop_norm_to_ego(n: torch.Tensor, bev: BevConfig = BevConfig()) -> torch.Tensor:
+    """Normalised BEV-crop coords (..., 2) -> ego metres (x forward, y left)."""
+    colrow = norm_to_pixel(n, (CROP_SIZE_PX, CROP_SIZE_PX))
+    col, row = colrow[..., 0] + CROP_COLS[0], colrow[..., 1] + CROP_ROWS[0]
+    return torch.stack([(bev.ego_row_px - row) / bev.px_per_m, (bev.ego_col_px - col) / bev.px_per_m], dim=-1)
+
+
+def ego_to_crop_norm(xy: torch.Tensor, bev: BevConfig = BevConfig()) -> torch.Tensor:
+    """Inverse of :func:`crop_norm_to_ego`."""
+    col = bev.ego_col_px - xy[..., 1] * bev.px_per_m - CROP_COLS[0]
+    row = bev.ego_row_px - xy[..., 0] * bev.px_per_m - CROP_ROWS[0]
+    return pixel_to_norm(torch.stack([col, row], dim=-1), (CROP_SIZE_PX, CROP_SIZE_PX))
+
+
+class GroundProjection:
+    """Camera pixel (u, v) <-> ego ground point (x, y) for one camera config."""
+
+    def __init__(self, camera: CameraConfig, offset_m: float = PROJECTION_OFFSET_M):
+        if camera.pitch_deg != 0.0:
+            raise ValueError("the closed-form ground projection assumes pitch 0")
+        self.camera = camera
+        self.f_px, self.cx, self.cy = camera_intrinsics(camera)
+        self.h_m = camera.mount_z_m
+        self.offset_m = offset_m
+
+    @property
+    def size(self) -> tuple[int, int]:
+        return (self.camera.width_px, self.camera.height_px)
+
+    def image_to_ego(self, uv: torch.Tensor) -> torch.Tensor:
+        """Pixels (..., 2) below the horizon -> ego ground metres (..., 2)."""
+        dv = (uv[..., 1] - self.cy).clamp(min=self.f_px * self.h_m / 1e3)
+        depth = self.f_px * self.h_m / dv
+        lateral = -(uv[..., 0] - self.cx) * self.h_m / dv
+        return torch.stack([depth + self.camera.mount_x_m - self.offset_m, lateral + self.camera.mount_y_m], dim=-1)
+
+    def ego_to_image(self, xy: torch.Tensor) -> torch.Tensor:
+        """Ego ground metres (..., 2) -> pixels (..., 2); inverse of :meth:`image_to_ego`."""
+        depth = (xy[..., 0] - self.camera.mount_x_m + self.offset_m).clamp(min=_MIN_DEPTH_M)
+        u = self.cx - (xy[..., 1] - self.camera.mount_y_m) * self.f_px / depth
+        v = self.cy + self.f_px * self.h_m / depth
+        return torch.stack([u, v], dim=-1)
+
+    def image_norm_to_ego(self, n: torch.Tensor) -> torch.Tensor:
+        return self.image_to_ego(norm_to_pixel(n, self.size) + PIXEL_CENTRE_OFFSET)
+
+    def ego_to_image_norm(self, xy: torch.Tensor) -> torch.Tensor:
+        return pixel_to_norm(self.ego_to_image(xy) - PIXEL_CENTRE_OFFSET, self.size)

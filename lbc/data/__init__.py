@@ -1,0 +1,1 @@
+"""Episode datasets: on-disk format, expert collection, sampling and augmentation."""

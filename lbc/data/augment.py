@@ -1,0 +1,59 @@
+"""Training augmentation: BEV rotation/shift applied to map and targets alike; CIL-style
+photometric jitter for camera images (geometry untouched, so the projection stays valid)."""
+
+from __future__ import annotations
+
+import math
+
+import cv2
+import numpy as np
+
+from lbc.sensors.bev import BevConfig, bev_pixel_to_ego, ego_to_bev_pixel
+
+MAX_ROTATION_DEG = 5.0
+MAX_SHIFT_PX = 5.0  # lateral, at the BEV's 5 px/m (1 m)
+_BITS = (1 << np.arange(8, dtype=np.uint8))[:7]
+
+
+def ego_transform(rotation_rad: float, shift_m: float) -> np.ndarray:
+    """2x3 affine on ego metres: rotate about the ego, then shift laterally (left positive)."""
+    c, s = math.cos(rotation_rad), math.sin(rotation_rad)
+    return np.array([[c, -s, 0.0], [s, c, shift_m]])
+
+
+def apply_affine(m: np.ndarray, xy: np.ndarray) -> np.ndarray:
+    return np.asarray(xy, np.float64) @ m[:, :2].T + m[:, 2]
+
+
+def _pixel_affine(ego_m: np.ndarray, cfg: BevConfig) -> np.ndarray:
+    """The BEV-pixel affine equal to ``ego_m`` in ego metres (pixel -> ego -> transform -> pixel)."""
+    src = np.array([[0.0, 0.0], [100.0, 0.0], [0.0, 100.0]])
+    dst = ego_to_bev_pixel(apply_affine(ego_m, bev_pixel_to_ego(src, cfg)), cfg)
+    return cv2.getAffineTransform(src.astype(np.float32), dst.astype(np.float32))
+
+
+def transform_bev(bev: np.ndarray, ego_m: np.ndarray, cfg: BevConfig = BevConfig()) -> np.ndarray:
+    """Warp a (7, H, W) binary BEV by an ego-frame affine (one nearest-neighbour warp of packed bits)."""
+    packed = np.tensordot(_BITS, bev.astype(np.uint8), axes=(0, 0)).astype(np.uint8)
+    warped = cv2.warpAffine(packed, _pixel_affine(ego_m, cfg), (bev.shape[2], bev.shape[1]), flags=cv2.INTER_NEAREST,
+                            borderMode=cv2.BORDER_CONSTANT, borderValue=0)
+    return ((warped[None] & _BITS[:, None, None]) > 0).astype(np.uint8)
+
+
+def random_bev_transform(rng: np.random.Generator, cfg: BevConfig = BevConfig()) -> np.ndarray:
+    """Uniform rotation in +-5 deg and lateral shift in +-5 px, as an ego-frame affine."""
+    rot = math.radians(rng.uniform(-MAX_ROTATION_DEG, MAX_ROTATION_DEG))
+    shift = rng.uniform(-MAX_SHIFT_PX, MAX_SHIFT_PX) / cfg.px_per_m
+    return ego_transform(rot, shift)
+
+
+def jitter_rgb(rgb: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    """Brightness, contrast, colour balance, blur and noise (CIL-style), uint8 in and out."""
+    img = rgb.astype(np.float32)
+    img = (img - 128.0) * rng.uniform(0.75, 1.25) + 128.0 + rng.uniform(-25, 25)
+    img *= rng.uniform(0.9, 1.1, size=3).astype(np.float32)
+    if rng.random() < 0.3:
+        img = cv2.GaussianBlur(img, (0, 0), rng.uniform(0.3, 1.2))
+    if rng.random() < 0.5:
+        img += rng.normal(0.0, rng.uniform(1.0, 6.0), size=img.shape).astype(np.float32)
+    return np.clip(img, 0, 255).astype(np.uint8)

@@ -1,0 +1,232 @@
+"""``lbc collect``: the autopilot drives random routes; every frame is recorded (expert data).
+
+Resumable: each episode ``ep_NNNNN`` is published atomically or marked ``ep_NNNNN.dropped``
+(failed validation), so a rerun of the same command skips finished indices and goes on.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import multiprocessing as mp
+import time
+import warnings
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from lbc.data.episodes import FORMAT_VERSION, EpisodeWriter
+from lbc.errors import LbcError, choose
+from lbc.fileio import write_json_atomic
+from lbc.profiles import Profile
+from lbc.sensors.camera import CameraConfig
+from lbc.sensors.weather import TRAIN_WEATHERS, WEATHERS
+
+DROP_BEFORE_COLLISION = 5  # frames kept out of the data before a collision
+WEATHER_SPLITS: dict[str, tuple[str, ...]] = {"train": TRAIN_WEATHERS, "all": WEATHERS}
+
+
+def parse_weathers(spec: str) -> tuple[str, ...]:
+    """A split name (train, all) or a comma-separated list of weather names."""
+    if spec in WEATHER_SPLITS:
+        return WEATHER_SPLITS[spec]
+    return tuple(choose("weather", w.strip(), WEATHERS) for w in spec.split(",") if w.strip())
+
+
+def episode_seed(base_seed: int, index: int) -> int:
+    return (int(base_seed) * 1_000_003 + int(index)) % (2**31 - 1)
+
+
+@dataclass(frozen=True)
+class EpisodeJob:
+    """Everything one worker needs to record one expert episode."""
+
+    episodes_dir: str
+    index: int
+    seed: int
+    town: str
+    weather: str
+    traffic: str
+    camera: CameraConfig
+    max_frames: int
+    min_frames: int
+    min_route_m: float
+    max_route_m: float
+
+
+def record_expert_episode(job: EpisodeJob) -> dict:
+    """Drive one episode with the autopilot and write it; returns a summary (kept or dropped)."""
+    from lbc.env.urban import EnvConfig, UrbanDriveEnv
+    from lbc.sim.routes import random_route
+    from lbc.sim.traffic import TrafficConfig
+    from lbc.sim.world import WorldConfig
+
+    warnings.filterwarnings("ignore", message=".*no sidewalks.*")
+    name = f"ep_{job.index:05d}"
+    world = WorldConfig(town=job.town, weather=job.weather, traffic=TrafficConfig(job.traffic), ego_driver="autopilot")
+    env = UrbanDriveEnv(EnvConfig(world=world, sensors=("bev", "rgb"), camera=job.camera, max_steps=job.max_frames))
+    start = time.perf_counter()
+    writer = None
+    try:
+        route = random_route(env.world.roadmap, np.random.default_rng(job.seed), job.min_route_m, job.max_route_m)
+        obs, info = env.reset(seed=job.seed, options={"route": route})
+        meta = {"kind": "expert", "index": job.index, "seed": job.seed, "town": info["town"], "weather": job.weather,
+                "traffic": job.traffic, "route_edges": list(route.edges), "route_length_m": route.length_m,
+                "camera": dataclasses.asdict(job.camera)}
+        writer = EpisodeWriter(Path(job.episodes_dir), name, meta)
+        reason, collisions, red_lights = "timeout", [], []
+        while True:
+            pending = obs
+            obs, _, terminated, truncated, info = env.step(np.zeros(3, np.float32))
+            writer.add(pose=pending["pose"], speed_mps=float(pending["speed_mps"][0]), command=pending["command"],
+                       control=info["applied_control"], time_s=info["time_s"] - 0.1, bev=pending["bev"],
+                       rgb=pending["rgb"])
+            red_lights += info["red_lights"]
+            if info["collisions"]:
+                collisions += info["collisions"]
+                writer.drop_last(DROP_BEFORE_COLLISION)
+                reason = "collision"
+                break
+            if info["ego_lost"]:
+                reason = "ego_lost"
+                break
+            if terminated or truncated:
+                reason = "arrived" if info["arrived"] else "timeout"
+                break
+        n = len(writer)
+        summary = {"index": job.index, "frames": n, "end": reason, "weather": job.weather,
+                   "route_completion": info["route_completion"], "wall_s": round(time.perf_counter() - start, 2)}
+        problem = None
+        if reason == "ego_lost":
+            problem = "SUMO lost the ego"
+        elif n < job.min_frames:
+            problem = f"only {n} frames (< {job.min_frames})"
+        if problem:
+            writer.abort()
+            write_json_atomic(Path(job.episodes_dir) / f"{name}.dropped", {**summary, "why": problem})
+            return {**summary, "kept": False, "why": problem}
+        writer.finish({"end": reason, "collisions": collisions, "red_lights": red_lights,
+                       "route_completion": info["route_completion"]})
+        return {**summary, "kept": True}
+    except BaseException:
+        if writer is not None:
+            writer.abort()
+        raise
+    finally:
+        env.close()
+
+
+def _dataset_manifest(profile: Profile, town: str, weathers: tuple[str, ...], traffic: str, seed: int) -> dict:
+    return {"format_version": FORMAT_VERSION, "kind": "expert", "profile": profile.name,
+            "camera": dataclasses.asdict(profile.camera), "town": town, "weathers": list(weathers),
+            "traffic": traffic, "seed": seed}
+
+
+def check_manifest(out: Path, manifest: dict) -> None:
+    """Refuse to mix data collected with other settings into one folder."""
+    path = out / "dataset.json"
+    if path.exists():
+        try:
+            old = json.loads(path.read_text())
+        except json.JSONDecodeError:
+            raise LbcError(f"{path} is corrupt; delete it (the episodes are kept) or use another --out") from None
+        diff = sorted(k for k in manifest if old.get(k) != manifest[k])
+        if diff:
+            raise LbcError(f"{out} holds a dataset collected with other settings ({', '.join(diff)} differ: "
+                           f"{', '.join(f'{k}={old.get(k)!r}' for k in diff)}); use another --out")
+    write_json_atomic(path, manifest)
+
+
+def collect(out: Path, profile: Profile, *, town: str | None = None, weathers: str | None = None,
+            traffic: str | None = None, episodes: int | None = None, workers: int = 1, seed: int = 0,
+            progress: bool = True) -> dict:
+    """Record expert episodes into ``out/episodes`` until ``episodes`` are kept (resumable)."""
+    from lbc.sim.traffic import TRAFFIC_LEVELS
+    from lbc.sim.towns import resolve_town
+
+    c = profile.collect
+    town = town or c.town
+    resolve_town(town)  # fail early with a clear error
+    weather_list = parse_weathers(weathers or c.weathers)
+    if not weather_list:
+        raise LbcError("no weathers given; use a split name (train, all) or names like ClearNoon,WetNoon")
+    traffic = choose("traffic level", traffic or c.traffic, TRAFFIC_LEVELS)
+    target = c.episodes if episodes is None else episodes
+    if target <= 0 or workers <= 0:
+        raise LbcError("--episodes and --workers must be positive")
+    out = Path(out)
+    ep_dir = out / "episodes"
+    ep_dir.mkdir(parents=True, exist_ok=True)
+    check_manifest(out, _dataset_manifest(profile, town, weather_list, traffic, seed))
+    for stale in ep_dir.glob(".tmp-*"):  # left by a killed run
+        import shutil
+
+        shutil.rmtree(stale, ignore_errors=True)
+
+    def done(i: int) -> str | None:
+        if (ep_dir / f"ep_{i:05d}" / "meta.json").exists():
+            return "kept"
+        if (ep_dir / f"ep_{i:05d}.dropped").exists():
+            return "dropped"
+        return None
+
+    kept = sum(1 for p in ep_dir.glob("ep_*") if p.is_dir())
+    max_index = 3 * target + 10  # stop trying after this many indices (too many dropped)
+    jobs = (EpisodeJob(str(ep_dir), i, episode_seed(seed, i), town, weather_list[i % len(weather_list)], traffic,
+                       profile.camera, c.max_frames, c.min_frames, c.min_route_m, c.max_route_m)
+            for i in range(max_index) if done(i) is None)
+    frames = 0
+    start = time.perf_counter()
+    bar = tqdm(total=target, initial=min(kept, target), disable=not progress, unit="ep", desc="collect")
+    dropped = 0
+    if workers == 1:
+        results = (record_expert_episode(j) for j in _take_while(jobs, lambda: kept < target))
+        pool = None
+    else:
+        pool = mp.get_context("spawn").Pool(workers, maxtasksperchild=20)
+        results = pool.imap_unordered(record_expert_episode, _take_while(jobs, lambda: kept < target + workers))
+    try:
+        for r in results:
+            if r["kept"]:
+                kept += 1
+                frames += r["frames"]
+                bar.update(1)
+            else:
+                dropped += 1
+            fps = frames / max(time.perf_counter() - start, 1e-9)
+            bar.set_postfix(frames=frames, fps=f"{fps:.0f}", dropped=dropped)
+            if kept >= target and pool is not None:
+                break
+    finally:
+        bar.close()
+        if pool is not None:
+            pool.terminate()
+            pool.join()
+    wall = time.perf_counter() - start
+    stats = dataset_stats(out)
+    stats.update(new_frames=frames, wall_s=round(wall, 1), frames_per_s=round(frames / wall, 1) if wall > 0 else None,
+                 dropped_this_run=dropped)
+    return stats
+
+
+def _take_while(it, cond):
+    for x in it:
+        if not cond():
+            return
+        yield x
+
+
+def dataset_stats(out: Path) -> dict:
+    """Episodes, frames and size on disk of a dataset folder."""
+    ep_dir = Path(out) / "episodes"
+    episodes = [p for p in sorted(ep_dir.glob("ep_*")) if p.is_dir()]
+    n_frames = 0
+    size = 0
+    for p in episodes:
+        meta = json.loads((p / "meta.json").read_text())
+        n_frames += meta["n_frames"]
+        size += sum(f.stat().st_size for f in p.iterdir())
+    return {"episodes": len(episodes), "frames": n_frames, "megabytes": round(size / 1e6, 2),
+            "mb_per_1k_frames": round(size / 1e6 / max(n_frames, 1) * 1000, 2)}

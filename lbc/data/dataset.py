@@ -1,0 +1,152 @@
+"""Training samples from episode folders: BEV crops / camera images, speed, command, and the
+expert's future waypoints (ego frame, metres) for the frames that have a full future."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch.utils.data import Dataset
+
+from lbc.agents.control import N_WAYPOINTS, WAYPOINT_GAP_S
+from lbc.data.augment import apply_affine, jitter_rgb, random_bev_transform, transform_bev
+from lbc.data.episodes import Episode
+from lbc.errors import LbcError
+from lbc.geometry import CONTROL_DT_S, world_to_ego
+from lbc.profiles import Profile
+from lbc.sensors.bev import crop
+
+GAP_FRAMES = int(round(WAYPOINT_GAP_S / CONTROL_DT_S))  # 5
+FUTURE_FRAMES = GAP_FRAMES * N_WAYPOINTS  # a frame needs this many frames after it
+
+
+def episode_dirs(data_dir: Path) -> list[Path]:
+    """Finished episode folders of a dataset (or replay buffer) folder."""
+    root = Path(data_dir)
+    if not root.is_dir():
+        raise LbcError(f"dataset folder {str(root)!r} does not exist; run `lbc collect --out {root}` first")
+    eps = sorted(p for p in (root / "episodes").glob("ep_*") if p.is_dir()) if (root / "episodes").is_dir() else []
+    return eps
+
+
+def load_episodes(data_dir: Path, profile: Profile, need_future: bool = True) -> list[Episode]:
+    """All episodes of ``data_dir``, checked against ``profile`` (one clear error when unusable)."""
+    root = Path(data_dir)
+    dirs = episode_dirs(root)
+    if not dirs:
+        raise LbcError(f"dataset folder {str(root)!r} holds no episodes; run `lbc collect --out {root}` first")
+    manifest_path = root / "dataset.json"
+    if manifest_path.exists():
+        try:
+            manifest = json.loads(manifest_path.read_text())
+        except json.JSONDecodeError:
+            raise LbcError(f"{manifest_path} is corrupt; recollect the dataset") from None
+        if manifest.get("profile") != profile.name:
+            raise LbcError(f"{str(root)!r} was collected with profile {manifest.get('profile')!r}, not "
+                           f"{profile.name!r}; collect with --profile {profile.name} or train with "
+                           f"--profile {manifest.get('profile')}")
+    episodes = [Episode(d) for d in dirs]
+    cam = (profile.camera.height_px, profile.camera.width_px, 3)
+    for ep in episodes:
+        if tuple(ep.meta["rgb_shape"]) != cam:
+            raise LbcError(f"episode {ep.path} has camera images of shape {tuple(ep.meta['rgb_shape'])}, profile "
+                           f"{profile.name!r} expects {cam}; it belongs to another profile")
+    if need_future and not any(len(e) > FUTURE_FRAMES for e in episodes):
+        raise LbcError(f"{str(root)!r}: no episode is longer than {FUTURE_FRAMES} frames")
+    return episodes
+
+
+def downsample(bev_crop: np.ndarray, size_px: int) -> np.ndarray:
+    """(7, 192, 192) binary -> (7, size, size) float32 by mean pooling (size divides 192)."""
+    s = bev_crop.shape[-1]
+    if s % size_px:
+        raise ValueError(f"crop size {s} is not a multiple of {size_px}")
+    f = s // size_px
+    c = bev_crop.shape[0]
+    return bev_crop.reshape(c, size_px, f, size_px, f).mean(axis=(2, 4), dtype=np.float32)
+
+
+def bev_input(bev: np.ndarray, profile: Profile) -> np.ndarray:
+    """The privileged net's input for a full (7, 320, 320) BEV."""
+    return downsample(crop(bev), profile.bev_crop_px)
+
+
+def rgb_input(rgb: np.ndarray) -> np.ndarray:
+    """(H, W, 3) uint8 -> (3, H, W) float32 in [0, 1]."""
+    return np.ascontiguousarray(rgb.transpose(2, 0, 1), dtype=np.float32) / 255.0
+
+
+def future_waypoints(ep: Episode, t: int) -> np.ndarray:
+    """The expert's positions 0.5, 1.0, ... 2.5 s after frame t, in the ego frame of frame t (K, 2)."""
+    pose = ep["pose"]
+    idx = t + GAP_FRAMES * np.arange(1, N_WAYPOINTS + 1)
+    return world_to_ego(pose[idx, :2], tuple(pose[t])).astype(np.float32)
+
+
+class FrameIndex:
+    """(episode, frame) pairs; with ``need_future`` only frames followed by a full future."""
+
+    def __init__(self, episodes: list[Episode], need_future: bool):
+        pairs = []
+        for e, ep in enumerate(episodes):
+            n = len(ep) - (FUTURE_FRAMES if need_future else 0)
+            pairs += [(e, t) for t in range(max(n, 0))]
+        self.pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
+
+    def __len__(self) -> int:
+        return len(self.pairs)
+
+
+class DrivingFrames(Dataset):
+    """Samples with the inputs a stage needs: ``bev``, ``rgb``, ``speed``, ``command`` and, with
+    ``need_future``, ``target_ego`` (K, 2) metres. Randomness is a function of (seed, epoch, index)."""
+
+    def __init__(self, episodes: list[Episode], profile: Profile, *, bev: bool, rgb: bool, need_future: bool,
+                 augment_bev: bool = False, augment_rgb: bool = False, seed: int = 0):
+        self.episodes, self.profile = episodes, profile
+        self.use_bev, self.use_rgb, self.need_future = bev, rgb, need_future
+        self.augment_bev, self.augment_rgb = augment_bev, augment_rgb
+        self.index = FrameIndex(episodes, need_future)
+        self.seed = seed
+        self.epoch = 0
+
+    def __len__(self) -> int:
+        return len(self.index)
+
+    def __getitem__(self, i: int) -> dict[str, torch.Tensor]:
+        e, t = self.index.pairs[i]
+        ep = self.episodes[e]
+        rng = np.random.default_rng((self.seed, self.epoch, int(i)))
+        out: dict[str, torch.Tensor] = {
+            "speed": torch.tensor(float(ep["speed_mps"][t])),
+            "command": torch.tensor(int(ep["command"][t])),
+            "index": torch.tensor(int(i)),
+        }
+        target = future_waypoints(ep, t) if self.need_future else None
+        if self.use_bev:
+            bev = ep.bev(t)
+            if self.augment_bev:  # rotation/shift: the map and its targets alike
+                m = random_bev_transform(rng)
+                bev = transform_bev(bev, m)
+                if target is not None:
+                    target = apply_affine(m, target).astype(np.float32)
+            out["bev"] = torch.from_numpy(bev_input(bev, self.profile))
+        if self.use_rgb:
+            img = ep.rgb(t)
+            if self.augment_rgb:
+                img = jitter_rgb(img, rng)
+            out["rgb"] = torch.from_numpy(rgb_input(img))
+        if target is not None:
+            out["target_ego"] = torch.from_numpy(target)
+        return out
+
+
+def split_by_episode(episodes: list[Episode], val_fraction: float, seed: int = 0) -> tuple[list, list]:
+    """Train/validation split by whole episodes (at least one of each when possible)."""
+    order = np.random.default_rng(seed).permutation(len(episodes))
+    n_val = max(1, int(round(len(episodes) * val_fraction))) if len(episodes) > 1 else 0
+    val = [episodes[i] for i in sorted(order[:n_val])]
+    train = [episodes[i] for i in sorted(order[n_val:])]
+    return train, val

@@ -1,0 +1,171 @@
+"""The on-disk episode format: compact, append-only while recording, atomic when finished.
+
+An episode is a folder::
+
+    meta.json    what was driven (town, weather, route, seed, profile, counts, events)
+    frames.npz   per-frame arrays: pose (x, y, yaw), speed, command, control, time, blob offsets,
+                 optional teacher labels
+    bev.bin      per frame: zlib(packbits(7 x 320 x 320 binary channels))
+    rgb.bin      per frame: JPEG bytes
+
+It is written into a hidden temp folder and renamed into place by :meth:`EpisodeWriter.finish`,
+so a killed writer leaves no half episode behind.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import zlib
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+
+from lbc.errors import LbcError
+from lbc.fileio import write_json_atomic
+from lbc.sensors.bev import BEV_CHANNELS
+
+FORMAT_VERSION = 1
+JPEG_QUALITY = 92
+_ARRAYS = ("pose", "speed_mps", "command", "control", "time_s")
+
+
+def pack_bev(bev: np.ndarray) -> bytes:
+    """(7, H, W) 0/1 uint8 -> compressed bytes."""
+    return zlib.compress(np.packbits(bev.astype(bool), axis=None).tobytes(), 1)
+
+
+def unpack_bev(blob: bytes, shape: tuple[int, int, int]) -> np.ndarray:
+    bits = np.frombuffer(zlib.decompress(blob), dtype=np.uint8)
+    return np.unpackbits(bits, count=int(np.prod(shape))).reshape(shape)
+
+
+def encode_rgb(rgb: np.ndarray) -> bytes:
+    ok, buf = cv2.imencode(".jpg", cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR), [cv2.IMWRITE_JPEG_QUALITY, JPEG_QUALITY])
+    assert ok
+    return buf.tobytes()
+
+
+def decode_rgb(blob: bytes | np.ndarray) -> np.ndarray:
+    img = cv2.imdecode(np.frombuffer(blob, np.uint8), cv2.IMREAD_COLOR)
+    if img is None:
+        raise ValueError("corrupt JPEG")
+    return cv2.cvtColor(img, cv2.COLOR_BGR2RGB)
+
+
+class EpisodeWriter:
+    """Accumulates frames of one episode; ``finish`` publishes it atomically."""
+
+    def __init__(self, root: Path, name: str, meta: dict[str, Any]):
+        self.root, self.name, self.meta = Path(root), name, dict(meta)
+        self.tmp = self.root / f".tmp-{name}-{os.getpid()}"
+        shutil.rmtree(self.tmp, ignore_errors=True)
+        self.tmp.mkdir(parents=True)
+        self._bev = open(self.tmp / "bev.bin", "wb")
+        self._rgb = open(self.tmp / "rgb.bin", "wb")
+        self._cols: dict[str, list] = {k: [] for k in _ARRAYS}
+        self._labels: list[np.ndarray] = []
+        self._bev_off, self._rgb_off = [0], [0]
+        self.bev_shape: tuple[int, ...] | None = None
+        self.rgb_shape: tuple[int, ...] | None = None
+
+    def __len__(self) -> int:
+        return len(self._cols["pose"])
+
+    def add(self, *, pose, speed_mps, command, control, time_s, bev: np.ndarray, rgb: np.ndarray,
+            labels: np.ndarray | None = None) -> None:
+        for key, value in zip(_ARRAYS, (pose, speed_mps, command, control, time_s)):
+            self._cols[key].append(value)
+        self.bev_shape, self.rgb_shape = bev.shape, rgb.shape
+        b, r = pack_bev(bev), encode_rgb(rgb)
+        self._bev.write(b)
+        self._rgb.write(r)
+        self._bev_off.append(self._bev_off[-1] + len(b))
+        self._rgb_off.append(self._rgb_off[-1] + len(r))
+        if labels is not None:
+            self._labels.append(np.asarray(labels, np.float32))
+
+    def drop_last(self, n: int) -> None:
+        """Forget the last ``n`` frames (e.g. just before a collision)."""
+        n = min(n, len(self))
+        if n <= 0:
+            return
+        for key in _ARRAYS:
+            del self._cols[key][-n:]
+        del self._bev_off[-n:], self._rgb_off[-n:]
+        if self._labels:
+            del self._labels[-n:]
+        self._bev.truncate(self._bev_off[-1])
+        self._rgb.truncate(self._rgb_off[-1])
+        self._bev.seek(self._bev_off[-1])
+        self._rgb.seek(self._rgb_off[-1])
+
+    def finish(self, extra_meta: dict[str, Any] | None = None) -> Path:
+        self._bev.close()
+        self._rgb.close()
+        arrays = {
+            "pose": np.asarray(self._cols["pose"], np.float64).reshape(-1, 3),
+            "speed_mps": np.asarray(self._cols["speed_mps"], np.float32),
+            "command": np.asarray(self._cols["command"], np.uint8),
+            "control": np.asarray(self._cols["control"], np.float32).reshape(-1, 3),
+            "time_s": np.asarray(self._cols["time_s"], np.float32),
+            "bev_offsets": np.asarray(self._bev_off, np.int64),
+            "rgb_offsets": np.asarray(self._rgb_off, np.int64),
+        }
+        if self._labels:
+            arrays["labels"] = np.stack(self._labels)
+        np.savez(self.tmp / "frames.npz", **arrays)
+        meta = {**self.meta, **(extra_meta or {}), "format_version": FORMAT_VERSION, "n_frames": len(self),
+                "bev_shape": list(self.bev_shape or ()), "rgb_shape": list(self.rgb_shape or ())}
+        write_json_atomic(self.tmp / "meta.json", meta)
+        final = self.root / self.name
+        shutil.rmtree(final, ignore_errors=True)
+        os.replace(self.tmp, final)
+        return final
+
+    def abort(self) -> None:
+        for f in (self._bev, self._rgb):
+            if not f.closed:
+                f.close()
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+
+class Episode:
+    """Read access to one finished episode (blobs read into memory once, decoded per frame)."""
+
+    def __init__(self, path: Path):
+        self.path = Path(path)
+        try:
+            self.meta = json.loads((self.path / "meta.json").read_text())
+            with np.load(self.path / "frames.npz") as z:
+                self.arrays = {k: z[k] for k in z.files}
+            self._bev = np.fromfile(self.path / "bev.bin", dtype=np.uint8)
+            self._rgb = np.fromfile(self.path / "rgb.bin", dtype=np.uint8)
+        except (OSError, ValueError, KeyError, json.JSONDecodeError) as exc:
+            raise LbcError(f"corrupt episode {str(self.path)!r} ({type(exc).__name__}: {exc}); "
+                           "delete it and rerun the collection to redo it") from None
+        n = self.meta.get("n_frames", -1)
+        ok = (self.meta.get("format_version") == FORMAT_VERSION and len(self.arrays.get("pose", ())) == n
+              and self.arrays["bev_offsets"][-1] == len(self._bev) and self.arrays["rgb_offsets"][-1] == len(self._rgb)
+              and len(self.meta.get("bev_shape", ())) == 3 and self.meta["bev_shape"][0] == len(BEV_CHANNELS))
+        if not ok:
+            raise LbcError(f"corrupt episode {str(self.path)!r} (sizes do not match meta.json); "
+                           "delete it and rerun the collection to redo it")
+        self.bev_shape = tuple(self.meta["bev_shape"])
+
+    def __len__(self) -> int:
+        return int(self.meta["n_frames"])
+
+    def bev(self, i: int) -> np.ndarray:
+        o = self.arrays["bev_offsets"]
+        return unpack_bev(self._bev[o[i]:o[i + 1]].tobytes(), self.bev_shape)
+
+    def rgb(self, i: int) -> np.ndarray:
+        o = self.arrays["rgb_offsets"]
+        return decode_rgb(self._rgb[o[i]:o[i + 1]])
+
+    def __getitem__(self, key: str) -> np.ndarray:
+        return self.arrays[key]

@@ -1,0 +1,108 @@
+"""Run profiles: one frozen config per component, nested. ``paper`` = the paper's sizes (GPU);
+``cpu`` = same geometry, lower resolution and slimmer backbones (trains here in < 1 h);
+``smoke`` = seconds, for tests."""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from typing import Any
+
+from lbc.errors import LbcError, choose
+from lbc.sensors.camera import CameraConfig
+
+
+@dataclass(frozen=True)
+class NetConfig:
+    """A ResNet backbone + speed fusion + 3 up-convolutions + per-command heatmap heads."""
+
+    backbone: str = "resnet18"  # resnet18 | resnet34
+    width: int = 64  # base channels of the backbone (64 = torchvision's, ImageNet weights possible)
+    in_channels: int = 7
+    speed_channels: int = 128  # speed repeated over this many feature channels
+    n_waypoints: int = 5
+    n_commands: int = 4
+
+
+@dataclass(frozen=True)
+class CollectConfig:
+    episodes: int = 100
+    max_frames: int = 2000  # an episode ends at arrival or after this many frames
+    min_frames: int = 100  # shorter episodes are dropped (validation)
+    traffic: str = "dense"
+    town: str = "town01"
+    weathers: str = "train"  # a weather split name or a comma-separated list
+    min_route_m: float = 300.0
+    max_route_m: float = 1000.0
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    epochs: int = 5
+    batch_size: int = 32
+    lr: float = 1e-4
+    val_fraction: float = 0.05
+    warmup_iters: int = 0  # distillation: iterations in image space first
+    max_iters: int | None = None  # cap on optimisation steps (smoke)
+    log_every: int = 50
+
+
+@dataclass(frozen=True)
+class DaggerConfig:
+    iterations: int = 20
+    frames_per_iteration: int = 1000  # per training weather in the official code; total here
+    epochs_per_iteration: int = 5
+    buffer_frames: int = 200_000  # on-disk replay buffer bound
+    drop_before_collision: int = 5
+    traffic: str = "dense"
+
+
+@dataclass(frozen=True)
+class Profile:
+    name: str
+    bev_crop_px: int  # the 192x192 crop (38.4 m) resampled to this many pixels
+    camera: CameraConfig
+    privileged_net: NetConfig
+    camera_net: NetConfig
+    collect: CollectConfig
+    privileged: TrainConfig
+    distill: TrainConfig
+    dagger: DaggerConfig
+
+    def to_dict(self) -> dict[str, Any]:
+        return dataclasses.asdict(self)
+
+
+PROFILES: dict[str, Profile] = {
+    "paper": Profile(
+        name="paper", bev_crop_px=192, camera=CameraConfig(width_px=384, height_px=160),
+        privileged_net=NetConfig("resnet18", 64, 7, 128), camera_net=NetConfig("resnet34", 64, 3, 128),
+        collect=CollectConfig(episodes=100, max_frames=2000),
+        privileged=TrainConfig(epochs=5, batch_size=128, lr=1e-4),
+        distill=TrainConfig(epochs=5, batch_size=96, lr=1e-4, warmup_iters=1000),
+        dagger=DaggerConfig(),
+    ),
+    "cpu": Profile(
+        name="cpu", bev_crop_px=96, camera=CameraConfig(width_px=192, height_px=96),
+        privileged_net=NetConfig("resnet18", 16, 7, 32), camera_net=NetConfig("resnet34", 16, 3, 32),
+        collect=CollectConfig(episodes=24, max_frames=1200, min_frames=100),
+        privileged=TrainConfig(epochs=4, batch_size=32, lr=3e-4),
+        distill=TrainConfig(epochs=4, batch_size=32, lr=3e-4, warmup_iters=300),
+        dagger=DaggerConfig(iterations=2, frames_per_iteration=2000, epochs_per_iteration=1, buffer_frames=20_000),
+    ),
+    "smoke": Profile(
+        name="smoke", bev_crop_px=48, camera=CameraConfig(width_px=96, height_px=64),
+        privileged_net=NetConfig("resnet18", 8, 7, 8), camera_net=NetConfig("resnet18", 8, 3, 8),
+        collect=CollectConfig(episodes=2, max_frames=60, min_frames=40, traffic="regular", town="town02",
+                              min_route_m=80.0, max_route_m=400.0),
+        privileged=TrainConfig(epochs=1, batch_size=8, lr=1e-3, max_iters=4, log_every=1),
+        distill=TrainConfig(epochs=1, batch_size=8, lr=1e-3, warmup_iters=2, max_iters=4, log_every=1),
+        dagger=DaggerConfig(iterations=1, frames_per_iteration=30, epochs_per_iteration=1, buffer_frames=200,
+                            traffic="regular"),
+    ),
+}
+
+
+def get_profile(name: str) -> Profile:
+    """The named profile, or one clear error listing the valid names."""
+    return PROFILES[choose("profile", name, tuple(PROFILES))]

@@ -1,0 +1,1 @@
+"""Training stages: privileged BC, white-box distillation (and the direct baseline), DAgger."""

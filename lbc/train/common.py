@@ -1,0 +1,195 @@
+"""What every stage shares: device, seeding, resumable checkpoints, config files, batching, logging."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import os
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from torch.utils.data import DataLoader, Dataset
+from tqdm import tqdm
+
+from lbc.agents.models import CameraNet, PrivilegedNet
+from lbc.errors import LbcError
+from lbc.fileio import write_json_atomic
+from lbc.profiles import NetConfig, Profile, get_profile
+
+CHECKPOINT_VERSION = 1
+NET_KINDS: dict[str, type] = {"privileged": PrivilegedNet, "camera": CameraNet}
+
+
+def pick_device() -> torch.device:
+    """CUDA when present, else the CPU."""
+    return torch.device("cuda" if torch.cuda.is_available() else "cpu")
+
+
+def seed_everything(seed: int) -> None:
+    torch.manual_seed(seed)
+    np.random.seed(seed % 2**32)  # only for third-party code; ours passes explicit generators
+
+
+def save_checkpoint(path: Path, payload: dict[str, Any]) -> None:
+    """torch.save through a temp file + rename (a kill never leaves a half checkpoint)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    torch.save(payload, tmp)
+    os.replace(tmp, path)
+
+
+def load_checkpoint(path: Path, kind: str | None = None) -> dict[str, Any]:
+    """Load an lbc checkpoint; one clear error if missing, unreadable or of another model kind."""
+    path = Path(path)
+    if not path.is_file():
+        raise LbcError(f"checkpoint {str(path)!r} not found")
+    try:
+        payload = torch.load(path, map_location="cpu", weights_only=False)
+    except Exception as exc:
+        raise LbcError(f"cannot read checkpoint {str(path)!r} ({type(exc).__name__}); is it an lbc checkpoint?") from None
+    if not isinstance(payload, dict) or payload.get("lbc_checkpoint") != CHECKPOINT_VERSION:
+        raise LbcError(f"{str(path)!r} is not an lbc checkpoint")
+    if kind is not None and payload["kind"] != kind:
+        raise LbcError(f"{str(path)!r} holds a {payload['kind']} model, but a {kind} model is needed here")
+    return payload
+
+
+def build_net(kind: str, profile: Profile) -> torch.nn.Module:
+    cfg = profile.privileged_net if kind == "privileged" else profile.camera_net
+    return NET_KINDS[kind](cfg)
+
+
+def net_from_checkpoint(payload: dict[str, Any]) -> tuple[torch.nn.Module, Profile]:
+    """The model (eval mode, CPU) and profile of a loaded checkpoint."""
+    profile = get_profile(payload["profile"])
+    net = NET_KINDS[payload["kind"]](NetConfig(**payload["net"]))
+    net.load_state_dict(payload["model"])
+    net.eval()
+    return net, profile
+
+
+def model_payload(kind: str, profile: Profile, net: torch.nn.Module, stage: str, extra: dict | None = None) -> dict:
+    return {"lbc_checkpoint": CHECKPOINT_VERSION, "kind": kind, "profile": profile.name, "stage": stage,
+            "net": dataclasses.asdict(net.cfg), "model": {k: v.detach().cpu() for k, v in net.state_dict().items()},
+            **(extra or {})}
+
+
+def prepare_out(out: Path, config: dict[str, Any]) -> dict[str, Any] | None:
+    """Create ``out``, write ``config.json``; return the resume state in ``out/last.pt`` if any.
+
+    A folder that holds a run with a different config is refused (one clear error)."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    cfg_path = out / "config.json"
+    if cfg_path.exists():
+        try:
+            old = json.loads(cfg_path.read_text())
+        except json.JSONDecodeError:
+            old = None
+        if old is not None and old != json.loads(json.dumps(config)):
+            diff = sorted(k for k in set(old) | set(config) if old.get(k) != json.loads(json.dumps(config)).get(k))
+            raise LbcError(f"{out} holds a run with another config ({', '.join(diff)} differ); use another --out")
+    write_json_atomic(cfg_path, config)
+    last = out / "last.pt"
+    if last.exists():
+        try:
+            return torch.load(last, map_location="cpu", weights_only=False)
+        except Exception:
+            raise LbcError(f"{last} is corrupt; delete it to restart this stage from scratch") from None
+    return None
+
+
+def epoch_batches(n: int, batch_size: int, seed: int, epoch: int, start_batch: int = 0,
+                  weights: np.ndarray | None = None) -> list[list[int]]:
+    """The epoch's batches of dataset indices (a seeded permutation, or weighted resampling)."""
+    rng = np.random.default_rng((seed, epoch))
+    if weights is None:
+        order = rng.permutation(n)
+    else:
+        p = np.asarray(weights, np.float64)
+        order = rng.choice(n, size=n, replace=True, p=p / p.sum())
+    batches = [order[i:i + batch_size].tolist() for i in range(0, n, batch_size)]
+    return batches[start_batch:]
+
+
+def make_loader(ds: Dataset, batches: list[list[int]], workers: int) -> DataLoader:
+    return DataLoader(ds, batch_sampler=batches, num_workers=workers, persistent_workers=False,
+                      prefetch_factor=4 if workers else None)
+
+
+def to_device(batch: dict[str, torch.Tensor], device: torch.device) -> dict[str, torch.Tensor]:
+    return {k: v.to(device, non_blocking=True) for k, v in batch.items()}
+
+
+def tensorboard(out: Path):
+    """A TensorBoard SummaryWriter in ``out/tb``."""
+    from torch.utils.tensorboard import SummaryWriter
+
+    return SummaryWriter(str(Path(out) / "tb"))
+
+
+CHECKPOINT_EVERY_BATCHES = 200
+
+
+def fit(net: torch.nn.Module, opt: torch.optim.Optimizer, ds: Any, cfg: Any, *, seed: int, workers: int,
+        progress: bool, desc: str, sample_loss, validate, publish, log, state_path: Path | None,
+        resume: dict[str, Any] | None = None, epochs: int | None = None, epoch_offset: int = 0,
+        weights: np.ndarray | None = None, record_losses=None, log_tag=lambda step: "train/loss") -> dict[str, Any]:
+    """The training loop every stage shares.
+
+    ``sample_loss(batch, step)`` -> per-sample losses; ``validate()`` -> validation loss;
+    ``publish(val_loss, step)`` writes the stage's model; ``state_path`` (when given) receives a
+    resumable state every few hundred batches and at each epoch end; ``weights`` resample the data
+    (loss-weighted); ``record_losses(indices, losses)`` sees every sample's loss.
+    """
+    device = next(net.parameters()).device
+    epochs = cfg.epochs if epochs is None else epochs
+    epoch, batch_in_epoch, step = 0, 0, 0
+    if resume is not None:
+        net.load_state_dict(resume["model"])
+        opt.load_state_dict(resume["optimizer"])
+        epoch, batch_in_epoch, step = resume["epoch"], resume["batch_in_epoch"], resume["step"]
+    start, samples, val_loss = time.perf_counter(), 0, float("nan")
+
+    def save_state() -> None:
+        if state_path is not None:
+            save_checkpoint(state_path, {"model": net.state_dict(), "optimizer": opt.state_dict(), "epoch": epoch,
+                                         "batch_in_epoch": batch_in_epoch, "step": step})
+
+    while epoch < epochs and (cfg.max_iters is None or step < cfg.max_iters):
+        ds.epoch = epoch_offset + epoch
+        batches = epoch_batches(len(ds), cfg.batch_size, seed, epoch_offset + epoch, batch_in_epoch, weights)
+        bar = tqdm(make_loader(ds, batches, workers), total=len(batches), disable=not progress,
+                   desc=f"{desc} epoch {epoch + 1}/{epochs}")
+        for batch in bar:
+            batch = to_device(batch, device)
+            per_sample = sample_loss(batch, step)
+            loss = per_sample.mean()
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+            opt.step()
+            if record_losses is not None:
+                record_losses(batch["index"].cpu().numpy(), per_sample.detach().cpu().numpy())
+            step += 1
+            batch_in_epoch += 1
+            samples += len(per_sample)
+            if step % cfg.log_every == 0:
+                log.add_scalar(log_tag(step), loss.item(), step)
+                bar.set_postfix(loss=f"{loss.item():.4f}")
+            if step % CHECKPOINT_EVERY_BATCHES == 0:
+                save_state()
+            if cfg.max_iters is not None and step >= cfg.max_iters:
+                break
+        else:
+            epoch, batch_in_epoch = epoch + 1, 0
+        val_loss = validate()
+        log.add_scalar("val/loss", val_loss, step)
+        save_state()
+        publish(val_loss, step)
+    wall = time.perf_counter() - start
+    return {"steps": step, "val_loss": round(val_loss, 5), "wall_s": round(wall, 1),
+            "samples_per_s": round(samples / wall, 1) if wall > 0 and samples else None}

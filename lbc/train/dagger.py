@@ -1,0 +1,191 @@
+"""Stage 3, ``lbc train dagger``: on-policy distillation.
+
+Each iteration i: the student drives (its control is used with probability
+p = 0.5 + 0.5 (1 - 0.95^i), the teacher's otherwise), every reached frame is kept (the last
+frames before a collision dropped) in a bounded replay buffer on disk, and the student trains on
+expert + buffer frames, labelled by the frozen teacher on all branches, with loss-weighted
+resampling (hard frames more often). Resumable per iteration.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from lbc.agents.learned import CameraAgent, PrivilegedAgent
+from lbc.data.collect import episode_seed
+from lbc.data.dataset import DrivingFrames, episode_dirs, load_episodes, split_by_episode
+from lbc.data.episodes import Episode, EpisodeWriter
+from lbc.errors import LbcError
+from lbc.profiles import Profile
+from lbc.sensors.weather import TRAIN_WEATHERS
+from lbc.train.common import (build_net, fit, load_checkpoint, model_payload, pick_device, prepare_out,
+                              save_checkpoint, seed_everything, tensorboard)
+from lbc.train.distill import CameraLoss, load_teacher
+from lbc.train.privileged import mean_loss
+
+
+def student_share(iteration: int) -> float:
+    """Probability that the student's control is applied in iteration ``iteration`` (0-based)."""
+    return 0.5 + 0.5 * (1.0 - 0.95 ** iteration)
+
+
+def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, buffer: Path, iteration: int,
+            town: str, seed: int, progress: bool) -> dict:
+    """Drive ``frames_per_iteration`` frames with the mixed policy; write them as buffer episodes."""
+    from tqdm import tqdm
+
+    from lbc.env.urban import EnvConfig, UrbanDriveEnv
+    from lbc.sim.routes import random_route
+    from lbc.sim.traffic import TrafficConfig
+    from lbc.sim.world import WorldConfig
+
+    cfg = profile.dagger
+    p = student_share(iteration)
+    env = UrbanDriveEnv(EnvConfig(world=WorldConfig(town=town, traffic=TrafficConfig(cfg.traffic)),
+                                  sensors=("bev", "rgb"), camera=profile.camera))
+    ep_root = buffer / "episodes"
+    frames, collisions, k = 0, 0, 0
+    bar = tqdm(total=cfg.frames_per_iteration, disable=not progress, desc=f"dagger rollout {iteration + 1}")
+    try:
+        while frames < cfg.frames_per_iteration:
+            s = episode_seed(seed + 7919 * (iteration + 1), k)
+            rng = np.random.default_rng(s)
+            weather = TRAIN_WEATHERS[k % len(TRAIN_WEATHERS)]
+            route = random_route(env.world.roadmap, rng, profile.collect.min_route_m, profile.collect.max_route_m)
+            obs, info = env.reset(seed=s, options={"route": route, "weather": weather})
+            student.reset()
+            teacher.reset()
+            writer = EpisodeWriter(ep_root, f"ep_{iteration:03d}_{k:03d}",
+                                   {"kind": "dagger", "iteration": iteration, "seed": s, "weather": weather,
+                                    "town": info["town"], "student_share": p, "route_edges": list(route.edges)})
+            end = "timeout"
+            while True:
+                a_student, a_teacher = student.act(obs), teacher.act(obs)
+                action = a_student if rng.random() < p else a_teacher
+                pending = obs
+                obs, _, terminated, truncated, info = env.step(action)
+                writer.add(pose=pending["pose"], speed_mps=float(pending["speed_mps"][0]),
+                           command=pending["command"], control=action, time_s=info["time_s"] - 0.1,
+                           bev=pending["bev"], rgb=pending["rgb"])
+                bar.update(1)
+                if info["collisions"]:
+                    writer.drop_last(cfg.drop_before_collision)
+                    collisions += 1
+                    end = "collision"
+                    break
+                if terminated or truncated or frames + len(writer) >= cfg.frames_per_iteration:
+                    end = "arrived" if info["arrived"] else "timeout"
+                    break
+            n = len(writer)
+            if n:
+                writer.finish({"end": end, "route_completion": info["route_completion"]})
+            else:
+                writer.abort()
+            frames += n
+            k += 1
+    finally:
+        bar.close()
+        env.close()
+    return {"iteration": iteration, "frames": frames, "episodes": k, "collisions": collisions, "student_share": p}
+
+
+def bound_buffer(buffer: Path, max_frames: int) -> int:
+    """Delete the oldest buffer episodes until at most ``max_frames`` frames remain; returns frames kept."""
+    dirs = episode_dirs(buffer)
+    sizes = [json.loads((d / "meta.json").read_text())["n_frames"] for d in dirs]
+    total = sum(sizes)
+    for d, n in zip(dirs, sizes):  # names sort by iteration, oldest first
+        if total <= max_frames:
+            break
+        shutil.rmtree(d)
+        total -= n
+    return total
+
+
+class LossTable:
+    """Last training loss of every frame, keyed by episode folder name (new frames get the maximum)."""
+
+    def __init__(self, table: dict[str, np.ndarray] | None = None):
+        self.table = dict(table or {})
+
+    def weights(self, episodes: list[Episode], pairs: np.ndarray) -> np.ndarray:
+        known = [v[np.isfinite(v)] for v in self.table.values()]
+        known = np.concatenate(known) if known else np.zeros(0)
+        default = float(known.max()) if len(known) else 1.0
+        w = np.empty(len(pairs))
+        for i, (e, t) in enumerate(pairs):
+            v = self.table.get(episodes[e].path.name)
+            w[i] = v[t] if v is not None and t < len(v) and np.isfinite(v[t]) else default
+        return np.maximum(w, 1e-3)
+
+    def record(self, episodes: list[Episode], pairs: np.ndarray, idx: np.ndarray, losses: np.ndarray) -> None:
+        for i, loss in zip(idx, losses):
+            e, t = pairs[i]
+            name = episodes[e].path.name
+            if name not in self.table:
+                self.table[name] = np.full(len(episodes[e]), np.nan, np.float32)
+            self.table[name][t] = loss
+
+
+def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path, init: Path, town: str = "town01",
+                 seed: int = 0, workers: int = 1, progress: bool = True) -> dict:
+    """Run (or resume) all DAgger iterations; writes ``out/model.pt`` after each."""
+    cfg = profile.dagger
+    train_cfg = profile.distill
+    config = {"stage": "dagger", "profile": profile.to_dict(), "data": str(data), "teacher": str(teacher_path),
+              "init": str(init), "town": town, "seed": seed}
+    out = Path(out)
+    resume = prepare_out(out, config)
+    seed_everything(seed)
+    device = pick_device()
+    teacher_net = load_teacher(teacher_path, profile, device)
+    student_net = build_net("camera", profile).to(device)
+    opt = torch.optim.Adam(student_net.parameters(), lr=train_cfg.lr)
+    start_it, losses, history = 0, LossTable(), []
+    if resume is not None:
+        student_net.load_state_dict(resume["model"])
+        opt.load_state_dict(resume["optimizer"])
+        start_it, losses, history = resume["iteration"], LossTable(resume["losses"]), resume["history"]
+    else:
+        student_net.load_state_dict(load_checkpoint(init, "camera")["model"])
+    expert, expert_val = split_by_episode(load_episodes(data, profile, need_future=False), train_cfg.val_fraction, seed)
+    val_ds = DrivingFrames(expert_val, profile, bev=True, rgb=True, need_future=False)
+    buffer = out / "buffer"
+    teacher = PrivilegedAgent(teacher_net, profile)
+    student = CameraAgent(student_net, profile)
+    loss_fn = CameraLoss(profile, teacher_net, "all")
+    log = tensorboard(out)
+    for it in range(start_it, cfg.iterations):
+        for stale in list((buffer / "episodes").glob(f"ep_{it:03d}_*")) + list((buffer / "episodes").glob(".tmp-*")):
+            shutil.rmtree(stale, ignore_errors=True)  # a killed rollout of this iteration is redone whole
+        student_net.eval()
+        stats = rollout(student, teacher, profile, buffer, it, town, seed, progress)
+        stats["buffer_frames"] = bound_buffer(buffer, cfg.buffer_frames)
+        student_net.train()
+        episodes = expert + load_episodes(buffer, profile, need_future=False)
+        ds = DrivingFrames(episodes, profile, bev=True, rgb=True, need_future=False, augment_rgb=True, seed=seed)
+        pairs = ds.index.pairs
+        result = fit(student_net, opt, ds, train_cfg, seed=seed, workers=workers, progress=progress,
+                     desc=f"dagger train {it + 1}/{cfg.iterations}", epochs=cfg.epochs_per_iteration,
+                     epoch_offset=1000 * (it + 1), weights=losses.weights(episodes, pairs),
+                     record_losses=lambda idx, l: losses.record(episodes, pairs, idx, l),
+                     sample_loss=lambda batch, step: loss_fn(student_net, batch, image_space=False),
+                     validate=lambda: mean_loss(student_net, lambda b: loss_fn(student_net, b, image_space=False),
+                                                val_ds, train_cfg.batch_size),
+                     publish=lambda v, s: None, log=log, state_path=None)
+        stats.update(val_loss=result["val_loss"], samples_per_s=result["samples_per_s"])
+        history.append(stats)
+        log.add_scalar("dagger/collisions", stats["collisions"], it)
+        save_checkpoint(out / "model.pt", model_payload("camera", profile, student_net, "dagger",
+                                                        {"iteration": it + 1, "history": history}))
+        save_checkpoint(out / "last.pt", {"model": student_net.state_dict(), "optimizer": opt.state_dict(),
+                                          "iteration": it + 1, "losses": losses.table, "history": history})
+    log.close()
+    if not history:
+        raise LbcError(f"{out} has no DAgger iterations to run (iterations = {cfg.iterations})")
+    return {"stage": "dagger", "iterations": len(history), "history": history, "checkpoint": str(out / "model.pt")}

@@ -1,0 +1,101 @@
+"""Stage 2, ``lbc train distill``: the camera net imitates the frozen privileged net on the expert
+frames (white-box: L1 in the BEV-crop frame on all four branches, ``branches="taken"`` for the
+ablation). ``lbc train direct`` (the baseline) is the same loop with the expert's own future
+positions as targets on the taken branch. The first ``warmup_iters`` steps fit in image space."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import torch
+
+from lbc.agents.models import select_branch
+from lbc.agents.projection import GroundProjection, crop_norm_to_ego, ego_to_crop_norm
+from lbc.data.dataset import DrivingFrames, load_episodes, split_by_episode
+from lbc.errors import LbcError, choose
+from lbc.profiles import Profile
+from lbc.train.common import (build_net, fit, load_checkpoint, model_payload, net_from_checkpoint, pick_device,
+                              prepare_out, save_checkpoint, seed_everything, tensorboard)
+from lbc.train.privileged import mean_loss
+from lbc.train.losses import waypoint_l1
+
+BRANCH_MODES = ("all", "taken")
+
+
+def load_teacher(path: Path, profile: Profile, device: torch.device) -> torch.nn.Module:
+    """The frozen privileged net of ``path``; it must come from the same profile."""
+    payload = load_checkpoint(path, "privileged")
+    if payload["profile"] != profile.name:
+        raise LbcError(f"teacher {str(path)!r} was trained with profile {payload['profile']!r}, not {profile.name!r}")
+    net, _ = net_from_checkpoint(payload)
+    for p in net.parameters():
+        p.requires_grad_(False)
+    return net.to(device).eval()
+
+
+class CameraLoss:
+    """Loss of the camera net for a batch, against teacher branches or expert waypoints."""
+
+    def __init__(self, profile: Profile, teacher: torch.nn.Module | None, branches: str):
+        self.proj = GroundProjection(profile.camera)
+        self.teacher = teacher
+        self.branches = branches
+
+    def targets_crop(self, batch) -> torch.Tensor:
+        """(B, C, K, 2) teacher branches, or (B, K, 2) expert waypoints, in the crop frame."""
+        if self.teacher is not None:
+            with torch.no_grad():
+                return self.teacher(batch["bev"], batch["speed"])
+        return ego_to_crop_norm(batch["target_ego"])
+
+    def __call__(self, student: torch.nn.Module, batch, image_space: bool) -> torch.Tensor:
+        pred = student(batch["rgb"], batch["speed"])  # (B, C, K, 2) image frame
+        target = self.targets_crop(batch)
+        if self.teacher is None or self.branches == "taken":
+            pred = select_branch(pred, batch["command"])
+            if target.dim() == 4:
+                target = select_branch(target, batch["command"])
+        if image_space:  # warm-up: targets projected into the image
+            return waypoint_l1(pred, self.proj.ego_to_image_norm(crop_norm_to_ego(target)))
+        return waypoint_l1(ego_to_crop_norm(self.proj.image_norm_to_ego(pred)), target)
+
+
+def train_camera(profile: Profile, data: Path, out: Path, *, teacher_path: Path | None, branches: str = "all",
+                 init: Path | None = None, seed: int = 0, workers: int = 1, progress: bool = True) -> dict:
+    """Distillation (``teacher_path`` given) or the direct baseline (``teacher_path`` None)."""
+    branches = choose("branch mode", branches, BRANCH_MODES)
+    stage = "distill" if teacher_path is not None else "direct"
+    cfg = profile.distill
+    config = {"stage": stage, "profile": profile.to_dict(), "data": str(data), "teacher": str(teacher_path),
+              "branches": branches if teacher_path else "taken", "init": str(init), "seed": seed}
+    resume = prepare_out(out, config)
+    seed_everything(seed)
+    device = pick_device()
+    teacher = load_teacher(teacher_path, profile, device) if teacher_path is not None else None
+    expert = teacher is None
+    episodes = load_episodes(data, profile)
+    train_eps, val_eps = split_by_episode(episodes, cfg.val_fraction, seed)
+    kw = dict(bev=not expert, rgb=True, need_future=expert)
+    train_ds = DrivingFrames(train_eps, profile, augment_rgb=True, seed=seed, **kw)
+    val_ds = DrivingFrames(val_eps, profile, **kw)
+    student = build_net("camera", profile).to(device)
+    if init is not None:
+        student.load_state_dict(load_checkpoint(init, "camera")["model"])
+    opt = torch.optim.Adam(student.parameters(), lr=cfg.lr)
+    loss_fn = CameraLoss(profile, teacher, branches)
+    warmup = 0 if init is not None else cfg.warmup_iters
+    log = tensorboard(out)
+
+    def publish(val_loss: float, step: int) -> None:
+        save_checkpoint(Path(out) / "model.pt", model_payload("camera", profile, student, stage,
+                                                               {"val_loss": val_loss, "step": step,
+                                                                "branches": config["branches"]}))
+
+    result = fit(student, opt, train_ds, cfg, seed=seed, workers=workers, progress=progress, desc=stage,
+                 sample_loss=lambda batch, step: loss_fn(student, batch, image_space=step < warmup),
+                 validate=lambda: mean_loss(student, lambda b: loss_fn(student, b, image_space=False), val_ds,
+                                            cfg.batch_size),
+                 publish=publish, log=log, state_path=Path(out) / "last.pt", resume=resume,
+                 log_tag=lambda step: "train/loss_image" if step < warmup else "train/loss")
+    log.close()
+    return {"stage": stage, **result, "checkpoint": str(Path(out) / "model.pt")}

@@ -1,0 +1,47 @@
+import pytest
+import torch
+
+from lbc.agents.models import CameraNet, PrivilegedNet, select_branch, spatial_softargmax
+from lbc.profiles import PROFILES
+
+
+@pytest.mark.parametrize("profile", ["smoke", "cpu"])
+def test_output_shapes(profile):
+    p = PROFILES[profile]
+    priv, cam = PrivilegedNet(p.privileged_net), CameraNet(p.camera_net)
+    bev = torch.rand(3, 7, p.bev_crop_px, p.bev_crop_px)
+    rgb = torch.rand(3, 3, p.camera.height_px, p.camera.width_px)
+    speed = torch.tensor([0.0, 3.0, 8.0])
+    for out in (priv(bev, speed), cam(rgb, speed)):
+        assert out.shape == (3, 4, 5, 2)
+        assert out.abs().max() <= 1.0
+    assert select_branch(priv(bev, speed), torch.tensor([1, 4, 2])).shape == (3, 5, 2)
+
+
+def test_paper_profile_uses_torchvision_sizes():
+    p = PROFILES["paper"]
+    net = PrivilegedNet(p.privileged_net)
+    assert net(torch.rand(1, 7, 192, 192), torch.zeros(1)).shape == (1, 4, 5, 2)
+    assert net.backbone.out_channels == 512
+
+
+def test_softargmax_on_known_heatmap():
+    h = torch.full((1, 2, 8, 16), -30.0)
+    h[0, 0, 1, 12] = 30.0  # row 1, col 12
+    h[0, 1, :, :] = 0.0  # uniform -> centre
+    xy = spatial_softargmax(h)[0]
+    assert torch.allclose(xy[0], torch.tensor([(12.5 / 16) * 2 - 1, (1.5 / 8) * 2 - 1]), atol=1e-4)
+    assert torch.allclose(xy[1], torch.zeros(2), atol=1e-6)
+
+
+def test_select_branch_picks_command():
+    allb = torch.arange(2 * 4 * 5 * 2, dtype=torch.float32).reshape(2, 4, 5, 2)
+    out = select_branch(allb, torch.tensor([3, 1]))
+    assert torch.equal(out[0], allb[0, 2]) and torch.equal(out[1], allb[1, 0])
+
+
+def test_missing_imagenet_weights_is_clear(tmp_path):
+    from lbc.errors import LbcError
+
+    with pytest.raises(LbcError, match="not found; nothing can be downloaded"):
+        CameraNet(PROFILES["paper"].camera_net, imagenet_weights=tmp_path / "resnet34.pth")

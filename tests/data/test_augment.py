@@ -1,0 +1,38 @@
+import math
+
+import numpy as np
+
+from lbc.data.augment import apply_affine, ego_transform, jitter_rgb, random_bev_transform, transform_bev
+from lbc.sensors.bev import VEHICLE, ego_to_bev_pixel
+
+
+def _blob(points_ego):
+    bev = np.zeros((7, 320, 320), np.uint8)
+    for p in points_ego:
+        c, r = np.round(ego_to_bev_pixel(np.array([p]))[0]).astype(int)
+        bev[VEHICLE, r - 1:r + 2, c - 1:c + 2] = 1
+    return bev
+
+
+def test_augmentation_moves_targets_with_the_map():
+    target = np.array([[14.0, -2.5]])
+    bev = _blob(target)
+    for m in (ego_transform(math.radians(5.0), 0.0), ego_transform(math.radians(-4.0), -1.0),
+              random_bev_transform(np.random.default_rng(3))):
+        moved = transform_bev(bev, m)
+        rows, cols = np.nonzero(moved[VEHICLE])
+        expected = ego_to_bev_pixel(apply_affine(m, target))[0]
+        assert abs(cols.mean() - expected[0]) < 0.8 and abs(rows.mean() - expected[1]) < 0.8
+        assert set(np.unique(moved)) <= {0, 1}
+
+
+def test_rotation_is_about_the_ego():
+    m = ego_transform(math.radians(5.0), 0.0)
+    assert np.allclose(apply_affine(m, np.zeros((1, 2))), 0.0)
+    assert apply_affine(m, np.array([[10.0, 0.0]]))[0, 1] > 0  # counter-clockwise: ahead moves left
+
+
+def test_rgb_jitter_keeps_shape_and_is_seeded():
+    img = (np.random.default_rng(0).random((64, 96, 3)) * 255).astype(np.uint8)
+    a, b = jitter_rgb(img, np.random.default_rng(5)), jitter_rgb(img, np.random.default_rng(5))
+    assert a.shape == img.shape and a.dtype == np.uint8 and np.array_equal(a, b)

@@ -1,0 +1,54 @@
+"""Expert collection on real SUMO (smoke profile): validity, resume after a kill, settings guard."""
+
+import json
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+from lbc.data.collect import collect
+from lbc.data.dataset import load_episodes
+from lbc.errors import LbcError
+from lbc.profiles import get_profile
+
+SMOKE = get_profile("smoke")
+
+
+def test_collect_writes_valid_episodes(tmp_path):
+    stats = collect(tmp_path, SMOKE, episodes=2, progress=False)
+    assert stats["episodes"] == 2 and stats["frames"] >= 2 * SMOKE.collect.min_frames
+    eps = load_episodes(tmp_path, SMOKE)
+    for ep in eps:
+        assert ep.bev(0).shape == (7, 320, 320) and ep.rgb(0).shape == (64, 96, 3)
+        assert ep.meta["kind"] == "expert" and ep.meta["route_edges"]
+        assert set(ep["command"]) <= {1, 2, 3, 4}
+    again = collect(tmp_path, SMOKE, episodes=2, progress=False)  # nothing left to do
+    assert again["new_frames"] == 0 and again["episodes"] == 2
+
+
+def test_kill_then_resume_leaves_a_valid_dataset(tmp_path):
+    cmd = [sys.executable, "-m", "lbc.cli", "collect", "--profile", "smoke", "--episodes", "4", "--out",
+           str(tmp_path), "--quiet"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 120
+    while time.time() < deadline and not list((tmp_path / "episodes").glob("ep_*/meta.json")):
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    done_before = {p.parent.name for p in (tmp_path / "episodes").glob("ep_*/meta.json")}
+    assert 1 <= len(done_before) < 4
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    names = sorted(p.name for p in (tmp_path / "episodes").iterdir() if p.is_dir())
+    assert len(names) == 4 and len(set(names)) == 4 and done_before <= set(names)
+    assert not list((tmp_path / "episodes").glob(".tmp-*"))
+    assert len(load_episodes(tmp_path, SMOKE)) == 4
+    assert json.loads(r.stdout.strip().splitlines()[-1])["episodes"] == 4
+
+
+def test_refuses_to_mix_settings(tmp_path):
+    collect(tmp_path, SMOKE, episodes=1, progress=False)
+    with pytest.raises(LbcError, match="collected with other settings"):
+        collect(tmp_path, SMOKE, episodes=1, traffic="dense", progress=False)

@@ -1,0 +1,51 @@
+import json
+
+import numpy as np
+import pytest
+
+from lbc.data.episodes import Episode, EpisodeWriter, pack_bev, unpack_bev
+from lbc.errors import LbcError
+
+
+def _frame(rng, t):
+    bev = (rng.random((7, 320, 320)) < 0.05).astype(np.uint8)
+    yy, xx = np.mgrid[0:64, 0:96]
+    rgb = np.stack([xx * 2, yy * 3, (xx + yy + 40 * t) % 255], axis=-1).astype(np.uint8)
+    return dict(pose=(t, 2 * t, 0.1), speed_mps=1.5, command=4, control=(0.1, 0.5, 0.0), time_s=t * 0.1, bev=bev,
+                rgb=rgb)
+
+
+def test_bev_packing_is_lossless():
+    bev = (np.random.default_rng(0).random((7, 320, 320)) < 0.1).astype(np.uint8)
+    assert np.array_equal(unpack_bev(pack_bev(bev), bev.shape), bev)
+
+
+def test_write_read_round_trip_and_drop_last(tmp_path):
+    rng = np.random.default_rng(1)
+    w = EpisodeWriter(tmp_path, "ep_00000", {"kind": "expert"})
+    frames = [_frame(rng, t) for t in range(6)]
+    for f in frames:
+        w.add(**f)
+    w.drop_last(2)
+    path = w.finish({"end": "arrived"})
+    ep = Episode(path)
+    assert len(ep) == 4 and ep.meta["end"] == "arrived"
+    assert np.array_equal(ep.bev(3), frames[3]["bev"])
+    assert np.abs(ep.rgb(2).astype(int) - frames[2]["rgb"]).mean() < 3  # JPEG, lossy
+    assert np.allclose(ep["pose"][3], frames[3]["pose"])
+    assert not list(tmp_path.glob(".tmp-*"))
+
+
+def test_corrupt_episode_is_one_clear_error(tmp_path):
+    rng = np.random.default_rng(2)
+    w = EpisodeWriter(tmp_path, "ep_00001", {})
+    for t in range(3):
+        w.add(**_frame(rng, t))
+    path = w.finish()
+    with open(path / "bev.bin", "r+b") as f:
+        f.truncate(10)
+    with pytest.raises(LbcError, match="corrupt episode"):
+        Episode(path)
+    (path / "meta.json").write_text("{not json")
+    with pytest.raises(LbcError, match="corrupt episode"):
+        Episode(path)

@@ -1,0 +1,94 @@
+"""collect -> train privileged -> distill -> dagger (and direct) end to end, smoke profile, real SUMO."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+import torch
+
+from lbc.data.collect import collect
+from lbc.errors import LbcError
+from lbc.profiles import get_profile
+from lbc.train.common import load_checkpoint
+from lbc.train.dagger import student_share, train_dagger
+from lbc.train.distill import train_camera
+from lbc.train.privileged import train_privileged
+
+SMOKE = get_profile("smoke")
+
+
+@pytest.fixture(scope="module")
+def chain(tmp_path_factory):
+    root = tmp_path_factory.mktemp("chain")
+    collect(root / "data", SMOKE, episodes=2, progress=False)
+    out = {"root": root, "data": root / "data"}
+    out["privileged"] = train_privileged(SMOKE, root / "data", root / "priv", workers=0, progress=False)
+    out["distill"] = train_camera(SMOKE, root / "data", root / "distill", teacher_path=root / "priv" / "model.pt",
+                                  workers=0, progress=False)
+    out["dagger"] = train_dagger(SMOKE, root / "data", root / "dagger", teacher_path=root / "priv" / "model.pt",
+                                 init=root / "distill" / "model.pt", town="town02", workers=0, progress=False)
+    out["direct"] = train_camera(SMOKE, root / "data", root / "direct", teacher_path=None, workers=0, progress=False)
+    return out
+
+
+def test_every_stage_writes_model_and_config(chain):
+    root = chain["root"]
+    for stage, kind in (("priv", "privileged"), ("distill", "camera"), ("dagger", "camera"), ("direct", "camera")):
+        payload = load_checkpoint(root / stage / "model.pt", kind)
+        assert payload["profile"] == "smoke"
+        cfg = json.loads((root / stage / "config.json").read_text())
+        assert cfg["profile"]["name"] == "smoke"
+        assert (root / stage / "tb").is_dir()
+    hist = chain["dagger"]["history"]
+    assert hist[0]["frames"] > 0 and hist[0]["student_share"] == 0.5
+    assert list((root / "dagger" / "buffer" / "episodes").glob("ep_000_*"))
+
+
+def test_training_moves_the_weights(chain):
+    root = chain["root"]
+    a = load_checkpoint(root / "distill" / "model.pt")["model"]
+    b = load_checkpoint(root / "dagger" / "model.pt")["model"]
+    assert any(not torch.equal(a[k], b[k]) for k in a if a[k].is_floating_point())
+
+
+def test_rerun_resumes_instead_of_restarting(chain):
+    root = chain["root"]
+    again = train_privileged(SMOKE, root / "data", root / "priv", workers=0, progress=False)
+    assert again["steps"] == chain["privileged"]["steps"]  # already finished: no new steps
+
+
+def test_learned_agents_drive(chain):
+    root = chain["root"]
+    for agent, ckpt in (("privileged", root / "priv" / "model.pt"), ("camera", root / "dagger" / "model.pt")):
+        r = subprocess.run([sys.executable, "-m", "lbc.cli", "drive", "--agent", agent, "--checkpoint", str(ckpt),
+                            "--town", "town02", "--steps", "15", "--quiet", "--video", str(root / f"{agent}.mp4")],
+                           capture_output=True, text=True, timeout=300)
+        assert r.returncode == 0, r.stderr
+        assert json.loads(r.stdout)["steps"] == 15 and (root / f"{agent}.mp4").stat().st_size > 0
+
+
+def test_bad_inputs_are_clear(chain, tmp_path):
+    root = chain["root"]
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(LbcError, match="holds no episodes"):
+        train_privileged(SMOKE, tmp_path / "empty", tmp_path / "o1", workers=0, progress=False)
+    with pytest.raises(LbcError, match="collected with profile 'smoke', not 'cpu'"):
+        train_privileged(get_profile("cpu"), root / "data", tmp_path / "o2", workers=0, progress=False)
+    with pytest.raises(LbcError, match="holds a camera model, but a privileged model is needed"):
+        train_camera(SMOKE, root / "data", tmp_path / "o3", teacher_path=root / "distill" / "model.pt",
+                     workers=0, progress=False)
+    with pytest.raises(LbcError, match="not found"):
+        load_checkpoint(tmp_path / "missing.pt")
+    junk = tmp_path / "junk.pt"
+    junk.write_bytes(b"not a checkpoint")
+    r = subprocess.run([sys.executable, "-m", "lbc.cli", "drive", "--agent", "camera", "--checkpoint", str(junk),
+                        "--quiet"], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and r.stderr.startswith("lbc: error: cannot read checkpoint")
+    assert len(r.stderr.strip().splitlines()) == 1
+
+
+def test_student_share_schedule():
+    assert student_share(0) == 0.5
+    assert abs(student_share(19) - (0.5 + 0.5 * (1 - 0.95 ** 19))) < 1e-12
+    assert all(student_share(i) < student_share(i + 1) < 1.0 for i in range(20))
