@@ -12,7 +12,6 @@ from lbc.sensors.bev import BevConfig, bev_pixel_to_ego, ego_to_bev_pixel
 
 MAX_ROTATION_DEG = 5.0
 MAX_SHIFT_PX = 5.0  # lateral, at the BEV's 5 px/m (1 m)
-_BITS = (1 << np.arange(8, dtype=np.uint8))[:7]
 
 
 def ego_transform(rotation_rad: float, shift_m: float) -> np.ndarray:
@@ -32,12 +31,20 @@ def _pixel_affine(ego_m: np.ndarray, cfg: BevConfig) -> np.ndarray:
     return cv2.getAffineTransform(src.astype(np.float32), dst.astype(np.float32))
 
 
-def transform_bev(bev: np.ndarray, ego_m: np.ndarray, cfg: BevConfig = BevConfig()) -> np.ndarray:
-    """Warp a (7, H, W) binary BEV by an ego-frame affine (one nearest-neighbour warp of packed bits)."""
-    packed = np.tensordot(_BITS, bev.astype(np.uint8), axes=(0, 0)).astype(np.uint8)
-    warped = cv2.warpAffine(packed, _pixel_affine(ego_m, cfg), (bev.shape[2], bev.shape[1]), flags=cv2.INTER_NEAREST,
-                            borderMode=cv2.BORDER_CONSTANT, borderValue=0)
-    return ((warped[None] & _BITS[:, None, None]) > 0).astype(np.uint8)
+def transform_bev(bev: np.ndarray, ego_m: np.ndarray, cfg: BevConfig = BevConfig(),
+                  window: tuple[int, int, int, int] | None = None) -> np.ndarray:
+    """Warp a (7, H, W) binary BEV by an ego-frame affine (one nearest-neighbour warp of packed bits).
+
+    ``window`` = (row0, row1, col0, col1) returns only that part of the result (e.g. the crop)."""
+    packed = np.zeros(bev.shape[1:], np.uint8)
+    for k in range(bev.shape[0]):  # channel k -> bit k of one uint8 image
+        packed |= (bev[k] != 0).view(np.uint8) << k
+    m = _pixel_affine(ego_m, cfg)
+    r0, r1, c0, c1 = window or (0, bev.shape[1], 0, bev.shape[2])
+    m[:, 2] -= (c0, r0)
+    warped = cv2.warpAffine(packed, m, (c1 - c0, r1 - r0), flags=cv2.INTER_NEAREST, borderMode=cv2.BORDER_CONSTANT,
+                            borderValue=0)
+    return np.stack([(warped >> k) & 1 for k in range(bev.shape[0])])
 
 
 def random_bev_transform(rng: np.random.Generator, cfg: BevConfig = BevConfig()) -> np.ndarray:

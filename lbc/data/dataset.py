@@ -16,7 +16,7 @@ from lbc.data.episodes import Episode
 from lbc.errors import LbcError
 from lbc.geometry import CONTROL_DT_S, world_to_ego
 from lbc.profiles import Profile
-from lbc.sensors.bev import crop
+from lbc.sensors.bev import CROP_COLS, CROP_ROWS, crop
 
 GAP_FRAMES = int(round(WAYPOINT_GAP_S / CONTROL_DT_S))  # 5
 FUTURE_FRAMES = GAP_FRAMES * N_WAYPOINTS  # a frame needs this many frames after it
@@ -64,8 +64,11 @@ def downsample(bev_crop: np.ndarray, size_px: int) -> np.ndarray:
     if s % size_px:
         raise ValueError(f"crop size {s} is not a multiple of {size_px}")
     f = s // size_px
-    c = bev_crop.shape[0]
-    return bev_crop.reshape(c, size_px, f, size_px, f).mean(axis=(2, 4), dtype=np.float32)
+    total = np.zeros((bev_crop.shape[0], size_px, size_px), np.uint16)
+    for i in range(f):  # sum of f x f strided views: much faster than a 5-d mean
+        for j in range(f):
+            total += bev_crop[:, i::f, j::f]
+    return total.astype(np.float32) * (1.0 / (f * f))
 
 
 def bev_input(bev: np.ndarray, profile: Profile) -> np.ndarray:
@@ -129,10 +132,12 @@ class DrivingFrames(Dataset):
             bev = ep.bev(t)
             if self.augment_bev:  # rotation/shift: the map and its targets alike
                 m = random_bev_transform(rng)
-                bev = transform_bev(bev, m)
+                cropped = transform_bev(bev, m, window=(*CROP_ROWS, *CROP_COLS))
                 if target is not None:
                     target = apply_affine(m, target).astype(np.float32)
-            out["bev"] = torch.from_numpy(bev_input(bev, self.profile))
+            else:
+                cropped = crop(bev)
+            out["bev"] = torch.from_numpy(downsample(cropped, self.profile.bev_crop_px))
         if self.use_rgb:
             img = ep.rgb(t)
             if self.augment_rgb:

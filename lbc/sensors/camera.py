@@ -17,20 +17,20 @@ import numpy as np
 
 from lbc.errors import LbcError
 from lbc.sensors import camera_geometry as cg
-from lbc.sensors.camera_light import GAIN_ONE, GroundShading, ground_shading, shade_faces
+from lbc.sensors.camera_ground import GroundView
+from lbc.sensors.camera_light import GroundShading, shade_faces
 from lbc.sensors.camera_rain import add_rain, rain_layer
-from lbc.sensors.camera_raster import fill_polys, project_quads
 from lbc.sensors.camera_meshes import Faces
+from lbc.sensors.camera_raster import fill_polys, project_quads
 from lbc.sensors.camera_scene import (HEAD_DEPTH_M, LAMP_Z_M, StaticFaces, View, actor_faces, building_faces,
                                       lit_signal_faces, signal_faces, signal_poles)
 from lbc.sensors.camera_sky import SkyMap, render_sky, sky_map, sky_panorama
-from lbc.sensors.camera_texture import TEXTURE_LEVELS, GroundTexture, ground_texture
+from lbc.sensors.camera_texture import GroundTexture, ground_texture
 from lbc.sensors.weather import Weather, weather_params
 from lbc.sim.roadmap import RoadMap
 from lbc.sim.snapshot import SIGNAL_YELLOW, WorldSnapshot
 
 PIXEL_CENTRE_OFFSET = cg.PIXEL_CENTRE_OFFSET
-MAX_GROUND_M = 3000.0  # rays hitting the ground farther than this are drawn as sky
 DEFAULT_KERB_OFFSET_M = 1.75  # half a lane: used for signal rows not found among the map's stop lines
 
 
@@ -103,52 +103,18 @@ class CameraRenderer:
         self.f_px, self.cx, self.cy = camera_intrinsics(cfg)
         self._axes = cg.camera_axes(cfg.pitch_deg)
         self._mount = cfg.mount_xyz
+        u, v = np.meshgrid(np.arange(cfg.width_px) + PIXEL_CENTRE_OFFSET, np.arange(cfg.height_px) + PIXEL_CENTRE_OFFSET)
+        rays = cg.pixel_rays_ego(np.stack([u, v], axis=-1), self.f_px, self.cx, self.cy, self._axes)
         self.texture: GroundTexture = ground_texture(roadmap)
-        self._init_ground()
-        self._sky_map: SkyMap = sky_map(self._rays[:self.horizon_row], self.f_px)
+        self._ground = GroundView(rays, self._mount, self.f_px, self.texture)
+        self.horizon_row = self._ground.horizon_row  # rows above it show sky
+        self._sky_map: SkyMap = sky_map(rays[:self.horizon_row], self.f_px)
         self._buildings = building_faces(roadmap.buildings)
         self._kerbs = {(round(s.x_m, 1), round(s.y_m, 1)): self._kerb_offset(s) for s in roadmap.stop_lines}
         self._signal_cache: tuple[np.ndarray, np.ndarray, StaticFaces] | None = None
         self._assets: dict[str, _WeatherAssets] = {}
 
     # ---- static preparation -------------------------------------------------------------------
-    def _init_ground(self) -> None:
-        w, h = self.cfg.width_px, self.cfg.height_px
-        u, v = np.meshgrid(np.arange(w) + PIXEL_CENTRE_OFFSET, np.arange(h) + PIXEL_CENTRE_OFFSET)
-        self._rays = cg.pixel_rays_ego(np.stack([u, v], axis=-1), self.f_px, self.cx, self.cy, self._axes)
-        rz = self._rays[:, 0, 2]
-        with np.errstate(divide="ignore"):
-            t_row = np.where(rz < 0, -self._mount[2] / np.where(rz < 0, rz, -1.0), np.inf)
-        far = t_row * np.linalg.norm(self._rays[:, 0], axis=1) > MAX_GROUND_M
-        ground_rows = np.flatnonzero(~far)
-        self.horizon_row = int(ground_rows[0]) if len(ground_rows) else h  # first ground row
-        rays = self._rays[self.horizon_row:]
-        t = -self._mount[2] / rays[..., 2]
-        hit = self._mount + t[..., None] * rays  # ego-frame ground points (Hg, W, 3)
-        self._ground_xy = np.ascontiguousarray(hit[..., :2].astype(np.float32))  # rows from the horizon row
-        self._ground_buf = np.empty(self._ground_xy.shape[:2] + (4,), np.uint8)  # RGB + wet mask
-        self._ground_dist = t * np.linalg.norm(rays, axis=-1)
-        self._ground_cos = self._mount[2] / self._ground_dist
-        self._depression = np.arcsin(np.clip(self._ground_cos[:, w // 2], 0, 1))
-        self._bands = self._mip_bands(t[:, w // 2], rays[:, w // 2])
-
-    def _mip_bands(self, t_col: np.ndarray, rays_col: np.ndarray) -> list[tuple[int, int, int]]:
-        """Row bands (r0, r1, level), rows counted from the horizon row: coarser levels for farther rows."""
-        if len(t_col) == 0:
-            return []
-        pts = self._mount[:2] + t_col[:, None] * rays_col[:, :2]
-        depth_fp = np.abs(np.gradient(pts[:, 0])) if len(pts) > 1 else np.ones(1)
-        lateral_fp = t_col / self.f_px  # metres per column at the image centre
-        footprint = np.sqrt(depth_fp * lateral_fp)
-        level = np.clip(np.round(np.log2(np.maximum(footprint * self.texture.px_per_m, 1e-9))), 0,
-                        TEXTURE_LEVELS - 1).astype(int)
-        bands, r0 = [], 0
-        for r in range(1, len(level) + 1):
-            if r == len(level) or level[r] != level[r0]:
-                bands.append((r0, r, int(level[r0])))
-                r0 = r
-        return bands
-
     def _kerb_offset(self, stop) -> float:
         right = np.array([math.sin(stop.yaw_rad), -math.cos(stop.yaw_rad)])
         offsets = np.arange(0.25, 12.0, 0.25)
@@ -160,7 +126,7 @@ class CameraRenderer:
         assets = self._assets.get(name)
         if assets is None:
             w = weather_params(name)
-            shading = ground_shading(w, self._ground_dist, self._ground_cos, self._depression)
+            shading = self._ground.shading(w)
             rain = rain_layer(self.cfg.height_px, self.cfg.width_px, w.rain_intensity) if w.rain_intensity > 0 else None
             assets = _WeatherAssets(w, sky_panorama(w, self._sky_map), shading, rain)
             self._assets[name] = assets
@@ -190,45 +156,12 @@ class CameraRenderer:
         pose = snapshot.ego.pose
         img = np.empty((self.cfg.height_px, self.cfg.width_px, 3), np.uint8)
         render_sky(img[:self.horizon_row], assets.sky, self._sky_map, pose[2])
-        self._render_ground(img, pose, assets)
+        if self.horizon_row < img.shape[0]:
+            self._ground.render(img[self.horizon_row:], pose, assets.shading, assets.weather, self.f_px, self.cx)
         self._render_objects(img, snapshot, assets.weather)
         if assets.rain is not None:
             add_rain(img, assets.rain, snapshot.time_s)
         return img
-
-    def _render_ground(self, img: np.ndarray, pose: tuple[float, float, float], assets: _WeatherAssets) -> None:
-        if self.horizon_row >= img.shape[0]:
-            return
-        sh = assets.shading
-        wet = sh.reflection is not None
-        tex = self.texture
-        buf = self._ground_buf
-        for r0, r1, level in self._bands:
-            maps = cv2.transform(self._ground_xy[r0:r1], tex.ego_to_texel(level, pose))
-            map1, map2 = cv2.convertMaps(maps, None, cv2.CV_16SC2)
-            cv2.remap(tex.levels[level], map1, map2, cv2.INTER_LINEAR, dst=buf[r0:r1], borderMode=cv2.BORDER_REPLICATE)
-        g = img[self.horizon_row:]
-        cv2.cvtColor(buf, cv2.COLOR_RGBA2RGB, dst=g)
-        cv2.multiply(g, sh.gain, dst=g, scale=1.0 / GAIN_ONE)
-        if wet:
-            m3 = cv2.cvtColor(cv2.extractChannel(buf, 3), cv2.COLOR_GRAY2RGB)
-            cv2.subtract(g, cv2.multiply(g, m3, scale=sh.wet_darkening / 255.0), dst=g)
-            cv2.add(g, cv2.multiply(m3, sh.reflection, scale=1.0 / 255.0), dst=g)
-            if sh.glare is not None:
-                self._add_glare(g, m3, sh.glare, assets.weather, pose[2])
-        cv2.add(g, sh.airlight, dst=g)
-
-    def _add_glare(self, g: np.ndarray, wet_rgb: np.ndarray, glare: np.ndarray, w: Weather, yaw: float) -> None:
-        """Add the low sun's glare streak on wet surfaces below the sun's column."""
-        rel = (math.radians(w.sun_azimuth_deg) - yaw + math.pi) % (2 * math.pi) - math.pi
-        if abs(rel) > math.radians(80):
-            return
-        u = int(round(self.cx - self.f_px * math.tan(rel)))
-        half = glare.shape[1] // 2
-        a, b = max(0, u - half), min(g.shape[1], u + half + 1)
-        if a < b:
-            streak = cv2.multiply(glare[:, a - (u - half):b - (u - half)], wet_rgb[:, a:b], scale=1.0 / 255.0)
-            cv2.add(g[:, a:b], streak, dst=g[:, a:b])
 
     def _render_objects(self, img: np.ndarray, snapshot: WorldSnapshot, weather: Weather) -> None:
         pose = snapshot.ego.pose
@@ -246,7 +179,8 @@ class CameraRenderer:
         colours = shade_faces(weather, faces.albedo[kept], faces.normal[kept], faces.emissive[kept],
                               faces.key[kept], faces.fade[kept])
         sub = faces.sub[kept]
-        order = np.lexsort((sub, -faces.key[kept], sub >= 0))  # ground decals, then far-to-near objects
+        # Ground decals first, then objects far to near, the parts of one object in their order.
+        order = np.argsort(np.where(sub < 0, -1e9, sub * 1e-4 - faces.key[kept]), kind="stable")
         fill_polys(img, polys, colours, order)
 
 

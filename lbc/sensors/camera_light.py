@@ -6,7 +6,6 @@ per-weather images computed once; objects get per-face colours from the same mod
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import cv2
@@ -19,6 +18,8 @@ GAIN_ONE = 128  # uint8 gain image value meaning x1.0 (multiply with scale 1 / G
 WET_DARKENING = 0.6  # fraction of the albedo lost by a fully wet, mirror-like surface
 WATER_F0 = 0.03  # Fresnel reflectance of water at normal incidence
 EMISSIVE_FOG_GLOW = 0.4  # lamps keep this share of their light through haze
+GLARE_HALF_W = 24  # half width (px) of the low sun's glare streak on a wet road
+BILLBOARD_SUN = 0.4  # share of the sun a camera-facing billboard (zero normal) receives
 
 
 @dataclass(frozen=True)
@@ -29,10 +30,7 @@ class GroundShading:
     airlight: np.ndarray  # (Hg, W, 3) uint8 haze colour x (1 - transmission)
     wet_darkening: float  # multiply the wet mask by this (0..1) to get the lost albedo fraction
     reflection: np.ndarray | None  # (Hg, W, 3) uint8 sky reflection at mask = 255 (None when dry)
-    glare: np.ndarray | None  # (Hg, GLARE_W, 3) uint8 wet-road glare streak under the sun (None: none)
-
-
-GLARE_HALF_W = 24
+    glare: np.ndarray | None  # (Hg, 2 GLARE_HALF_W + 1, 3) uint8 glare streak under a low sun (or None)
 
 
 def ground_light(weather: Weather) -> np.ndarray:
@@ -46,12 +44,12 @@ def transmission(weather: Weather, dist_m: np.ndarray) -> np.ndarray:
     return np.exp(-weather.haze_per_m * np.asarray(dist_m, dtype=np.float64))
 
 
-def ground_shading(weather: Weather, dist_m: np.ndarray, cos_view: np.ndarray, sun_col_offset_rad: np.ndarray) -> GroundShading:
+def ground_shading(weather: Weather, dist_m: np.ndarray, cos_view: np.ndarray, depression_rad: np.ndarray) -> GroundShading:
     """Shading images of the ground rows.
 
     ``dist_m``: camera-to-ground distance per pixel; ``cos_view``: cosine between the view ray
-    and the ground normal; ``sun_col_offset_rad``: per ground row, the depression angle (used for
-    the glare streak profile).
+    and the ground normal; ``depression_rad``: per ground row, the angle below the horizon (the
+    glare streak's profile).
     """
     t = transmission(weather, dist_m)[..., None]
     gain = np.clip(ground_light(weather)[None, None] * t * GAIN_ONE, 0, 255).astype(np.uint8)
@@ -64,7 +62,7 @@ def ground_shading(weather: Weather, dist_m: np.ndarray, cos_view: np.ndarray, s
         refl = sky * (weather.wetness * fresnel * 1.1)[..., None] * t
         reflection = np.clip(refl, 0, 255).astype(np.uint8)
         if weather.sun_elevation_deg < 20 and weather.cloudiness < 0.9:
-            glare = _glare_strip(weather, sun_col_offset_rad, t[:, :1, 0])
+            glare = _glare_strip(weather, depression_rad, t[:, :1, 0])
     return GroundShading(gain, airlight, WET_DARKENING * weather.wetness, reflection, glare)
 
 
@@ -80,9 +78,6 @@ def _glare_strip(weather: Weather, depression_rad: np.ndarray, t_rows: np.ndarra
     sun = np.array([255, 205, 150]) * np.array(weather.sun_rgb) / max(weather.sun_rgb)
     img = (across * down * ripples * t_rows * strength)[..., None] * sun
     return np.clip(img, 0, 255).astype(np.uint8)
-
-
-BILLBOARD_SUN = 0.4  # share of the sun a camera-facing billboard (zero normal) receives
 
 
 def face_light(weather: Weather, normals: np.ndarray) -> np.ndarray:

@@ -9,6 +9,7 @@ camera; ``always`` faces (camera-facing billboards) skip that test.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -26,6 +27,19 @@ class Mesh:
     sub: np.ndarray  # (T,) draw order inside the object
     always: np.ndarray  # (T,) bool: drawn whatever its normal
     kind: np.ndarray  # (T,) object kind the face belongs to
+
+    @functools.cached_property
+    def light_normal(self) -> np.ndarray:
+        """Normals for shading: zero for ``always`` (billboard) faces."""
+        return self.normal * ~self.always[:, None]
+
+    @functools.cached_property
+    def facing(self) -> np.ndarray:
+        """(6, T): ``[cam_x, cam_y, cam_z, -sx, -sy, -sz] @ facing > 0`` where a face of a scaled
+        instance faces a camera given in the instance's (rotated, unscaled) frame: the normal ``n``
+        dots ``cam - s * v0`` positively (``v0`` the face's first local vertex)."""
+        n, v0 = self.normal, self.verts[:, 0]
+        return np.stack([n[:, 0], n[:, 1], n[:, 2], n[:, 0] * v0[:, 0], n[:, 1] * v0[:, 1], n[:, 2] * v0[:, 2]])
 
     @staticmethod
     def join(parts: list["Mesh"], kind: int = 0) -> "Mesh":
@@ -92,34 +106,37 @@ class Faces:
         return Faces(*(np.concatenate([getattr(p, k) for p in parts]) for k in fields))
 
 
-def instance(mesh: Mesh, kind: np.ndarray, pose: np.ndarray, scale_xyz: np.ndarray, paint: np.ndarray,
-             key: np.ndarray, cam_xyz: np.ndarray | None, fade: np.ndarray | None = None) -> Faces:
-    """Faces facing ``cam_xyz`` (all faces if None) of instances of ``mesh`` at world poses (N, 3) ``(x, y, yaw)``."""
-    c, s = np.cos(pose[:, 2:3]), np.sin(pose[:, 2:3])
-    x, y = pose[:, 0:1], pose[:, 1:2]
-    # Cull with the first vertex and the normal of every (instance, face) ...
-    v0 = mesh.verts[None, :, 0]
-    lx, ly = v0[..., 0] * scale_xyz[:, 0:1], v0[..., 1] * scale_xyz[:, 1:2]
-    n = mesh.normal[None]
-    nx, ny = c * n[..., 0] - s * n[..., 1], s * n[..., 0] + c * n[..., 1]
-    if cam_xyz is None:
-        facing = np.ones(nx.shape, bool)
-    else:
-        facing = (nx * (cam_xyz[0] - x - c * lx + s * ly) + ny * (cam_xyz[1] - y - s * lx - c * ly)
-                  + n[..., 2] * (cam_xyz[2] - v0[..., 2] * scale_xyz[:, 2:3])) > 0
-    i, t = np.nonzero((kind[:, None] == mesh.kind[None]) & (facing | mesh.always[None]))
-    # ... then place the kept faces only.
+def instance(mesh: Mesh, kind: np.ndarray, xy: np.ndarray, cos: np.ndarray, sin: np.ndarray, scale_xyz: np.ndarray,
+             paint: np.ndarray, key: np.ndarray, cam_xyz: np.ndarray | None, fade: np.ndarray | None = None) -> Faces:
+    """World faces of instances (N,) of ``mesh`` at ``xy`` with heading (``cos``, ``sin``), scaled per axis.
+
+    Keeps an instance's faces of its own ``kind`` that face ``cam_xyz`` (all of them if None) or
+    are ``always`` faces.
+    """
+    t_count = len(mesh.sub)
+    keep = kind[:, None] == mesh.kind[None]
+    if cam_xyz is not None:
+        dx, dy = cam_xyz[0] - xy[:, 0], cam_xyz[1] - xy[:, 1]
+        cam_local = np.empty((len(xy), 6))  # the camera in each instance's frame, and minus the scale
+        cam_local[:, 0] = cos * dx + sin * dy
+        cam_local[:, 1] = cos * dy - sin * dx
+        cam_local[:, 2] = cam_xyz[2]
+        np.negative(scale_xyz, out=cam_local[:, 3:])
+        keep &= (cam_local @ mesh.facing > 0) | mesh.always[None]
+    i, t = np.divmod(np.flatnonzero(keep), t_count)
     local = mesh.verts[t]  # (F, 4, 3)
-    ci, si, sc = c[i], s[i], scale_xyz[i]
+    sc = scale_xyz[i]
+    ci, si = cos[i][:, None], sin[i][:, None]
     lx, ly = local[..., 0] * sc[:, 0:1], local[..., 1] * sc[:, 1:2]
     verts = np.empty(local.shape)
-    verts[..., 0] = x[i] + ci * lx - si * ly
-    verts[..., 1] = y[i] + si * lx + ci * ly
+    verts[..., 0] = xy[i, 0:1] + ci * lx - si * ly
+    verts[..., 1] = xy[i, 1:2] + si * lx + ci * ly
     verts[..., 2] = local[..., 2] * sc[:, 2:3]
-    nl = mesh.normal[t]
-    normal = np.column_stack([ci[:, 0] * nl[:, 0] - si[:, 0] * nl[:, 1], si[:, 0] * nl[:, 0] + ci[:, 0] * nl[:, 1],
-                              nl[:, 2]])
-    normal[mesh.always[t]] = 0.0
+    nl = mesh.light_normal[t]
+    normal = np.empty(nl.shape)
+    normal[:, 0] = ci[:, 0] * nl[:, 0] - si[:, 0] * nl[:, 1]
+    normal[:, 1] = si[:, 0] * nl[:, 0] + ci[:, 0] * nl[:, 1]
+    normal[:, 2] = nl[:, 2]
     albedo = np.where(mesh.paint[t, None], paint[i], mesh.albedo[t])
-    fade_f = np.ones(len(i)) if fade is None else fade[i]
-    return Faces(verts, normal, albedo, mesh.emissive[t].copy(), key[i], mesh.sub[t], i, t, fade_f)
+    return Faces(verts, normal, albedo, mesh.emissive[t], key[i], mesh.sub[t], i, t,
+                 np.ones(len(i)) if fade is None else fade[i])

@@ -9,7 +9,7 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-STREAKS_PER_KPX_AT_FULL = 9.0  # streaks per 1000 layer pixels at rain_intensity = 1
+STREAKS_PER_KPX_AT_FULL = 7.0  # streaks per 1000 layer pixels at rain_intensity = 1
 STREAK_SLANT = 0.18  # horizontal drift per pixel of fall
 
 
@@ -23,7 +23,7 @@ def rain_layer(height_px: int, width_px: int, intensity: float, seed: int = 11) 
     x0 = rng.uniform(0, w, n)
     y0 = rng.uniform(0, h, n)
     length = rng.uniform(6, 22, n) * scale
-    value = rng.integers(18, 60, n)
+    value = rng.integers(15, 52, n)
     for x, y, ln, val in zip(x0, y0, length, value):
         cv2.line(layer, (int(x), int(y)), (int(x + ln * STREAK_SLANT), int(y + ln)), int(val), 1, cv2.LINE_AA)
     layer = cv2.GaussianBlur(layer, (3, 3), 0.6)

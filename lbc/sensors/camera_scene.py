@@ -90,19 +90,18 @@ class View:
 
 def _cull(view: View, xy: np.ndarray, radius_m: np.ndarray | float, max_m: float) -> tuple[np.ndarray, np.ndarray]:
     """(indices, distances) of objects (centre, bounding radius) that may be in the view wedge."""
-    d = xy - view.cam_xyz[:2]
     c, s = math.cos(view.yaw_rad), math.sin(view.yaw_rad)
-    ahead = d[:, 0] * c + d[:, 1] * s
-    side = -d[:, 0] * s + d[:, 1] * c
+    ahead, side = np.array([[c, s], [-s, c]]) @ (xy - view.cam_xyz[:2]).T  # camera-aligned, contiguous rows
     dist2 = ahead * ahead + side * side
-    ok = (ahead > -radius_m) & (np.abs(side) < ahead * view.tan_half_fov + radius_m * (1 + view.tan_half_fov))
+    ok = ahead > -radius_m
+    ok &= np.abs(side) < ahead * view.tan_half_fov + radius_m * (1 + view.tan_half_fov)
     ok &= dist2 < (max_m + radius_m) ** 2
     idx = np.flatnonzero(ok)
     return idx, np.sqrt(dist2[idx])
 
 
 def _fade(dist_m: np.ndarray, view_m: float) -> np.ndarray:
-    return np.clip((view_m - dist_m) / FADE_M, 0.0, 1.0)
+    return np.maximum(np.minimum((view_m - dist_m) * (1.0 / FADE_M), 1.0), 0.0)
 
 
 def _stable_palette_index(ids: tuple[str, ...], n_rows: int, n: int) -> np.ndarray:
@@ -113,10 +112,11 @@ def _stable_palette_index(ids: tuple[str, ...], n_rows: int, n: int) -> np.ndarr
 
 @dataclass(frozen=True)
 class StaticFaces:
-    """Faces of static objects with the same mesh (buildings, or signals), world frame, built once."""
+    """Faces of static objects of one kind (buildings, or signals), world frame, placed once."""
 
     verts: np.ndarray  # (O, K, 4, 3)
     normal: np.ndarray  # (O, K, 3)
+    plane: np.ndarray  # (O, K) normal . first vertex: the face is seen from points p with normal . p > plane
     albedo: np.ndarray  # (O, K, 3)
     emissive: np.ndarray  # (K,)
     sub: np.ndarray  # (K,)
@@ -128,25 +128,25 @@ class StaticFaces:
     @staticmethod
     def build(kind: int, pose: np.ndarray, scale_xyz: np.ndarray, paint: np.ndarray, radius_m: np.ndarray,
               view_m: float) -> "StaticFaces":
-        n = len(pose)
-        f = instance(MESHES, np.full(n, kind), pose, scale_xyz, paint, np.zeros(n), None)
-        k = int(np.sum(MESHES.kind == kind))
-        return StaticFaces(f.verts.reshape(n, k, 4, 3), f.normal.reshape(n, k, 3), f.albedo.reshape(n, k, 3),
+        assert not MESHES.always[MESHES.kind == kind].any(), "static meshes have no billboards"
+        n, k = len(pose), int(np.sum(MESHES.kind == kind))
+        f = instance(MESHES, np.full(n, kind), pose[:, :2], np.cos(pose[:, 2]), np.sin(pose[:, 2]), scale_xyz, paint,
+                     np.zeros(n), None)
+        verts, normal = f.verts.reshape(n, k, 4, 3), f.normal.reshape(n, k, 3)
+        return StaticFaces(verts, normal, (normal * verts[:, :, 0]).sum(-1), f.albedo.reshape(n, k, 3),
                            f.emissive[:k].copy(), f.sub[:k].copy(), f.face[:k].copy(), pose[:, :2].copy(),
                            np.asarray(radius_m, float), view_m)
 
-    def visible(self, view: View) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(owner, face, owner distance) of the faces that may be seen from the view."""
-        sel, dist = _cull(view, self.centre_xy, self.radius_m, self.view_m)
-        v0, n = self.verts[sel, :, 0], self.normal[sel]
-        facing = ((view.cam_xyz - v0) * n).sum(-1) > 0
-        o, k = np.nonzero(facing)
-        return sel[o], k, dist[o]
-
     def faces(self, view: View) -> Faces:
-        owner, k, dist = self.visible(view)
-        return Faces(self.verts[owner, k], self.normal[owner, k], self.albedo[owner, k], self.emissive[k].copy(),
-                     dist, self.sub[k], owner, self.face[k], _fade(dist, self.view_m))
+        """Faces that may be seen from the view (object culled to the view wedge, face turned to the camera)."""
+        sel, dist = _cull(view, self.centre_xy, self.radius_m, self.view_m)
+        k_count = len(self.sub)
+        facing = self.normal[sel] @ view.cam_xyz > self.plane[sel]
+        flat = np.flatnonzero(facing)
+        o, k = np.divmod(flat, k_count)
+        owner, d = sel[o], dist[o]
+        return Faces(self.verts[owner, k], self.normal[owner, k], self.albedo[owner, k], self.emissive[k],
+                     d, self.sub[k], owner, self.face[k], _fade(d, self.view_m))
 
 
 def building_faces(rows: np.ndarray) -> StaticFaces:
@@ -213,17 +213,22 @@ def actor_faces(snapshot: WorldSnapshot, view: View) -> Faces:
     """Faces of vehicles and pedestrians (camera-facing billboards), instanced in one pass."""
     veh, ped = snapshot.vehicles, snapshot.pedestrians
     nv, npd = len(veh), len(ped)
-    rows = np.empty((nv + npd, 7))  # x, y, yaw, scale xyz, bounding radius
-    rows[:nv, :5], rows[:nv, 5] = veh[:, :5], 1.0
-    rows[:nv, 6] = 0.5 * np.hypot(veh[:, 3], veh[:, 4])
-    rows[nv:, :2], rows[nv:, 3], rows[nv:, 5], rows[nv:, 6] = ped[:, :2], 1.0, 1.0, 0.6
-    rows[nv:, 4] = np.maximum(ped[:, 4], MIN_PEDESTRIAN_WIDTH_M)
-    sel, dist = _cull(view, rows[:, :2], rows[:, 6], ACTOR_VIEW_M)
-    rows = rows[sel]
+    xy = np.concatenate([veh[:, :2], ped[:, :2]])
+    radius = np.concatenate([0.5 * (veh[:, 3] + veh[:, 4]), np.full(npd, 0.6)])  # >= half the diagonal
+    sel, dist = _cull(view, xy, radius, ACTOR_VIEW_M)
     is_ped = sel >= nv
-    rows[is_ped, 2] = np.arctan2(view.cam_xyz[1] - rows[is_ped, 1], view.cam_xyz[0] - rows[is_ped, 0])
+    xy = xy[sel]
+    scale = np.ones((len(sel), 3))
+    car, walker = sel[~is_ped], sel[is_ped] - nv
+    scale[~is_ped, :2] = veh[car, 3:5]
+    scale[is_ped, 1] = np.maximum(ped[walker, 4], MIN_PEDESTRIAN_WIDTH_M)
+    cos, sin = np.empty(len(sel)), np.empty(len(sel))
+    cos[~is_ped], sin[~is_ped] = np.cos(veh[car, 2]), np.sin(veh[car, 2])
+    to_cam = view.cam_xyz[:2] - xy[is_ped]  # billboards turn to the camera
+    norm = np.sqrt((to_cam * to_cam).sum(1)).clip(1e-6)
+    cos[is_ped], sin[is_ped] = to_cam[:, 0] / norm, to_cam[:, 1] / norm
     kind = np.where(is_ped, PEDESTRIAN, CAR)
-    return instance(MESHES, kind, rows[:, :3], rows[:, 3:6], _paints(snapshot.vehicle_ids, nv, npd)[sel], dist,
+    return instance(MESHES, kind, xy, cos, sin, scale, _paints(snapshot.vehicle_ids, nv, npd)[sel], dist,
                     view.cam_xyz, _fade(dist, ACTOR_VIEW_M))
 
 

@@ -62,8 +62,8 @@ class _Canvas:
 
     SHIFT = 3
 
-    def __init__(self, img: np.ndarray, x0_m: float, y1_m: float, px_per_m: float):
-        self.img, self.x0, self.y1, self.s = img, x0_m, y1_m, px_per_m
+    def __init__(self, img: np.ndarray, x0_m: float, y1_m: float, px_per_m: float, line_type: int = cv2.LINE_AA):
+        self.img, self.x0, self.y1, self.s, self.line_type = img, x0_m, y1_m, px_per_m, line_type
 
     def _px(self, xy: np.ndarray) -> np.ndarray:
         xy = np.asarray(xy, dtype=np.float64)
@@ -72,12 +72,19 @@ class _Canvas:
 
     def polygons(self, polys: list[np.ndarray], colour) -> None:
         if polys:
-            cv2.fillPoly(self.img, [self._px(p) for p in polys], colour, cv2.LINE_AA, self.SHIFT)
+            cv2.fillPoly(self.img, [self._px(p) for p in polys], colour, self.line_type, self.SHIFT)
 
     def polylines(self, lines: list[np.ndarray], colour, width_m: float, closed: bool = False) -> None:
         if lines:
             thick = max(1, int(round(width_m * self.s)))
-            cv2.polylines(self.img, [self._px(l) for l in lines], closed, colour, thick, cv2.LINE_AA, self.SHIFT)
+            cv2.polylines(self.img, [self._px(l) for l in lines], closed, colour, thick, self.line_type, self.SHIFT)
+
+
+def _lut(values: list[int], dtype) -> np.ndarray:
+    """A 256-entry look-up table starting with ``values`` (surface code -> value)."""
+    lut = np.zeros(256, dtype)
+    lut[:len(values)] = values
+    return lut
 
 
 def _noise(shape: tuple[int, int], cell_px: float, rng: np.random.Generator, amp_scale: int = 1) -> np.ndarray:
@@ -164,17 +171,19 @@ def ground_texture(rm: RoadMap) -> GroundTexture:
     rng = np.random.default_rng(12345)
 
     surface = np.zeros((h, w), np.uint8)  # 0 grass, 1 road, 2 sidewalk
-    mat = _Canvas(surface, x0, y1, s)
+    mat = _Canvas(surface, x0, y1, s, cv2.LINE_8)  # labels: no blending
     mat.polygons(rm.sidewalks + rm.walking_areas, 2)
     mat.polygons(rm.junctions + rm.road_quads, 1)
     mat.polygons(rm.crossings, 1)
 
-    rgb = np.array([GRASS_RGB, ASPHALT_RGB, SIDEWALK_RGB], np.uint8)[surface]
-    amp = np.array([14, 5, 4], np.int16)[surface]  # coarse variation per surface, RGB units
-    shade = _noise((h, w), 6 * s, rng, amp_scale=16) * amp // 16
-    shade += rng.integers(-4, 5, (h, w), dtype=np.int16)  # per-texel grain
-    for c in range(3):
-        rgb[..., c] = np.clip(rgb[..., c] + shade, 0, 255)
+    amp = cv2.LUT(surface, _lut([14, 5, 4], np.int16))  # coarse variation per surface, RGB units
+    shade = _noise((h, w), 6 * s, rng, amp_scale=16)
+    shade *= amp
+    shade //= 16
+    grain = rng.integers(-4, 5, (509, 521), dtype=np.int16)  # per-texel grain, tiled (period ~64 m)
+    shade += np.tile(grain, (h // 509 + 1, w // 521 + 1))[:h, :w]
+    rgb = cv2.merge([cv2.add(cv2.LUT(surface, _lut([GRASS_RGB[c], ASPHALT_RGB[c], SIDEWALK_RGB[c]], np.uint8)),
+                             shade, dtype=cv2.CV_8U) for c in range(3)])
     del amp, shade
 
     paint = _Canvas(rgb, x0, y1, s)
@@ -188,13 +197,12 @@ def ground_texture(rm: RoadMap) -> GroundTexture:
     paint.polygons([bar for q in rm.crossings for bar in _zebra_bars(q)], PAINT_RGB)
     paint.polygons(_stop_bars(rm), PAINT_RGB)
 
-    wet_lut = np.array([WET_GRASS, WET_ROAD, WET_SIDEWALK], np.uint8)
-    wet = wet_lut[surface]
+    wet = cv2.LUT(surface, _lut([WET_GRASS, WET_ROAD, WET_SIDEWALK], np.uint8))
     puddles = (_noise((h, w), 3 * s, rng, amp_scale=100) > 55) & (surface == 1)
     wet[puddles] = WET_PUDDLE
     wet = cv2.GaussianBlur(wet, (0, 0), 0.4 * s)
 
-    levels = [np.dstack([rgb, wet])]
+    levels = [cv2.merge([*cv2.split(rgb), wet])]
     del rgb, wet
     for _ in range(1, TEXTURE_LEVELS):
         levels.append(cv2.resize(levels[-1], None, fx=0.5, fy=0.5, interpolation=cv2.INTER_AREA))

@@ -24,6 +24,7 @@ class Collision:
     x_m: float
     y_m: float
     time_s: float
+    ego_speed_mps: float = 0.0  # ~0: the other party ran into the standing ego
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -80,8 +81,10 @@ class ContactTracker:
     def __init__(self) -> None:
         self._current: set[str] = set()
 
-    def update(self, contacts: dict[str, float], ego_xy: tuple[float, float], time_s: float) -> list[Collision]:
-        events = [Collision(key.split(":", 1)[0], key.split(":", 1)[1], round(rel, 3), ego_xy[0], ego_xy[1], time_s)
+    def update(self, contacts: dict[str, float], ego_xy: tuple[float, float], time_s: float,
+               ego_speed_mps: float) -> list[Collision]:
+        events = [Collision(key.split(":", 1)[0], key.split(":", 1)[1], round(rel, 3), ego_xy[0], ego_xy[1], time_s,
+                            round(ego_speed_mps, 3))
                   for key, rel in contacts.items() if key not in self._current]
         self._current = set(contacts)
         return events

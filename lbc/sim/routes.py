@@ -65,6 +65,21 @@ class Route:
                 return j.command if s_m >= j.s_entry_m - COMMAND_LOOKAHEAD_M else Command.FOLLOW
         return Command.FOLLOW
 
+    def project_points(self, points_xy: np.ndarray, s_lo_m: float, s_hi_m: float) -> tuple[np.ndarray, np.ndarray]:
+        """(arc length, distance) of each point's closest point on the route between s_lo and s_hi."""
+        lo = max(int(np.searchsorted(self.s_m, s_lo_m)) - 1, 0)
+        hi = min(int(np.searchsorted(self.s_m, s_hi_m)) + 1, len(self.s_m) - 1)
+        a, d = self.xy[lo:hi], self.xy[lo + 1:hi + 1] - self.xy[lo:hi]
+        pts = np.asarray(points_xy, dtype=np.float64).reshape(-1, 2)
+        if len(a) == 0 or len(pts) == 0:
+            return np.full(len(pts), np.inf), np.full(len(pts), np.inf)
+        seg_len2 = np.maximum((d * d).sum(1), 1e-12)
+        t = np.clip(((pts[:, None, :] - a[None]) * d[None]).sum(2) / seg_len2, 0.0, 1.0)  # (N, S)
+        dist = np.linalg.norm(a[None] + t[..., None] * d[None] - pts[:, None, :], axis=2)
+        k = dist.argmin(1)
+        rows = np.arange(len(pts))
+        return self.s_m[lo + k] + t[rows, k] * np.sqrt(seg_len2[k]), dist[rows, k]
+
     def point_at(self, s_m: float) -> tuple[float, float, float]:
         """(x, y, yaw) on the route at arc length ``s_m``."""
         s = float(np.clip(s_m, 0.0, self.length_m))

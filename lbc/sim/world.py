@@ -14,6 +14,7 @@ import numpy as np
 
 from lbc.errors import LbcError, choose
 from lbc.geometry import CONTROL_DT_S, sumo_angle_from_yaw, wrap_angle, yaw_from_sumo_angle
+from lbc.sim.autopilot import PedestrianGuard
 from lbc.sim.ego import Control, VehicleModel, control_from_motion, step_bicycle
 from lbc.sim.events import Collision, ContactTracker, RedLightViolation, find_contacts, static_contacts
 from lbc.sim.roadmap import CAR_CLASS, RoadMap, load_roadmap
@@ -101,6 +102,7 @@ class World:
                                      self.cfg.traffic.jaywalk_share, self.rng)
         self.population.replenish(self._pose[:2])
         self.tracker = RouteTracker(self.route)
+        self.guard = PedestrianGuard(self.cfg.vehicle.length_m, self.cfg.vehicle.width_m)
         self.contacts = ContactTracker()
         self.distance_m = 0.0
         self.step_count = 0
@@ -179,7 +181,11 @@ class World:
         libsumo.simulationStep()
         self.step_count += 1
         lost = self._read_state()
-        if self.cfg.ego_driver == "autopilot":
+        if self.cfg.ego_driver == "autopilot" and not lost:
+            s_now, _ = self.tracker.project(self._pose[:2])
+            hold = self.guard.update(self.route, s_now, self._speed, self._pedestrians)
+            if hold is not None:
+                libsumo.vehicle.setSpeed(EGO_ID, 0.0 if hold else -1.0)
             yaw_rate = wrap_angle(self._pose[2] - prev_yaw) / CONTROL_DT_S
             self.applied = control_from_motion(prev_speed, self._speed, yaw_rate, self.cfg.vehicle, CONTROL_DT_S)
         step_m = math.dist(prev_xy, self._pose[:2])
@@ -239,7 +245,7 @@ class World:
         contacts = {f"vehicle:{self._vehicle_ids[i]}": r for i, r in find_contacts(ego_row, self._vehicles).items()}
         contacts.update({f"pedestrian:{self._ped_ids[i]}": r for i, r in find_contacts(ego_row, self._pedestrians).items()})
         contacts.update(static_contacts(ego_row, self.roadmap))
-        collisions = tuple(self.contacts.update(contacts, self._pose[:2], t))
+        collisions = tuple(self.contacts.update(contacts, self._pose[:2], t, self._speed))
         red = []
         half = 0.5 * self.cfg.vehicle.length_m
         for j in route.junctions:

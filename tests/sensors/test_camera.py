@@ -14,7 +14,7 @@ from lbc.sensors.camera import (PIXEL_CENTRE_OFFSET, CameraConfig, CameraRendere
 from lbc.sensors.camera_demo import demo_snapshot, pose_before_stop_line
 from lbc.sensors.camera_texture import ground_texture
 from lbc.sensors.weather import WEATHERS
-from lbc.sim.snapshot import SIGNAL_GREEN, SIGNAL_RED
+from lbc.sim.snapshot import SIGNAL_GREEN, SIGNAL_RED, WorldSnapshot
 
 CFG = CameraConfig()
 
@@ -194,3 +194,15 @@ def test_objects_at_and_behind_the_camera_do_not_break_the_image(town01_map, ren
     ahead = empty_scene(town01_map, pose)
     # A car straddling the camera fills much of the view, but the sky far up-left stays sky.
     assert np.abs(img.astype(int) - renderer.render(ahead)).mean() > 5
+
+
+def test_empty_world_and_other_mountings_render(town01_map):
+    snap = empty_scene(town01_map, straight_pose(town01_map))
+    bare = WorldSnapshot(town="town01", weather="WetSunset", time_s=0.0, ego=snap.ego, vehicles=np.zeros((0, 6)),
+                         pedestrians=np.zeros((0, 6)), signals=np.zeros((0, 4)), route_xy=np.zeros((0, 2)), command=4)
+    assert CameraRenderer(town01_map).render(bare).shape == (160, 384, 3)
+    down = CameraRenderer(town01_map, CameraConfig(pitch_deg=-10.0, mount_z_m=2.0)).render(snap)
+    level = CameraRenderer(town01_map).render(snap)
+    assert down.shape == level.shape
+    # Looking down shows more road: the horizon (sky/ground boundary) moves up the image.
+    assert down[:40].astype(int)[..., 2].mean() < level[:40].astype(int)[..., 2].mean()
