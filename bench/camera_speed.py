@@ -1,7 +1,7 @@
 """Camera render speed on a town with actors placed on its lanes and sidewalks; prints JSON.
 
     python bench/camera_speed.py [--town town01] [--vehicles 100] [--pedestrians 250] [--frames 300]
-                                 [--weathers ClearNoon,WetNoon,...] [--threads 1,0]
+                                 [--weathers ClearNoon,WetNoon,...] [--threads 1,0] [--size 384x160]
 
 ``ms_per_frame[threads][weather]``: mean of ``CameraRenderer.render`` (with p50/p95) over ego
 poses spread over the town's lanes; ``threads`` is ``cv2.setNumThreads`` (0 = OpenCV's default).
@@ -53,9 +53,11 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--weathers", default="ClearNoon,WetNoon,HardRainNoon,ClearSunset,SoftRainSunset")
     ap.add_argument("--threads", default="1,0", help="comma-separated cv2.setNumThreads values (0 = default)")
+    ap.add_argument("--size", default="384x160", help="image WIDTHxHEIGHT in pixels")
     args = ap.parse_args()
     rm = load_roadmap(resolve_town(args.town).net_path)
-    cfg = CameraConfig()
+    width, height = (int(v) for v in args.size.lower().split("x"))
+    cfg = CameraConfig(width_px=width, height_px=height)
     t0 = time.perf_counter()
     renderer = CameraRenderer(rm, cfg)
     static_ms = (time.perf_counter() - t0) * 1e3

@@ -106,6 +106,26 @@ def cmd_train(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_benchmark(args: argparse.Namespace) -> int:
+    from lbc.bench.runner import BenchmarkConfig, run_benchmark
+
+    if args.episodes is not None and args.episodes <= 0:
+        raise LbcError(f"--episodes must be positive, got {args.episodes}")
+    cfg = BenchmarkConfig(suite=args.suite, town=args.town, agent=args.agent,
+                          checkpoint=str(args.checkpoint) if args.checkpoint else None, label=args.label,
+                          tasks=args.tasks, weathers=args.weathers, seeds=args.seeds, add_signals=not args.keep_net)
+    print(json.dumps(run_benchmark(cfg, args.out, workers=args.workers, episodes=args.episodes,
+                                   progress=not args.quiet)))
+    return 0
+
+
+def cmd_report(args: argparse.Namespace) -> int:
+    from lbc.bench.report import write_report
+
+    print(write_report(list(args.dirs), args.out))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     from lbc.agents.registry import AGENT_NAMES
 
@@ -157,6 +177,28 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--workers", type=int, default=1, help="data-loader worker processes (0 = in the main process)")
     t.add_argument("--quiet", action="store_true", help="no progress bars")
     t.set_defaults(func=cmd_train)
+
+    k = sub.add_parser("benchmark", help="run an agent on CoRL2017 or NoCrash; one JSON line per episode; resumable",
+                       formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    k.add_argument("--agent", default="autopilot", help=f"agent: {', '.join(AGENT_NAMES)}")
+    k.add_argument("--checkpoint", type=Path, default=None, help="model.pt of a learned agent")
+    k.add_argument("--label", default=None, help="name in the report (default: LBC, PV, AT or direct by agent)")
+    k.add_argument("--suite", default="nocrash", help="corl2017 or nocrash")
+    k.add_argument("--tasks", default=None, help="comma list of the suite's tasks (default: all)")
+    k.add_argument("--town", default="town02", help="built-in town or a SUMO .net.xml")
+    k.add_argument("--keep-net", action="store_true", help="do not add signals to a net that has none")
+    k.add_argument("--weathers", default="test", help="train, test, all, or a comma list of weather names")
+    k.add_argument("--seeds", type=int, default=3, help="seeds per route and weather")
+    k.add_argument("--workers", type=int, default=1, help="parallel worker processes (one SUMO each)")
+    k.add_argument("--episodes", type=int, default=None, help="run only the first N episodes of the selection")
+    k.add_argument("--out", type=Path, required=True, help="results folder (rerun to resume)")
+    k.add_argument("--quiet", action="store_true", help="no progress bar")
+    k.set_defaults(func=cmd_benchmark)
+
+    r = sub.add_parser("report", help="tables, charts and maps from benchmark folders")
+    r.add_argument("dirs", nargs="+", type=Path, help="benchmark output folders")
+    r.add_argument("--out", type=Path, default=Path("report"), help="folder for report.md, CSVs and PNGs")
+    r.set_defaults(func=cmd_report)
 
     b = sub.add_parser("bench", help="speed benchmarks (JSON)")
     bsub = b.add_subparsers(dest="bench", required=True)

@@ -130,14 +130,17 @@ class UrbanDriveEnv(gym.Env):
         if unknown:
             raise LbcError(f"unknown reset options {sorted(unknown)}; valid: {', '.join(RESET_OPTIONS)}")
         wcfg = self.world.cfg
-        if "town" in options or "traffic" in options:
-            traffic = options.get("traffic", wcfg.traffic)
-            if isinstance(traffic, str):
-                traffic = TrafficConfig(level=traffic)
-            wcfg = dataclasses.replace(wcfg, town=options.get("town", wcfg.town), traffic=traffic)
+        traffic = options.get("traffic", wcfg.traffic)
+        if isinstance(traffic, str):
+            traffic = dataclasses.replace(wcfg.traffic, level=traffic, vehicles=None, pedestrians=None)
+        town = options.get("town", wcfg.town)
+        if town != wcfg.town or traffic != wcfg.traffic:
+            wcfg = dataclasses.replace(wcfg, town=town, traffic=traffic)
+            old_map = self.world.roadmap
             self.world.close()
             self.world = World(wcfg)
-            self._make_renderers()
+            if self.world.roadmap is not old_map:  # same town: keep the (costly) sensor set-up
+                self._make_renderers()
         weather = choose("weather", options.get("weather", wcfg.weather), WEATHERS)
         sim_seed = int(self.np_random.integers(0, 2**31 - 1))
         route = self._route_from_option(options["route"]) if "route" in options else None

@@ -1,6 +1,10 @@
 """Front RGB camera without OpenGL: perspective-correct ground by remapping a top-down town
 texture, objects as shaded prisms filled far-to-near, weather as parameters of the same pass.
 
+Modules: camera_geometry (projection), camera_texture (top-down town), camera_ground (ground
+remap + shading), camera_sky, camera_meshes + camera_scene (objects as quads), camera_raster
+(clip, project, fill), camera_light (sun, haze, wet road), camera_rain.
+
 Conventions (see :mod:`lbc.sensors.camera_geometry`): continuous pixel coordinates, the centre
 of pixel (col i, row j) is ``(i + 0.5, j + 0.5)``; ``(c_x, c_y) = (w/2, h/2)``; mount in the ego
 frame (x forward, y left, z up from the ground under the vehicle centre); pitch > 0 looks up.
@@ -18,9 +22,9 @@ import numpy as np
 from lbc.errors import LbcError
 from lbc.sensors import camera_geometry as cg
 from lbc.sensors.camera_ground import GroundView
-from lbc.sensors.camera_light import GroundShading, shade_faces
-from lbc.sensors.camera_rain import add_rain, rain_layer
+from lbc.sensors.camera_light import FaceLight, GroundShading, shade_faces
 from lbc.sensors.camera_meshes import Faces
+from lbc.sensors.camera_rain import add_rain, rain_layer
 from lbc.sensors.camera_raster import fill_polys, project_quads
 from lbc.sensors.camera_scene import (HEAD_DEPTH_M, LAMP_Z_M, StaticFaces, View, actor_faces, building_faces,
                                       lit_signal_faces, signal_faces, signal_poles)
@@ -90,13 +94,19 @@ def pixel_to_ground(uv: np.ndarray, cfg: CameraConfig = CameraConfig()) -> np.nd
 @dataclass(frozen=True)
 class _WeatherAssets:
     weather: Weather
+    light: FaceLight
     sky: np.ndarray
     shading: GroundShading
     rain: np.ndarray | None
 
 
 class CameraRenderer:
-    """Renders :class:`WorldSnapshot` s of one town; everything static is prepared here once."""
+    """Renders :class:`WorldSnapshot` s of one town; everything static is prepared here once.
+
+    Static: the ground texture (shared per road map), each pixel's ground point and mip band,
+    the sky map, building and signal faces. Per weather (on first use): sky panorama, ground
+    shading images, rain layer. Holds work buffers: use one renderer per thread.
+    """
 
     def __init__(self, roadmap: RoadMap, cfg: CameraConfig = CameraConfig()):
         self.roadmap, self.cfg = roadmap, cfg
@@ -108,7 +118,7 @@ class CameraRenderer:
         self.texture: GroundTexture = ground_texture(roadmap)
         self._ground = GroundView(rays, self._mount, self.f_px, self.texture)
         self.horizon_row = self._ground.horizon_row  # rows above it show sky
-        self._sky_map: SkyMap = sky_map(rays[:self.horizon_row], self.f_px)
+        self._sky_map: SkyMap = sky_map(self.horizon_row, cfg.width_px, self.f_px, self.cx, self.cy, self._axes)
         self._buildings = building_faces(roadmap.buildings)
         self._kerbs = {(round(s.x_m, 1), round(s.y_m, 1)): self._kerb_offset(s) for s in roadmap.stop_lines}
         self._signal_cache: tuple[np.ndarray, np.ndarray, StaticFaces] | None = None
@@ -128,7 +138,7 @@ class CameraRenderer:
             w = weather_params(name)
             shading = self._ground.shading(w)
             rain = rain_layer(self.cfg.height_px, self.cfg.width_px, w.rain_intensity) if w.rain_intensity > 0 else None
-            assets = _WeatherAssets(w, sky_panorama(w, self._sky_map), shading, rain)
+            assets = _WeatherAssets(w, FaceLight.of(w), sky_panorama(w, self._sky_map), shading, rain)
             self._assets[name] = assets
         return assets
 
@@ -158,25 +168,25 @@ class CameraRenderer:
         render_sky(img[:self.horizon_row], assets.sky, self._sky_map, pose[2])
         if self.horizon_row < img.shape[0]:
             self._ground.render(img[self.horizon_row:], pose, assets.shading, assets.weather, self.f_px, self.cx)
-        self._render_objects(img, snapshot, assets.weather)
+        self._render_objects(img, snapshot, assets)
         if assets.rain is not None:
             add_rain(img, assets.rain, snapshot.time_s)
         return img
 
-    def _render_objects(self, img: np.ndarray, snapshot: WorldSnapshot, weather: Weather) -> None:
+    def _render_objects(self, img: np.ndarray, snapshot: WorldSnapshot, assets: _WeatherAssets) -> None:
         pose = snapshot.ego.pose
         a, b = cg.world_to_camera_matrix(pose, self._mount, self._axes)
         view = View(-a.T @ b, pose[2], (self.cfg.width_px / 2) / self.f_px, self.f_px)  # a is orthonormal
         signal_set = self._signals(snapshot.signals)[1]
         faces = Faces.concat([self._buildings.faces(view), actor_faces(snapshot, view),
-                              lit_signal_faces(signal_set, snapshot.signals[:, 3], view, weather.wetness)])
+                              lit_signal_faces(signal_set, snapshot.signals[:, 3], view, assets.weather.wetness)])
         if len(faces.key) == 0:
             return
         cam = cv2.transform(faces.verts.reshape(-1, 1, 3), np.hstack([a, b[:, None]])).reshape(-1, 4, 3)
         kept, polys = project_quads(cam, self.f_px, self.cx, self.cy, self.cfg.width_px, self.cfg.height_px)
         if len(kept) == 0:
             return
-        colours = shade_faces(weather, faces.albedo[kept], faces.normal[kept], faces.emissive[kept],
+        colours = shade_faces(assets.light, faces.albedo[kept], faces.normal[kept], faces.emissive[kept],
                               faces.key[kept], faces.fade[kept])
         sub = faces.sub[kept]
         # Ground decals first, then objects far to near, the parts of one object in their order.

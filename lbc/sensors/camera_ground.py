@@ -36,7 +36,12 @@ class GroundView:
         self.cos_view = mount_xyz[2] / self.dist_m  # cosine between view ray and ground normal
         self.depression_rad = np.arcsin(np.clip(self.cos_view[:, w // 2], 0, 1))  # per row, at the centre
         self.bands = self._mip_bands(hit[:, w // 2, 0], t[:, w // 2] / f_px)
-        self._buf = np.empty(self.ground_xy.shape[:2] + (4,), np.uint8)  # RGB + wet mask
+        # Per-frame work buffers, allocated once (the camera runs in a loop with a simulator).
+        hg = self.ground_xy.shape[0]
+        self._buf = np.empty((hg, w, 4), np.uint8)  # RGB + wet mask
+        self._maps = [(np.empty((r1 - r0, w, 2), np.float32), np.empty((r1 - r0, w, 2), np.int16),
+                       np.empty((r1 - r0, w), np.uint16)) for r0, r1, _ in self.bands]
+        self._mask1, self._wet, self._tmp = np.empty((hg, w), np.uint8), np.empty((hg, w, 3), np.uint8), np.empty((hg, w, 3), np.uint8)
 
     def _mip_bands(self, forward_m: np.ndarray, lateral_m_per_px: np.ndarray) -> list[tuple[int, int, int]]:
         """Row bands (r0, r1, level) counted from the horizon row: the texel matches the pixel footprint."""
@@ -59,17 +64,17 @@ class GroundView:
     def render(self, g: np.ndarray, pose: tuple[float, float, float], sh: GroundShading, weather: Weather,
                f_px: float, cx: float) -> None:
         """Fill the ground rows ``g`` (Hg, W, 3) for an ego at world ``pose``."""
-        tex, buf = self.texture, self._buf
-        for r0, r1, level in self.bands:
-            maps = cv2.transform(self.ground_xy[r0:r1], tex.ego_to_texel(level, pose))
-            map1, map2 = cv2.convertMaps(maps, None, cv2.CV_16SC2)  # fixed point: faster remap
+        tex, buf, tmp = self.texture, self._buf, self._tmp
+        for (r0, r1, level), (maps, map1, map2) in zip(self.bands, self._maps):
+            cv2.transform(self.ground_xy[r0:r1], tex.ego_to_texel(level, pose), dst=maps)
+            cv2.convertMaps(maps, None, cv2.CV_16SC2, dstmap1=map1, dstmap2=map2)  # fixed point: faster remap
             cv2.remap(tex.levels[level], map1, map2, cv2.INTER_LINEAR, dst=buf[r0:r1], borderMode=cv2.BORDER_REPLICATE)
         cv2.cvtColor(buf, cv2.COLOR_RGBA2RGB, dst=g)
         cv2.multiply(g, sh.gain, dst=g, scale=1.0 / GAIN_ONE)
         if sh.reflection is not None:  # wet: darken by the wet mask, add the sky's reflection
-            wet = cv2.cvtColor(cv2.extractChannel(buf, 3), cv2.COLOR_GRAY2RGB)
-            cv2.subtract(g, cv2.multiply(g, wet, scale=sh.wet_darkening / 255.0), dst=g)
-            cv2.add(g, cv2.multiply(wet, sh.reflection, scale=1.0 / 255.0), dst=g)
+            wet = cv2.cvtColor(cv2.extractChannel(buf, 3, dst=self._mask1), cv2.COLOR_GRAY2RGB, dst=self._wet)
+            cv2.subtract(g, cv2.multiply(g, wet, dst=tmp, scale=sh.wet_darkening / 255.0), dst=g)
+            cv2.add(g, cv2.multiply(wet, sh.reflection, dst=tmp, scale=1.0 / 255.0), dst=g)
             if sh.glare is not None:
                 _add_glare(g, wet, sh.glare, weather, pose[2], f_px, cx)
         cv2.add(g, sh.airlight, dst=g)

@@ -19,7 +19,6 @@ WET_DARKENING = 0.6  # fraction of the albedo lost by a fully wet, mirror-like s
 WATER_F0 = 0.03  # Fresnel reflectance of water at normal incidence
 EMISSIVE_FOG_GLOW = 0.4  # lamps keep this share of their light through haze
 GLARE_HALF_W = 24  # half width (px) of the low sun's glare streak on a wet road
-BILLBOARD_SUN = 0.4  # share of the sun a camera-facing billboard (zero normal) receives
 
 
 @dataclass(frozen=True)
@@ -80,24 +79,37 @@ def _glare_strip(weather: Weather, depression_rad: np.ndarray, t_rows: np.ndarra
     return np.clip(img, 0, 255).astype(np.uint8)
 
 
-def face_light(weather: Weather, normals: np.ndarray) -> np.ndarray:
-    """Light (F, 3) on faces with unit world normals (F, 3); a zero normal is a camera-facing billboard."""
-    cos = np.maximum(normals @ np.asarray(weather.sun_direction), 0.0)
-    cos[~normals.any(axis=1)] = BILLBOARD_SUN
-    return np.asarray(weather.ambient_rgb)[None] + cos[:, None] * np.asarray(weather.sun_rgb)[None]
+@dataclass(frozen=True)
+class FaceLight:
+    """A weather's light as arrays, for shading many faces at once."""
+
+    sun_dir: np.ndarray  # (3,) towards the sun
+    sun_rgb: np.ndarray  # (3,)
+    ambient_rgb: np.ndarray  # (3,)
+    haze_rgb: np.ndarray  # (3,)
+    haze_per_m: float
+
+    @staticmethod
+    def of(weather: Weather) -> "FaceLight":
+        return FaceLight(np.array(weather.sun_direction), np.array(weather.sun_rgb), np.array(weather.ambient_rgb),
+                         np.array(weather.haze_rgb, float), weather.haze_per_m)
 
 
-def shade_faces(weather: Weather, albedo: np.ndarray, normals: np.ndarray, emissive: np.ndarray,
-                dist_m: np.ndarray, fade: np.ndarray | None = None) -> np.ndarray:
-    """Final colours (F, 3) uint8 of faces: albedo x light, lamps self-lit, hazed by distance.
+def shade_faces(light: FaceLight, albedo: np.ndarray, normals: np.ndarray, emissive: np.ndarray,
+                dist_m: np.ndarray, fade: np.ndarray) -> np.ndarray:
+    """Final colours (F, 3) uint8 of faces: albedo x (ambient + sun x cos), lamps self-lit, hazed by distance.
 
+    ``normals``: world, unit for real faces (billboards carry a short upward one, see the meshes);
     ``fade`` (F,) scales the haze transmission (0 = the haze colour), for objects at the view limit.
     """
-    lit = albedo * face_light(weather, normals)
-    lit = np.where(emissive[:, None], albedo, lit)
-    t = transmission(weather, dist_m)[:, None]
-    t = np.where(emissive[:, None], t + (1 - t) * EMISSIVE_FOG_GLOW, t)
-    if fade is not None:
-        t = t * fade[:, None]
-    out = lit * t + np.asarray(weather.haze_rgb)[None] * (1 - t)
-    return np.clip(out, 0, 255).astype(np.uint8)
+    cos = normals @ light.sun_dir
+    np.maximum(cos, 0.0, out=cos)
+    lit = albedo * (light.ambient_rgb + cos[:, None] * light.sun_rgb)
+    t = np.exp(dist_m * -light.haze_per_m)
+    if emissive.any():
+        lit[emissive] = albedo[emissive]
+        t[emissive] += (1 - t[emissive]) * EMISSIVE_FOG_GLOW
+    t *= fade
+    out = light.haze_rgb + (lit - light.haze_rgb) * t[:, None]
+    np.clip(out, 0, 255, out=out)
+    return out.astype(np.uint8)

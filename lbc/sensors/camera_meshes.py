@@ -14,6 +14,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+BILLBOARD_SUN_SHARE = 0.5  # a billboard receives this share of the sun's elevation term
+
 
 @dataclass(frozen=True)
 class Mesh:
@@ -30,8 +32,9 @@ class Mesh:
 
     @functools.cached_property
     def light_normal(self) -> np.ndarray:
-        """Normals for shading: zero for ``always`` (billboard) faces."""
-        return self.normal * ~self.always[:, None]
+        """Normals for shading: billboards (``always`` faces) get a short upward one, i.e. a share of
+        the sun that grows with its elevation, whatever its azimuth."""
+        return np.where(self.always[:, None], np.array([0.0, 0.0, BILLBOARD_SUN_SHARE]), self.normal)
 
     @functools.cached_property
     def facing(self) -> np.ndarray:
@@ -91,7 +94,7 @@ class Faces:
     """Visible faces in world coordinates with their material."""
 
     verts: np.ndarray  # (F, 4, 3)
-    normal: np.ndarray  # (F, 3) unit; zeros for billboards
+    normal: np.ndarray  # (F, 3) unit normals for shading (billboards: see Mesh.light_normal)
     albedo: np.ndarray  # (F, 3)
     emissive: np.ndarray  # (F,) bool
     key: np.ndarray  # (F,) painter key: larger is drawn first
@@ -100,10 +103,11 @@ class Faces:
     face: np.ndarray  # (F,) index of the face in its mesh (-1: none)
     fade: np.ndarray  # (F,) 1 = seen through the haze as usual .. 0 = lost in it (objects at the view limit)
 
+    FIELDS = ("verts", "normal", "albedo", "emissive", "key", "sub", "instance", "face", "fade")
+
     @staticmethod
     def concat(parts: list["Faces"]) -> "Faces":
-        fields = ("verts", "normal", "albedo", "emissive", "key", "sub", "instance", "face", "fade")
-        return Faces(*(np.concatenate([getattr(p, k) for p in parts]) for k in fields))
+        return Faces(*(np.concatenate([getattr(p, k) for p in parts]) for k in Faces.FIELDS))
 
 
 def instance(mesh: Mesh, kind: np.ndarray, xy: np.ndarray, cos: np.ndarray, sin: np.ndarray, scale_xyz: np.ndarray,

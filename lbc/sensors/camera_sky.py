@@ -2,7 +2,8 @@
 
 The panorama's columns are world azimuth (counter-clockwise, ``cols_per_rad`` per radian),
 its rows elevation from the horizon up. A camera yaw selects a window by integer column
-offset (free slicing), so the per-frame cost is one small ``cv2.remap``.
+offset (free slicing). The sky has no sharp detail, so it is sampled at 1/SKY_DOWNSAMPLE of
+the image resolution and upscaled: one tiny ``cv2.remap`` and one ``cv2.resize`` per frame.
 """
 
 from __future__ import annotations
@@ -13,19 +14,22 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from lbc.sensors.camera_geometry import pixel_rays_ego
 from lbc.sensors.weather import Weather
 
 CLOUD_HEIGHT = 1.0  # clouds live on a plane at this (unitless) height: perspective-correct cover
 CLOUD_CELL = 0.35  # feature size on that plane
 _HORIZON_BAND_RAD = math.radians(2.5)  # the sky fades into the haze colour below this elevation
+SKY_DOWNSAMPLE = 4
 
 
 @dataclass(frozen=True)
 class SkyMap:
     """Fixed sampling map of the sky rows of the image into a panorama window."""
 
-    map1: np.ndarray  # CV_16SC2 integer map for rows [0, rows) (nearest sampling)
-    rows: int
+    map1: np.ndarray  # CV_16SC2 integer map of the low-resolution sky (nearest sampling)
+    rows: int  # sky rows of the full image
+    width: int  # columns of the full image
     cols_per_rad: float
     pano_cols: int  # columns of a full turn
     window_cols: int  # columns of the window the map reads
@@ -46,21 +50,24 @@ def sky_gradient(weather: Weather, elevation_rad: np.ndarray) -> np.ndarray:
     return horizon + (top - horizon) * t
 
 
-def sky_map(rays_ego: np.ndarray, f_px: float) -> SkyMap:
-    """Map for sky rays ``(rows, W, 3)`` (ego frame, pointing at or above the horizon)."""
-    rows = rays_ego.shape[0]
+def sky_map(rows: int, width: int, f_px: float, cx: float, cy: float, axes: np.ndarray) -> SkyMap:
+    """Map of the top ``rows`` image rows (at or above the horizon) for a camera with these intrinsics/axes."""
+    hs, ws = -(-rows // SKY_DOWNSAMPLE), -(-width // SKY_DOWNSAMPLE)
+    u, v = np.meshgrid((np.arange(ws) + 0.5) * width / ws, (np.arange(hs) + 0.5) * rows / max(hs, 1))
+    rays_ego = pixel_rays_ego(np.stack([u, v], axis=-1), f_px, cx, cy, axes)
+    f_px = f_px * ws / width  # low-resolution pixels per radian
     az = np.arctan2(rays_ego[..., 1], rays_ego[..., 0])  # relative to the camera yaw
     el = np.arctan2(rays_ego[..., 2], np.hypot(rays_ego[..., 0], rays_ego[..., 1]))
     cols_per_rad = rows_per_rad = f_px
     pano_cols = int(round(2 * math.pi * cols_per_rad))
     left = float(az.min()) - 2.0 / cols_per_rad if rows else 0.0
-    width = int(math.ceil((float(az.max()) - left) * cols_per_rad)) + 3 if rows else 1
+    win_cols = int(math.ceil((float(az.max()) - left) * cols_per_rad)) + 3 if rows else 1
     el_max = float(el.max()) if rows else 0.0
     pano_rows = int(math.ceil(el_max * rows_per_rad)) + 3
     mx = ((az - left) * cols_per_rad).astype(np.float32)
     my = ((el_max - el) * rows_per_rad + 1.0).astype(np.float32)
     map1 = cv2.convertMaps(mx, my, cv2.CV_16SC2, nninterpolation=True)[0] if rows else np.zeros((0, 0, 2), np.int16)
-    return SkyMap(map1, rows, cols_per_rad, pano_cols, min(width, pano_cols), left, pano_rows,
+    return SkyMap(map1, rows, width, cols_per_rad, pano_cols, min(win_cols, pano_cols), left, pano_rows,
                   rows_per_rad, el_max)
 
 
@@ -115,5 +122,5 @@ def render_sky(out_rows: np.ndarray, pano: np.ndarray, sm: SkyMap, yaw_rad: floa
         return
     start = sm.window_start(yaw_rad)
     window = pano[:, start:start + sm.window_cols]
-    # Nearest is enough: the panorama has about one texel per image pixel and no sharp detail.
-    cv2.remap(window, sm.map1, None, cv2.INTER_NEAREST, dst=out_rows, borderMode=cv2.BORDER_REPLICATE)
+    small = cv2.remap(window, sm.map1, None, cv2.INTER_NEAREST, borderMode=cv2.BORDER_REPLICATE)
+    cv2.resize(small, (sm.width, sm.rows), dst=out_rows, interpolation=cv2.INTER_LINEAR)

@@ -7,9 +7,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from lbc.sim.roadmap import RoadMap
 from lbc.sim.routes import Route
 
-MARGIN_M = 1.2  # lateral clearance beyond the ego's half width
+MARGIN_M = 0.5  # lateral clearance beyond the ego's half width (a kerbside pedestrian is ~2 m off the lane centre)
+WAITING_MARGIN_M = 0.35  # pedestrians standing at a kerb corner count only when the ego would touch them
 REACTION_M = 6.0  # stop this far short of a pedestrian (beyond braking distance)
 COMFORT_DECEL_MPS2 = 4.0
 PREDICT_S = (0.0, 0.5, 1.0, 1.5, 2.0)  # pedestrian positions checked along their current velocity
@@ -24,21 +26,44 @@ class PedestrianGuard:
         self.clear_steps = RELEASE_STEPS
         self.active = False
 
-    def hazard(self, route: Route, s_m: float, speed_mps: float, pedestrians: np.ndarray) -> bool:
-        """A pedestrian now or soon inside the route corridor ahead (braking distance + margin)."""
+    def hazard(self, route: Route, s_m: float, speed_mps: float, pedestrians: np.ndarray, roadmap: RoadMap,
+               waiting: np.ndarray | None = None) -> bool:
+        """A pedestrian now or soon on the carriageway inside the route corridor ahead (braking distance +
+        margin). ``waiting`` marks pedestrians standing on a kerb corner: they count only if the ego's
+        path passes close enough to touch them (tight turns in SUMO sweep over the corner)."""
         if len(pedestrians) == 0:
             return False
         front = s_m + self.half_length
         reach = speed_mps ** 2 / (2 * COMFORT_DECEL_MPS2) + REACTION_M
+        if waiting is not None and waiting.any() and self._body_sweeps(route, front, reach, pedestrians[waiting, :2]):
+            return True
+        if waiting is not None and waiting.any():
+            pedestrians = pedestrians[~waiting]
+            if len(pedestrians) == 0:
+                return False
         vel = np.stack([np.cos(pedestrians[:, 2]), np.sin(pedestrians[:, 2])], axis=1) * pedestrians[:, 5:6]
         pts = np.concatenate([pedestrians[:, :2] + vel * t for t in PREDICT_S])
         s, dist = route.project_points(pts, s_m - self.half_length, front + reach)
         inside = (s > s_m - self.half_length) & (s < front + reach) & (dist < self.half_width + MARGIN_M)
-        return bool(inside.any())
+        return bool((inside & roadmap.on_carriageway(pts)).any())
 
-    def update(self, route: Route, s_m: float, speed_mps: float, pedestrians: np.ndarray) -> bool | None:
+    def _body_sweeps(self, route: Route, front_s_m: float, reach_m: float, points: np.ndarray) -> bool:
+        """Whether the ego's body, following the route bumper-first over the next ``reach_m``, passes
+        within touching distance of ``points`` (the body is the chord rear -> front: it cuts corners)."""
+        length = 2 * self.half_length
+        ss = np.arange(front_s_m, front_s_m + reach_m, 1.0)
+        fronts = np.array([route.point_at(x)[:2] for x in ss])
+        rears = np.array([route.point_at(x - length)[:2] for x in ss])
+        d = fronts - rears  # (S, 2)
+        rel = points[None, :, :] - rears[:, None, :]  # (S, P, 2)
+        t = np.clip((rel * d[:, None, :]).sum(2) / np.maximum((d * d).sum(1), 1e-9)[:, None], 0.0, 1.0)
+        gap = np.linalg.norm(rel - t[..., None] * d[:, None, :], axis=2)
+        return bool((gap < self.half_width + WAITING_MARGIN_M).any())
+
+    def update(self, route: Route, s_m: float, speed_mps: float, pedestrians: np.ndarray, roadmap: RoadMap,
+               waiting: np.ndarray | None = None) -> bool | None:
         """True: start holding; False: release; None: no change."""
-        if self.hazard(route, s_m, speed_mps, pedestrians):
+        if self.hazard(route, s_m, speed_mps, pedestrians, roadmap, waiting):
             self.clear_steps = 0
             if not self.active:
                 self.active = True

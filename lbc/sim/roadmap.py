@@ -110,6 +110,8 @@ class RoadMap:
         h = int((ymax - ymin + 2 * (BUILDING_REACH_M + 10)) * MASK_PX_PER_M)
         self.mask_hw = (h, w)
         self.drivable_mask = self._rasterise(self.road_quads + self.junctions)
+        # lanes + crossings, without the walking areas (kerb corners) that tight turns sweep over
+        self.carriageway_mask = self._rasterise(self.road_quads + self.crossings) & ~self._rasterise(self.walking_areas)
         self.buildings = self._derive_buildings()
 
     def _add_lane_lines(self, edge, lane, shape: np.ndarray, width: float) -> None:
@@ -157,14 +159,21 @@ class RoadMap:
             cv2.fillPoly(mask, [np.round(self.world_to_mask(polygon)).astype(np.int32)], 1)
         return mask.astype(bool)
 
-    def is_drivable(self, xy: np.ndarray) -> np.ndarray:
-        """Whether each world point (N, 2) lies on the car-drivable surface."""
+    def _lookup(self, mask: np.ndarray, xy: np.ndarray) -> np.ndarray:
         cr = np.round(self.world_to_mask(xy)).astype(np.int64)
-        h, w = self.drivable_mask.shape
+        h, w = mask.shape
         inside = (cr[..., 0] >= 0) & (cr[..., 0] < w) & (cr[..., 1] >= 0) & (cr[..., 1] < h)
         out = np.zeros(cr.shape[:-1], dtype=bool)
-        out[inside] = self.drivable_mask[cr[inside][:, 1], cr[inside][:, 0]]
+        out[inside] = mask[cr[inside][:, 1], cr[inside][:, 0]]
         return out
+
+    def is_drivable(self, xy: np.ndarray) -> np.ndarray:
+        """Whether each world point (N, 2) lies on the car-drivable surface (junction areas included)."""
+        return self._lookup(self.drivable_mask, xy)
+
+    def on_carriageway(self, xy: np.ndarray) -> np.ndarray:
+        """Whether each world point (N, 2) is on a car lane or a crossing (not a sidewalk or kerb corner)."""
+        return self._lookup(self.carriageway_mask, xy)
 
     def _derive_buildings(self) -> np.ndarray:
         """Buildings fill the free land near roads on a grid: rows (x, y, yaw, length, width, height)."""

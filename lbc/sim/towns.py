@@ -27,7 +27,7 @@ TEST_TOWN = "town02"
 NETCONVERT_BUILTIN_OPTIONS: tuple[str, ...] = (
     "--sidewalks.guess", "--crossings.guess", "--walkingareas",
     "--default.sidewalk-width", str(SIDEWALK_WIDTH_M), "--default.lanewidth", str(LANE_WIDTH_M),
-    "--junctions.corner-detail", "5", "--no-turnarounds.except-deadend",
+    "--junctions.corner-detail", "5", "--default.junctions.radius", "7", "--no-turnarounds.except-deadend",
     "--tls.default-type", "static", "--tls.cycle.time", "60", "--tls.yellow.time", "3",
     "--no-warnings",
 )

@@ -27,6 +27,7 @@ JAYWALKER_TYPE = "ped_jaywalker"
 PEDESTRIAN_TYPE = "ped_walker"
 PEDESTRIAN_LENGTH_M, PEDESTRIAN_WIDTH_M = 0.5, 0.5  # footprint used for pedestrians everywhere
 MIN_SPAWN_DISTANCE_M = 25.0  # replacements never appear closer than this to the ego
+JAM_TIMEOUT_S = 60.0  # an NPC vehicle standing this long (a gridlock: no teleports here) is removed and replaced
 
 
 @dataclass(frozen=True)
@@ -149,6 +150,15 @@ class Population:
                 libsumo.person.appendStage(pid, stage)
             return True
         return False
+
+    def clear_jams(self, ego_id: str) -> int:
+        """Remove NPC vehicles that stood longer than JAM_TIMEOUT_S; returns how many."""
+        removed = 0
+        for vid in libsumo.vehicle.getIDList():
+            if vid != ego_id and libsumo.vehicle.getWaitingTime(vid) > JAM_TIMEOUT_S:
+                libsumo.vehicle.remove(vid)
+                removed += 1
+        return removed
 
     def replenish(self, ego_xy: tuple[float, float] | None) -> None:
         """Top both populations up to their targets (vehicles waiting for insertion count)."""

@@ -29,8 +29,8 @@ EGO_DRIVERS: tuple[str, ...] = ("agent", "autopilot")
 CONTEXT_RADIUS_M = 80.0  # actors farther than this from the ego are not read (sensors see less)
 ARRIVAL_RADIUS_M = 5.0
 REPLENISH_EVERY_STEPS = 10
-_PERSON_VARS = [libsumo.VAR_POSITION, libsumo.VAR_ANGLE, libsumo.VAR_SPEED]
-_VEHICLE_VARS = _PERSON_VARS + [libsumo.VAR_LENGTH, libsumo.VAR_WIDTH]
+_VEHICLE_VARS = [libsumo.VAR_POSITION, libsumo.VAR_ANGLE, libsumo.VAR_SPEED, libsumo.VAR_LENGTH, libsumo.VAR_WIDTH]
+_PERSON_VARS = [libsumo.VAR_POSITION, libsumo.VAR_ANGLE, libsumo.VAR_SPEED, libsumo.VAR_ROAD_ID]
 _EGO_VARS = [libsumo.VAR_POSITION, libsumo.VAR_ANGLE, libsumo.VAR_SPEED, libsumo.VAR_ROAD_ID]
 
 _owner: "World | None" = None  # libsumo runs one simulation per process
@@ -156,6 +156,19 @@ class World:
             libsumo.vehicle.setSpeedMode(EGO_ID, 0)
             libsumo.vehicle.setLaneChangeMode(EGO_ID, 0)
 
+    def _body_pose(self, front_xy: tuple[float, float], lane_yaw: float) -> tuple[float, float, float]:
+        """Centre pose of the SUMO-driven ego: its body spans from the front bumper back along the route
+        (SUMO's angle is the lane's at the bumper, which jumps at polyline corners inside junctions)."""
+        length = self.cfg.vehicle.length_m
+        s_front, dist = self.route.project_points(np.array([front_xy]), self.tracker.s_m - 5.0,
+                                                  self.tracker.s_m + length + 15.0)
+        if dist[0] < 3.0 and s_front[0] > length:
+            rx, ry, _ = self.route.point_at(float(s_front[0]) - length)
+            fx, fy = front_xy
+            return (0.5 * (fx + rx), 0.5 * (fy + ry), math.atan2(fy - ry, fx - rx))
+        half = 0.5 * length
+        return (front_xy[0] - half * math.cos(lane_yaw), front_xy[1] - half * math.sin(lane_yaw), lane_yaw)
+
     def _drive_agent(self, control: Control) -> None:
         model = self.cfg.vehicle
         self._pose, self._speed = step_bicycle(self._pose, self._speed, control, model, CONTROL_DT_S)
@@ -183,7 +196,7 @@ class World:
         lost = self._read_state()
         if self.cfg.ego_driver == "autopilot" and not lost:
             s_now, _ = self.tracker.project(self._pose[:2])
-            hold = self.guard.update(self.route, s_now, self._speed, self._pedestrians)
+            hold = self.guard.update(self.route, s_now, self._speed, self._pedestrians, self.roadmap, self._ped_waiting)
             if hold is not None:
                 libsumo.vehicle.setSpeed(EGO_ID, 0.0 if hold else -1.0)
             yaw_rate = wrap_angle(self._pose[2] - prev_yaw) / CONTROL_DT_S
@@ -192,6 +205,7 @@ class World:
         self.distance_m += step_m
         events = self._events(step_m, lost)
         if self.step_count % REPLENISH_EVERY_STEPS == 0:
+            self.population.clear_jams(EGO_ID)
             self.population.replenish(self._pose[:2])
         return events
 
@@ -200,22 +214,21 @@ class World:
         ego = libsumo.vehicle.getSubscriptionResults(EGO_ID)
         if not ego:
             self._vehicles, self._vehicle_ids, self._pedestrians, self._ped_ids = np.zeros((0, 6)), (), np.zeros((0, 6)), []
+            self._ped_waiting = np.zeros(0, dtype=bool)
             self._signal_states = {t: libsumo.trafficlight.getRedYellowGreenState(t) for t in self._tls_ids}
             return True
         if self.cfg.ego_driver == "autopilot":
-            (fx, fy), yaw = ego[libsumo.VAR_POSITION], yaw_from_sumo_angle(ego[libsumo.VAR_ANGLE])
-            half = 0.5 * self.cfg.vehicle.length_m
-            self._pose = (fx - half * math.cos(yaw), fy - half * math.sin(yaw), yaw)
+            self._pose = self._body_pose(ego[libsumo.VAR_POSITION], yaw_from_sumo_angle(ego[libsumo.VAR_ANGLE]))
             self._speed = ego[libsumo.VAR_SPEED]
         else:
             self._restore_route(ego[libsumo.VAR_ROAD_ID])
         ctx = libsumo.vehicle.getContextSubscriptionResults(EGO_ID)
-        vehicles, vids, peds, ped_ids = [], [], [], []
+        vehicles, vids, peds, ped_ids, waiting = [], [], [], [], []
         for aid, v in ctx.items():
             if aid == EGO_ID or libsumo.VAR_POSITION not in v:
                 continue
             (fx, fy), yaw = v[libsumo.VAR_POSITION], math.radians(90.0 - v[libsumo.VAR_ANGLE])
-            is_vehicle = libsumo.VAR_LENGTH in v  # person results carry no size (see _PERSON_VARS)
+            is_vehicle = libsumo.VAR_LENGTH in v  # person results carry no size but a road (see _PERSON_VARS)
             length = v[libsumo.VAR_LENGTH] if is_vehicle else PEDESTRIAN_LENGTH_M
             width = v[libsumo.VAR_WIDTH] if is_vehicle else PEDESTRIAN_WIDTH_M
             row = (fx - 0.5 * length * math.cos(yaw), fy - 0.5 * length * math.sin(yaw), yaw, length, width,
@@ -226,10 +239,13 @@ class World:
             else:
                 peds.append(row)
                 ped_ids.append(aid)
+                waiting.append(v[libsumo.VAR_ROAD_ID].startswith(":") and "_w" in v[libsumo.VAR_ROAD_ID]
+                               and v[libsumo.VAR_SPEED] < 0.2)
         self._vehicles = np.array(vehicles, dtype=np.float64).reshape(-1, 6)
         self._vehicle_ids = tuple(vids)
         self._pedestrians = np.array(peds, dtype=np.float64).reshape(-1, 6)
         self._ped_ids = ped_ids
+        self._ped_waiting = np.array(waiting, dtype=bool)  # standing on a walking area (kerb corner)
         self._signal_states = {t: libsumo.trafficlight.getRedYellowGreenState(t) for t in self._tls_ids}
         return False
 

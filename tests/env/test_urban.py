@@ -49,9 +49,11 @@ def test_same_seed_same_episode():
 def test_autopilot_mode_reports_applied_control_and_moves():
     env = _env(sensors=(), ego_driver="autopilot")
     env.reset(seed=1)
+    top_speed = 0.0
     for _ in range(80):
         obs, r, term, trunc, info = env.step([0.0, 0.0, 0.0])  # action ignored
-    assert info["distance_m"] > 5.0 and obs["speed_mps"][0] > 0.5
+        top_speed = max(top_speed, float(obs["speed_mps"][0]))
+    assert info["distance_m"] > 5.0 and top_speed > 2.0
     assert len(info["applied_control"]) == 3 and set(info) >= {"collisions", "red_lights", "arrived",
                                                                    "route_completion", "distance_to_goal_m"}
 

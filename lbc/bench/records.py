@@ -1,0 +1,84 @@
+"""The benchmark's data: one JSON line per episode, and the folder layout around it.
+
+A benchmark output folder holds::
+
+    config.json      the run: suite, town, agent, label, checkpoint, weathers, seeds, profile
+    routes.json      the routes the suite used (copied from the suite's route file)
+    episodes.jsonl   one EpisodeRecord per line, appended as episodes finish (resumable)
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+FAILURE_REASONS: tuple[str, ...] = ("timeout", "collision", "stuck", "error")
+EPISODES_FILE = "episodes.jsonl"
+CONFIG_FILE = "config.json"
+
+
+@dataclass(frozen=True)
+class EpisodeRecord:
+    """One benchmark episode. ``failure`` is None on success, else one of FAILURE_REASONS.
+
+    ``collisions``: dicts with kind (vehicle | pedestrian | static), other, relative_speed_mps,
+    x_m, y_m, time_s, ego_speed_mps; ``red_lights``: dicts with tls_id, x_m, y_m, time_s.
+    """
+
+    suite: str  # corl2017 | nocrash
+    task: str  # straight | one_turn | navigation | navigation_dynamic | empty | regular | dense
+    town: str
+    weather: str
+    weather_split: str  # train | test
+    seed: int
+    route_id: int
+    agent: str  # autopilot | privileged | camera | direct
+    label: str  # what the report calls it, e.g. "LBC", "PV", "AT", "direct", or an ablation variant
+    success: bool
+    failure: str | None
+    time_s: float
+    time_limit_s: float
+    distance_m: float
+    route_length_m: float
+    route_completion: float
+    steps: int
+    wall_s: float
+    collisions: list[dict[str, Any]] = field(default_factory=list)
+    red_lights: list[dict[str, Any]] = field(default_factory=list)
+    error: str | None = None
+
+    @property
+    def key(self) -> tuple:
+        return episode_key(self.task, self.weather, self.seed, self.route_id)
+
+    def to_json(self) -> str:
+        return json.dumps(asdict(self), sort_keys=True)
+
+
+def episode_key(task: str, weather: str, seed: int, route_id: int) -> tuple:
+    """What identifies an episode inside one benchmark folder (suite, town, agent are per folder)."""
+    return (task, weather, int(seed), int(route_id))
+
+
+def append_record(path: Path, record: EpisodeRecord) -> None:
+    """Append one line and flush it to disk (a kill loses at most the episode in flight)."""
+    with open(path, "a") as f:
+        f.write(record.to_json() + "\n")
+        f.flush()
+        os.fsync(f.fileno())
+
+
+def read_records(path: Path) -> list[EpisodeRecord]:
+    """All complete lines of an episodes file (a torn last line from a kill is ignored)."""
+    records = []
+    if not Path(path).exists():
+        return records
+    for line in Path(path).read_text().splitlines():
+        try:
+            records.append(EpisodeRecord(**json.loads(line)))
+        except (json.JSONDecodeError, TypeError):
+            continue
+    return records

@@ -1,0 +1,260 @@
+"""``lbc benchmark``: run an agent on a suite's episodes; one JSON line per episode, resumable,
+parallel (one SUMO per worker process), an episode whose SUMO dies retried once then recorded."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import time
+import warnings
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import asdict, dataclass
+from multiprocessing import get_context
+from pathlib import Path
+
+from tqdm import tqdm
+
+from lbc.bench.records import (CONFIG_FILE, EPISODES_FILE, EpisodeRecord, append_record, episode_key, read_records)
+from lbc.bench.suites import STUCK_S, Task, get_tasks, get_weathers, load_routes, route_from_entry
+from lbc.errors import LbcError
+from lbc.fileio import write_json_atomic
+
+STUCK_PROGRESS_M = 1.0
+
+
+@dataclass(frozen=True)
+class BenchmarkConfig:
+    suite: str
+    town: str
+    agent: str
+    checkpoint: str | None = None
+    label: str | None = None
+    tasks: str | None = None  # comma list; None = all of the suite
+    weathers: str = "test"
+    seeds: int = 3
+    add_signals: bool = True
+
+
+@dataclass(frozen=True)
+class EpisodeSpec:
+    task: Task
+    weather: str
+    split: str
+    seed: int
+    route_id: int
+    route_entry: dict
+
+    @property
+    def key(self) -> tuple:
+        return episode_key(self.task.name, self.weather, self.seed, self.route_id)
+
+
+DEFAULT_LABELS = {"autopilot": "AT", "privileged": "PV", "camera": "LBC", "direct": "direct"}
+
+
+def episode_seed(suite: str, spec: EpisodeSpec, town: str) -> int:
+    text = f"{suite}|{town}|{spec.task.name}|{spec.weather}|{spec.seed}|{spec.route_id}"
+    return int(hashlib.sha256(text.encode()).hexdigest()[:8], 16)
+
+
+def plan(cfg: BenchmarkConfig, routes: dict) -> list[EpisodeSpec]:
+    """Every episode of the selection, in a fixed order (task, weather, seed, route)."""
+    out = []
+    for task in get_tasks(cfg.suite, cfg.tasks):
+        for weather, split in get_weathers(cfg.suite, cfg.weathers):
+            for seed in range(cfg.seeds):
+                for entry in routes["routes"][task.route_kind]:
+                    out.append(EpisodeSpec(task, weather, split, seed, entry["id"], entry))
+    return out
+
+
+class EpisodeRunner:
+    """Holds one agent and one env (per process) and drives episodes with them."""
+
+    def __init__(self, cfg: BenchmarkConfig):
+        from lbc.agents.registry import make_agent
+        from lbc.env.urban import EnvConfig, UrbanDriveEnv
+        from lbc.sim.traffic import TrafficConfig
+        from lbc.sim.world import WorldConfig
+
+        warnings.filterwarnings("ignore", message=".*no sidewalks.*")
+        self.cfg = cfg
+        self.agent = make_agent(cfg.agent, Path(cfg.checkpoint) if cfg.checkpoint else None)
+        camera = getattr(self.agent, "camera_config", None)
+        env_cfg = EnvConfig(world=WorldConfig(town=cfg.town, traffic=TrafficConfig("empty"), add_signals=cfg.add_signals,
+                                              ego_driver=self.agent.ego_driver), sensors=self.agent.sensors)
+        if camera is not None:
+            env_cfg = EnvConfig(world=env_cfg.world, sensors=env_cfg.sensors, camera=camera)
+        self.env = UrbanDriveEnv(env_cfg)
+
+    def run(self, spec: EpisodeSpec) -> EpisodeRecord:
+        env, agent, task = self.env, self.agent, spec.task
+        start = time.perf_counter()
+        route = route_from_entry(env.world.roadmap, spec.route_entry)
+        limit = task.time_limit_steps(route.length_m)
+        obs, info = env.reset(seed=episode_seed(self.cfg.suite, spec, self.cfg.town),
+                              options={"route": route, "weather": spec.weather, "traffic": task.traffic,
+                                       "max_steps": limit})
+        agent.reset()
+        collisions, red_lights = [], []
+        best_s, best_step, steps = 0.0, 0, 0
+        failure, success = None, False
+        while True:
+            obs, _, terminated, truncated, info = env.step(agent.act(obs))
+            steps += 1
+            collisions += info["collisions"]
+            red_lights += info["red_lights"]
+            progress_m = info["route_completion"] * route.length_m
+            if progress_m > best_s + STUCK_PROGRESS_M:
+                best_s, best_step = progress_m, steps
+            if terminated and info["arrived"]:
+                success = True
+                break
+            if task.collision_fails and info["collisions"]:
+                failure = "collision"
+                break
+            if info["ego_lost"]:
+                failure = "error"
+                break
+            if truncated:
+                failure = "timeout"
+                break
+            if (steps - best_step) * 0.1 >= STUCK_S:
+                failure = "stuck"
+                break
+        return EpisodeRecord(
+            suite=self.cfg.suite, task=task.name, town=env.world.town.name, weather=spec.weather,
+            weather_split=spec.split, seed=spec.seed, route_id=spec.route_id, agent=self.cfg.agent,
+            label=self.cfg.label or DEFAULT_LABELS.get(self.cfg.agent, self.cfg.agent), success=success,
+            failure=failure, time_s=round(steps * 0.1, 1), time_limit_s=round(limit * 0.1, 1),
+            distance_m=round(info["distance_m"], 2), route_length_m=round(route.length_m, 2),
+            route_completion=round(info["route_completion"], 4), steps=steps,
+            wall_s=round(time.perf_counter() - start, 2), collisions=collisions, red_lights=red_lights,
+            error="SUMO lost the ego" if failure == "error" else None)
+
+
+_RUNNER: EpisodeRunner | None = None
+
+
+def _init_worker(cfg: BenchmarkConfig) -> None:
+    global _RUNNER
+    _RUNNER = EpisodeRunner(cfg)
+
+
+def _run_in_worker(spec: EpisodeSpec) -> EpisodeRecord:
+    assert _RUNNER is not None
+    return _RUNNER.run(spec)
+
+
+def _error_record(cfg: BenchmarkConfig, spec: EpisodeSpec, town: str, exc: BaseException) -> EpisodeRecord:
+    return EpisodeRecord(
+        suite=cfg.suite, task=spec.task.name, town=town, weather=spec.weather, weather_split=spec.split,
+        seed=spec.seed, route_id=spec.route_id, agent=cfg.agent,
+        label=cfg.label or DEFAULT_LABELS.get(cfg.agent, cfg.agent), success=False, failure="error", time_s=0.0,
+        time_limit_s=0.0, distance_m=0.0, route_length_m=float(spec.route_entry.get("length_m", 0.0)),
+        route_completion=0.0, steps=0, wall_s=0.0, error=f"{type(exc).__name__}: {exc}"[:300])
+
+
+def prepare_folder(cfg: BenchmarkConfig, out: Path) -> tuple[dict, list[EpisodeRecord], str]:
+    """Check/write config.json and routes.json; return routes, finished records and the town name."""
+    from lbc.sim.roadmap import load_roadmap
+    from lbc.sim.towns import resolve_town
+
+    town = resolve_town(cfg.town, cfg.add_signals)
+    roadmap = load_roadmap(town.net_path)
+    routes = load_routes(town.name, town.builtin, roadmap)
+    out.mkdir(parents=True, exist_ok=True)
+    config = {**asdict(cfg), "town": town.name, "town_arg": cfg.town, "town_builtin": town.builtin,
+              "net_path": str(town.net_path), "label": cfg.label or DEFAULT_LABELS.get(cfg.agent, cfg.agent),
+              "weathers": [w for w, _ in get_weathers(cfg.suite, cfg.weathers)]}
+    if cfg.checkpoint:
+        from lbc.train.common import load_checkpoint
+
+        config["profile"] = load_checkpoint(Path(cfg.checkpoint))["profile"]
+    path = out / CONFIG_FILE
+    if path.exists():
+        old = json.loads(path.read_text())
+        for k in ("suite", "town", "agent", "checkpoint", "label"):
+            if old.get(k) != config.get(k):
+                raise LbcError(f"{out} holds results of another run ({k}: {old.get(k)!r} there, {config.get(k)!r} "
+                               "now); use another --out")
+        config["tasks"], config["weathers"] = old.get("tasks"), sorted(set(old["weathers"]) | set(config["weathers"]))
+        config["seeds"] = max(old.get("seeds", 0), cfg.seeds)
+    write_json_atomic(path, config)
+    write_json_atomic(out / "routes.json", routes)
+    return routes, read_records(out / EPISODES_FILE), town.name
+
+
+def run_benchmark(cfg: BenchmarkConfig, out: Path, workers: int = 1, episodes: int | None = None,
+                  progress: bool = True) -> dict:
+    """Run every not-yet-finished episode of the selection; returns a summary."""
+    if workers < 1:
+        raise LbcError(f"--workers must be >= 1, got {workers}")
+    if cfg.seeds < 1:
+        raise LbcError(f"--seeds must be >= 1, got {cfg.seeds}")
+    if cfg.agent != "autopilot":
+        from lbc.agents.registry import make_agent
+
+        make_agent(cfg.agent, Path(cfg.checkpoint) if cfg.checkpoint else None)  # fail early, one clear line
+    out = Path(out)
+    routes, done, town_name = prepare_folder(cfg, out)
+    specs = plan(cfg, routes)
+    if episodes is not None:
+        specs = specs[:episodes]
+    finished = {r.key for r in done}
+    todo = [s for s in specs if s.key not in finished]
+    selected = {s.key for s in specs}
+    records = [r for r in done if r.key in selected]
+    bar = tqdm(total=len(specs), initial=len(specs) - len(todo), disable=not progress, unit="ep",
+               desc=f"{cfg.suite} {town_name} {cfg.agent}")
+
+    def finish(record: EpisodeRecord) -> None:
+        append_record(out / EPISODES_FILE, record)
+        records.append(record)
+        bar.update(1)
+        ok = sum(r.success for r in records)
+        bar.set_postfix(success=f"{ok}/{len(records)} ({100 * ok / len(records):.0f}%)")
+
+    start = time.perf_counter()
+    try:
+        if workers == 1:
+            runner = EpisodeRunner(cfg) if todo else None
+            for spec in todo:
+                for attempt in (1, 2):
+                    try:
+                        finish(runner.run(spec))
+                        break
+                    except Exception as exc:  # SUMO died: a fresh world, then give up on this episode
+                        runner = EpisodeRunner(cfg)
+                        if attempt == 2:
+                            finish(_error_record(cfg, spec, town_name, exc))
+        else:
+            _run_parallel(cfg, todo, workers, finish, town_name)
+    finally:
+        bar.close()
+    ok = sum(r.success for r in records)
+    return {"out": str(out), "episodes": len(records), "success": ok,
+            "success_rate": round(ok / max(len(records), 1), 4), "new_episodes": len(todo),
+            "wall_s": round(time.perf_counter() - start, 1)}
+
+
+def _run_parallel(cfg: BenchmarkConfig, todo: list[EpisodeSpec], workers: int, finish, town_name: str) -> None:
+    attempts: dict[tuple, int] = {}
+    pending = list(todo)
+    while pending:
+        retry: list[EpisodeSpec] = []
+        with ProcessPoolExecutor(workers, mp_context=get_context("spawn"), initializer=_init_worker,
+                                 initargs=(cfg,)) as pool:
+            futures = {pool.submit(_run_in_worker, s): s for s in pending}
+            for fut in as_completed(futures):
+                spec = futures[fut]
+                try:
+                    finish(fut.result())
+                except (Exception, BrokenProcessPool) as exc:
+                    attempts[spec.key] = attempts.get(spec.key, 0) + 1
+                    if attempts[spec.key] >= 2:
+                        finish(_error_record(cfg, spec, town_name, exc))
+                    else:
+                        retry.append(spec)
+        pending = retry
