@@ -113,7 +113,8 @@ def cmd_benchmark(args: argparse.Namespace) -> int:
         raise LbcError(f"--episodes must be positive, got {args.episodes}")
     cfg = BenchmarkConfig(suite=args.suite, town=args.town, agent=args.agent,
                           checkpoint=str(args.checkpoint) if args.checkpoint else None, label=args.label,
-                          tasks=args.tasks, weathers=args.weathers, seeds=args.seeds, add_signals=not args.keep_net)
+                          tasks=args.tasks, weathers=args.weathers, seeds=args.seeds, add_signals=not args.keep_net,
+                          routes=args.routes, weather_mode=args.weather_mode)
     print(json.dumps(run_benchmark(cfg, args.out, workers=args.workers, episodes=args.episodes,
                                    progress=not args.quiet)))
     return 0
@@ -123,6 +124,14 @@ def cmd_report(args: argparse.Namespace) -> int:
     from lbc.bench.report import write_report
 
     print(write_report(list(args.dirs), args.out))
+    return 0
+
+
+def cmd_reproduce(args: argparse.Namespace) -> int:
+    from lbc.reproduce import reproduce
+
+    print(json.dumps(reproduce(args.profile, args.out, quick=args.quick, workers=args.workers,
+                               progress=not args.quiet)))
     return 0
 
 
@@ -189,11 +198,23 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("--keep-net", action="store_true", help="do not add signals to a net that has none")
     k.add_argument("--weathers", default="test", help="train, test, all, or a comma list of weather names")
     k.add_argument("--seeds", type=int, default=3, help="seeds per route and weather")
+    k.add_argument("--routes", type=int, default=None, help="only the first N of the 25 routes of each task")
+    k.add_argument("--weather-mode", default="all",
+                   help="all: every weather x seed x route; cycle: each (route, seed) drives one weather of the split")
     k.add_argument("--workers", type=int, default=1, help="parallel worker processes (one SUMO each)")
     k.add_argument("--episodes", type=int, default=None, help="run only the first N episodes of the selection")
     k.add_argument("--out", type=Path, required=True, help="results folder (rerun to resume)")
     k.add_argument("--quiet", action="store_true", help="no progress bar")
     k.set_defaults(func=cmd_benchmark)
+
+    q = sub.add_parser("reproduce", help="the whole chain: data, all trainings, every benchmark, the report",
+                       formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    q.add_argument("--profile", default="cpu", help="paper (GPU), cpu (2 cores, ~2 h) or smoke (a minute)")
+    q.add_argument("--out", type=Path, required=True, help="output folder (rerun the same command to resume)")
+    q.add_argument("--quick", action="store_true", help="one seed, test town + test weather only")
+    q.add_argument("--workers", type=int, default=2, help="parallel SUMO processes for collection and benchmarks")
+    q.add_argument("--quiet", action="store_true", help="no progress output")
+    q.set_defaults(func=cmd_reproduce)
 
     r = sub.add_parser("report", help="tables, charts and maps from benchmark folders")
     r.add_argument("dirs", nargs="+", type=Path, help="benchmark output folders")

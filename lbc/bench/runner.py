@@ -34,6 +34,9 @@ class BenchmarkConfig:
     weathers: str = "test"
     seeds: int = 3
     add_signals: bool = True
+    routes: int | None = None  # first N routes of each task (None: all 25)
+    weather_mode: str = "all"  # all: every weather x seed x route; cycle: one weather per (route, seed)
+    max_steps: int | None = None  # cap on every episode's time limit (smoke runs only)
 
 
 @dataclass(frozen=True)
@@ -61,10 +64,20 @@ def episode_seed(suite: str, spec: EpisodeSpec, town: str) -> int:
 def plan(cfg: BenchmarkConfig, routes: dict) -> list[EpisodeSpec]:
     """Every episode of the selection, in a fixed order (task, weather, seed, route)."""
     out = []
+    weathers = get_weathers(cfg.suite, cfg.weathers)
     for task in get_tasks(cfg.suite, cfg.tasks):
-        for weather, split in get_weathers(cfg.suite, cfg.weathers):
+        entries = routes["routes"][task.route_kind][:cfg.routes]
+        if cfg.weather_mode == "cycle":  # per split, each (route, seed) gets one of its weathers in turn
+            for split in dict.fromkeys(s for _, s in weathers):
+                names = [w for w, s in weathers if s == split]
+                for seed in range(cfg.seeds):
+                    for entry in entries:
+                        w = names[(entry["id"] + seed) % len(names)]
+                        out.append(EpisodeSpec(task, w, split, seed, entry["id"], entry))
+            continue
+        for weather, split in weathers:
             for seed in range(cfg.seeds):
-                for entry in routes["routes"][task.route_kind]:
+                for entry in entries:
                     out.append(EpisodeSpec(task, weather, split, seed, entry["id"], entry))
     return out
 
@@ -72,15 +85,18 @@ def plan(cfg: BenchmarkConfig, routes: dict) -> list[EpisodeSpec]:
 class EpisodeRunner:
     """Holds one agent and one env (per process) and drives episodes with them."""
 
-    def __init__(self, cfg: BenchmarkConfig):
+    def __init__(self, cfg: BenchmarkConfig, agent=None):
         from lbc.agents.registry import make_agent
         from lbc.env.urban import EnvConfig, UrbanDriveEnv
         from lbc.sim.traffic import TrafficConfig
         from lbc.sim.world import WorldConfig
 
         warnings.filterwarnings("ignore", message=".*no sidewalks.*")
+        import torch
+
+        torch.set_num_threads(1)  # one core per worker: parallelism is processes
         self.cfg = cfg
-        self.agent = make_agent(cfg.agent, Path(cfg.checkpoint) if cfg.checkpoint else None)
+        self.agent = agent or make_agent(cfg.agent, Path(cfg.checkpoint) if cfg.checkpoint else None)
         camera = getattr(self.agent, "camera_config", None)
         env_cfg = EnvConfig(world=WorldConfig(town=cfg.town, traffic=TrafficConfig("empty"), add_signals=cfg.add_signals,
                                               ego_driver=self.agent.ego_driver), sensors=self.agent.sensors)
@@ -93,6 +109,8 @@ class EpisodeRunner:
         start = time.perf_counter()
         route = route_from_entry(env.world.roadmap, spec.route_entry)
         limit = task.time_limit_steps(route.length_m)
+        if self.cfg.max_steps is not None:
+            limit = min(limit, self.cfg.max_steps)
         obs, info = env.reset(seed=episode_seed(self.cfg.suite, spec, self.cfg.town),
                               options={"route": route, "weather": spec.weather, "traffic": task.traffic,
                                        "max_steps": limit})
@@ -193,6 +211,10 @@ def run_benchmark(cfg: BenchmarkConfig, out: Path, workers: int = 1, episodes: i
         raise LbcError(f"--workers must be >= 1, got {workers}")
     if cfg.seeds < 1:
         raise LbcError(f"--seeds must be >= 1, got {cfg.seeds}")
+    if cfg.weather_mode not in ("all", "cycle"):
+        raise LbcError(f"unknown weather mode {cfg.weather_mode!r}; valid choices: all, cycle")
+    if cfg.routes is not None and not 1 <= cfg.routes <= 25:
+        raise LbcError(f"--routes must be in 1..25, got {cfg.routes}")
     if cfg.agent != "autopilot":
         from lbc.agents.registry import make_agent
 

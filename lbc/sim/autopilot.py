@@ -14,7 +14,7 @@ MARGIN_M = 0.5  # lateral clearance beyond the ego's half width (a kerbside pede
 WAITING_MARGIN_M = 0.35  # pedestrians standing at a kerb corner count only when the ego would touch them
 REACTION_M = 6.0  # stop this far short of a pedestrian (beyond braking distance)
 COMFORT_DECEL_MPS2 = 4.0
-PREDICT_S = (0.0, 0.5, 1.0, 1.5, 2.0)  # pedestrian positions checked along their current velocity
+PREDICT_S = (0.0, 0.7, 1.4, 2.0)  # pedestrian positions checked along their current velocity
 RELEASE_STEPS = 10  # the path must stay clear this many steps before the guard lets go
 
 
@@ -35,6 +35,13 @@ class PedestrianGuard:
             return False
         front = s_m + self.half_length
         reach = speed_mps ** 2 / (2 * COMFORT_DECEL_MPS2) + REACTION_M
+        ego_xy = route.points_at(np.array([s_m]))[0]
+        radius = self.half_length + reach + 2.0 * max(PREDICT_S) + 2.0  # pedestrians walk ~1.4 m/s
+        near = np.hypot(pedestrians[:, 0] - ego_xy[0], pedestrians[:, 1] - ego_xy[1]) < radius
+        if not near.any():
+            return False
+        pedestrians = pedestrians[near]
+        waiting = waiting[near] if waiting is not None else None
         if waiting is not None and waiting.any() and self._body_sweeps(route, front, reach, pedestrians[waiting, :2]):
             return True
         if waiting is not None and waiting.any():
@@ -51,9 +58,8 @@ class PedestrianGuard:
         """Whether the ego's body, following the route bumper-first over the next ``reach_m``, passes
         within touching distance of ``points`` (the body is the chord rear -> front: it cuts corners)."""
         length = 2 * self.half_length
-        ss = np.arange(front_s_m, front_s_m + reach_m, 1.0)
-        fronts = np.array([route.point_at(x)[:2] for x in ss])
-        rears = np.array([route.point_at(x - length)[:2] for x in ss])
+        ss = np.arange(front_s_m, front_s_m + reach_m, 1.5)
+        fronts, rears = route.points_at(ss), route.points_at(ss - length)
         d = fronts - rears  # (S, 2)
         rel = points[None, :, :] - rears[:, None, :]  # (S, P, 2)
         t = np.clip((rel * d[:, None, :]).sum(2) / np.maximum((d * d).sum(1), 1e-9)[:, None], 0.0, 1.0)

@@ -19,7 +19,7 @@ CAR_CLASS = "passenger"
 MASK_PX_PER_M = 4.0  # resolution of the drivable/occupancy masks
 BUILDING_SETBACK_M = 3.0  # free margin between sidewalk/road and a building
 BUILDING_CELL_M = 14.0  # building footprint grid
-BUILDING_REACH_M = 30.0  # buildings only this close to a road (blocks' interiors stay empty)
+BUILDING_REACH_M = 22.0  # buildings only this close to a road (blocks' interiors stay empty)
 
 
 @dataclass(frozen=True)

@@ -80,10 +80,14 @@ class Route:
         rows = np.arange(len(pts))
         return self.s_m[lo + k] + t[rows, k] * np.sqrt(seg_len2[k]), dist[rows, k]
 
+    def points_at(self, s_m: np.ndarray) -> np.ndarray:
+        """(N, 2) positions on the route at arc lengths ``s_m`` (clamped to the route)."""
+        return np.stack([np.interp(s_m, self.s_m, self.xy[:, 0]), np.interp(s_m, self.s_m, self.xy[:, 1])], axis=-1)
+
     def point_at(self, s_m: float) -> tuple[float, float, float]:
         """(x, y, yaw) on the route at arc length ``s_m``."""
-        s = float(np.clip(s_m, 0.0, self.length_m))
-        i = int(np.clip(np.searchsorted(self.s_m, s, side="right") - 1, 0, len(self.s_m) - 2))
+        s = min(max(float(s_m), 0.0), self.length_m)
+        i = min(max(int(np.searchsorted(self.s_m, s, side="right")) - 1, 0), len(self.s_m) - 2)
         seg = self.xy[i + 1] - self.xy[i]
         t = (s - self.s_m[i]) / max(self.s_m[i + 1] - self.s_m[i], 1e-9)
         p = self.xy[i] + t * seg

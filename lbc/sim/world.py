@@ -33,6 +33,10 @@ _VEHICLE_VARS = [libsumo.VAR_POSITION, libsumo.VAR_ANGLE, libsumo.VAR_SPEED, lib
 _PERSON_VARS = [libsumo.VAR_POSITION, libsumo.VAR_ANGLE, libsumo.VAR_SPEED, libsumo.VAR_ROAD_ID]
 _EGO_VARS = [libsumo.VAR_POSITION, libsumo.VAR_ANGLE, libsumo.VAR_SPEED, libsumo.VAR_ROAD_ID]
 
+_CODE_OF_CHAR = np.full(256, SIGNAL_RED, np.float64)
+for _char, _code in SIGNAL_STATE_CODES.items():
+    _CODE_OF_CHAR[ord(_char)] = _code
+
 _owner: "World | None" = None  # libsumo runs one simulation per process
 _started = False
 
@@ -97,6 +101,7 @@ class World:
             _started = True
         _owner = self
         self._tls_ids = list(libsumo.trafficlight.getIDList())
+        self._index_signals()
         self._add_ego()
         self.population = Population(self.roadmap, self.n_vehicles, self.n_pedestrians,
                                      self.cfg.traffic.jaywalk_share, self.rng)
@@ -284,15 +289,29 @@ class World:
     def speed_mps(self) -> float:
         return self._speed
 
+    def _index_signals(self) -> None:
+        """Precompute where each stop line's links sit in the concatenated signal state strings."""
+        lines = self.roadmap.stop_lines
+        self._signal_xyz = np.array([(sl.x_m, sl.y_m, sl.yaw_rad) for sl in lines], np.float64).reshape(-1, 3)
+        offsets, pos = {}, 0
+        for tls in self._tls_ids:
+            offsets[tls] = pos
+            pos += len(libsumo.trafficlight.getRedYellowGreenState(tls))
+        flat, starts = [], []
+        for sl in lines:
+            starts.append(len(flat))
+            links = [offsets[sl.tls_id] + i for i in sl.link_indices] if sl.tls_id in offsets else []
+            flat.extend(links or [-1])
+        self._signal_links = np.array(flat, np.int64)
+        self._signal_starts = np.array(starts, np.int64)
+
     def signal_rows(self) -> np.ndarray:
-        """One row (x, y, yaw, state) per signalised stop line."""
-        rows = []
-        for sl in self.roadmap.stop_lines:
-            state = self._signal_states.get(sl.tls_id, "")
-            chars = [state[i] for i in sl.link_indices if i < len(state)]
-            codes = [SIGNAL_STATE_CODES.get(c, SIGNAL_RED) for c in chars] or [SIGNAL_RED]
-            rows.append((sl.x_m, sl.y_m, sl.yaw_rad, max(codes)))
-        return np.array(rows, dtype=np.float64).reshape(-1, 4)
+        """One row (x, y, yaw, state) per signalised stop line (its most permissive link's state)."""
+        if len(self._signal_xyz) == 0:
+            return np.zeros((0, 4))
+        chars = np.frombuffer("".join(self._signal_states[t] for t in self._tls_ids).encode() + b"r", np.uint8)
+        codes = _CODE_OF_CHAR[chars[self._signal_links]]  # index -1 is the appended "r"
+        return np.column_stack([self._signal_xyz, np.maximum.reduceat(codes, self._signal_starts)])
 
     def snapshot(self) -> WorldSnapshot:
         """The immutable state every sensor renders from."""

@@ -1,0 +1,134 @@
+"""``lbc reproduce``: the whole chain, every stage resumable — collect, privileged, distill, dagger,
+the direct baseline and the ablation variants, every benchmark for every agent, the report."""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable
+
+from lbc.errors import LbcError
+from lbc.fileio import write_json_atomic
+from lbc.profiles import Profile, get_profile
+
+TRAIN_TOWN, TEST_TOWN = "town01", "town02"
+SUITES = ("corl2017", "nocrash")
+
+
+@dataclass(frozen=True)
+class BenchPlan:
+    """How much of the suites a reproduction runs."""
+
+    columns: tuple[tuple[str, str], ...]  # (town, weather split)
+    seeds: int
+    routes: int | None  # routes per task (None: all 25)
+    weather_mode: str  # all | cycle
+    max_steps: int | None = None  # smoke: cap every episode (untrained agents would drive to the limit)
+
+
+def bench_plan(profile: Profile, quick: bool) -> BenchPlan:
+    """paper: the full suites; cpu/smoke: 10 routes per task, one weather of the split per (route, seed)."""
+    columns = ((TEST_TOWN, "test"),) if quick else ((TRAIN_TOWN, "train"), (TEST_TOWN, "test"))
+    seeds = 1 if quick else 3
+    if profile.name == "paper":
+        return BenchPlan(columns, seeds, None, "all")
+    if profile.name == "smoke":
+        return BenchPlan(columns, 1, 1, "cycle", max_steps=100)
+    return BenchPlan(columns, seeds, 10, "cycle")
+
+
+class Stages:
+    """Runs named stages in order, records their wall time and result in ``out/stages.json``."""
+
+    def __init__(self, out: Path, progress: bool):
+        self.path = out / "stages.json"
+        self.progress = progress
+        self.done: dict[str, dict] = json.loads(self.path.read_text()) if self.path.exists() else {}
+
+    def run(self, name: str, fn: Callable[[], dict]) -> dict:
+        if name in self.done:
+            self._say(f"[skip] {name}: done earlier ({self.done[name]['wall_s']} s)")
+            return self.done[name]["result"]
+        self._say(f"[run ] {name} ...")
+        start = time.perf_counter()
+        result = fn()
+        wall = round(time.perf_counter() - start, 1)
+        self.done[name] = {"wall_s": wall, "result": result}
+        write_json_atomic(self.path, self.done)
+        self._say(f"[done] {name} in {wall} s")
+        return result
+
+    def _say(self, line: str) -> None:
+        if self.progress:
+            print(f"lbc reproduce: {line}", flush=True)
+
+
+def reproduce(profile_name: str, out: Path, quick: bool = False, workers: int = 2, progress: bool = True) -> dict:
+    """Run (or resume) the full reproduction into ``out``; returns the stage summary."""
+    from lbc.bench.report import write_report
+    from lbc.bench.runner import BenchmarkConfig, run_benchmark
+    from lbc.data.collect import collect
+    from lbc.train.dagger import train_dagger
+    from lbc.train.distill import train_camera
+    from lbc.train.privileged import train_privileged
+
+    profile = get_profile(profile_name)
+    if workers < 1:
+        raise LbcError(f"--workers must be >= 1, got {workers}")
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    settings = {"profile": profile.name, "quick": quick}
+    settings_path = out / "reproduce.json"
+    if settings_path.exists() and json.loads(settings_path.read_text()) != settings:
+        raise LbcError(f"{out} holds a reproduction with other settings ({settings_path.read_text().strip()}); "
+                       "use another --out")
+    write_json_atomic(settings_path, settings)
+    st = Stages(out, progress)
+    data, teacher = out / "data", out / "privileged" / "model.pt"
+    loader_workers = 0 if profile.name == "smoke" else 1
+    train = dict(workers=loader_workers, progress=progress)
+    town_arg = profile.collect.town
+    st.run("collect", lambda: collect(data, profile, workers=workers, progress=progress))
+    st.run("train privileged", lambda: train_privileged(profile, data, out / "privileged", **train))
+    st.run("train distill (all branches)", lambda: train_camera(profile, data, out / "distill", teacher_path=teacher,
+                                                                 **train))
+    st.run("train dagger", lambda: train_dagger(profile, data, out / "dagger", teacher_path=teacher,
+                                                init=out / "distill" / "model.pt", town=town_arg, **train))
+    st.run("train direct", lambda: train_camera(profile, data, out / "direct", teacher_path=None, **train))
+    st.run("ablation: distill (taken branch)", lambda: train_camera(
+        profile, data, out / "ablation" / "distill_taken", teacher_path=teacher, branches="taken", **train))
+    st.run("ablation: dagger (taken branch)", lambda: train_dagger(
+        profile, data, out / "ablation" / "dagger_taken", teacher_path=teacher,
+        init=out / "ablation" / "distill_taken" / "model.pt", town=town_arg, **train))
+
+    plan = bench_plan(profile, quick)
+    agents = [("AT", "autopilot", None), ("PV", "privileged", teacher), ("LBC", "camera", out / "dagger" / "model.pt"),
+              ("direct", "direct", out / "direct" / "model.pt")]
+    dirs: list[Path] = []
+
+    def bench(label: str, agent: str, ckpt: Path | None, suite: str, town: str, split: str, tasks: str | None) -> None:
+        folder = out / "bench" / f"{suite}_{town}_{split}_{label.replace('+', 'plus-')}"
+        cfg = BenchmarkConfig(suite=suite, town=town, agent=agent, checkpoint=str(ckpt) if ckpt else None,
+                              label=label, tasks=tasks, weathers=split, seeds=plan.seeds, routes=plan.routes,
+                              weather_mode=plan.weather_mode, max_steps=plan.max_steps)
+        dirs.append(folder)
+        st.run(f"benchmark {suite} {town}/{split} {label}", lambda: run_benchmark(cfg, folder, workers=workers,
+                                                                                   progress=progress))
+
+    for label, agent, ckpt in agents:
+        for suite in SUITES:
+            for town, split in plan.columns:
+                bench(label, agent, ckpt, suite, town, split, None)
+    ablation = [("two-stage", out / "ablation" / "distill_taken" / "model.pt"),
+                ("+on-policy", out / "ablation" / "dagger_taken" / "model.pt"),
+                ("+white-box", out / "distill" / "model.pt"), ("+both", out / "dagger" / "model.pt")]
+    for label, ckpt in ablation:
+        bench(label, "camera", ckpt, "corl2017", TEST_TOWN, "test", "navigation")
+    st.run("report", lambda: {"report": str(write_report(dirs, out / "report"))})
+    total = round(sum(v["wall_s"] for v in st.done.values()), 1)
+    summary = {"out": str(out), "profile": profile.name, "quick": quick, "stages": len(st.done),
+               "total_wall_s": total, "report": str(out / "report" / "report.md")}
+    write_json_atomic(out / "summary.json", summary)
+    return summary

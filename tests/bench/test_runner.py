@@ -1,0 +1,116 @@
+"""The runner on real SUMO: success rules on scripted episodes, resume after a kill, determinism."""
+
+import json
+import signal
+import subprocess
+import sys
+import time
+
+import libsumo
+import numpy as np
+import pytest
+
+from lbc.bench.records import read_records
+from lbc.bench.runner import BenchmarkConfig, EpisodeRunner, plan, run_benchmark
+from lbc.bench.suites import load_routes
+from lbc.errors import LbcError
+from lbc.sim.roadmap import load_roadmap
+from lbc.sim.towns import resolve_town
+
+
+class Scripted:
+    """A stand-in driver with a fixed control (and an optional blocker put in its way)."""
+
+    name, sensors, ego_driver = "scripted", (), "agent"
+
+    def __init__(self, control, blocker_m=None):
+        self.control, self.blocker_m, self.env = np.asarray(control, np.float32), blocker_m, None
+
+    def reset(self):
+        self.placed = False
+
+    def act(self, obs):
+        if self.blocker_m is not None and not self.placed:
+            route = self.env.world.route
+            libsumo.route.add("blk_route", list(route.edges))
+            libsumo.vehicle.add("blocker", "blk_route", departPos=str(route.start_pos_m + self.blocker_m),
+                                departSpeed="0")
+            libsumo.vehicle.setSpeed("blocker", 0.0)
+            self.placed = True
+        return self.control
+
+
+def _spec(suite, task, route_id=0):
+    town = resolve_town("town02")
+    routes = load_routes(town.name, True, load_roadmap(town.net_path))
+    cfg = BenchmarkConfig(suite=suite, town="town02", agent="autopilot", tasks=task, seeds=1)
+    return cfg, [s for s in plan(cfg, routes) if s.route_id == route_id][0]
+
+
+def _run(suite, task, agent):
+    cfg, spec = _spec(suite, task)
+    runner = EpisodeRunner(cfg, agent=agent)
+    if hasattr(agent, "env"):
+        agent.env = runner.env
+    return runner.run(spec)
+
+
+def test_standing_still_times_out():
+    record = _run("corl2017", "straight", Scripted([0.0, 0.0, 1.0]))
+    assert not record.success and record.failure == "timeout"
+    assert record.time_s == record.time_limit_s
+
+
+def test_collision_fails_nocrash_but_not_corl2017():
+    nocrash = _run("nocrash", "empty", Scripted([0.0, 0.6, 0.0], blocker_m=40.0))
+    assert nocrash.failure == "collision" and nocrash.collisions[0]["kind"] == "vehicle"
+    corl = _run("corl2017", "straight", Scripted([0.0, 0.6, 0.0], blocker_m=40.0))
+    assert corl.collisions and corl.failure != "collision"  # logged, the episode went on
+
+
+def test_autopilot_arrives():
+    record = _run("corl2017", "straight", None)
+    assert record.success and record.failure is None and record.route_completion > 0.9
+
+
+def test_same_seed_same_results(tmp_path):
+    cfg = BenchmarkConfig(suite="nocrash", town="town02", agent="autopilot", tasks="regular", seeds=1)
+    a = run_benchmark(cfg, tmp_path / "a", episodes=2, progress=False)
+    b = run_benchmark(cfg, tmp_path / "b", episodes=2, progress=False)
+    strip = lambda rs: [{k: v for k, v in r.__dict__.items() if k != "wall_s"} for r in rs]
+    assert strip(read_records(tmp_path / "a" / "episodes.jsonl")) == strip(read_records(tmp_path / "b" / "episodes.jsonl"))
+    assert a["episodes"] == b["episodes"] == 2
+
+
+def test_resume_after_kill_never_double_counts(tmp_path):
+    cmd = [sys.executable, "-m", "lbc.cli", "benchmark", "--agent", "autopilot", "--suite", "corl2017", "--tasks",
+           "straight", "--town", "town02", "--seeds", "1", "--episodes", "5", "--out", str(tmp_path), "--quiet"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    episodes = tmp_path / "episodes.jsonl"
+    deadline = time.time() + 180
+    while time.time() < deadline and (not episodes.exists() or len(episodes.read_text().splitlines()) < 2):
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    before = len(read_records(episodes))
+    assert 1 <= before < 5
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    records = read_records(episodes)
+    assert len(records) == 5 and len({x.key for x in records}) == 5
+    assert json.loads(r.stdout)["new_episodes"] == 5 - before
+
+
+def test_results_folder_of_another_run_is_refused(tmp_path):
+    cfg = BenchmarkConfig(suite="corl2017", town="town02", agent="autopilot", tasks="straight", seeds=1)
+    run_benchmark(cfg, tmp_path, episodes=1, progress=False)
+    other = BenchmarkConfig(suite="nocrash", town="town02", agent="autopilot", seeds=1)
+    with pytest.raises(LbcError, match="holds results of another run"):
+        run_benchmark(other, tmp_path, episodes=1, progress=False)
+
+
+def test_missing_checkpoint_is_one_clear_line(tmp_path):
+    r = subprocess.run([sys.executable, "-m", "lbc.cli", "benchmark", "--agent", "camera", "--checkpoint",
+                        str(tmp_path / "nope.pt"), "--out", str(tmp_path / "o"), "--quiet"],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and r.stderr.strip() == f"lbc: error: checkpoint '{tmp_path / 'nope.pt'}' not found"
