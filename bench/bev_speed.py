@@ -17,30 +17,16 @@ import cv2
 import numpy as np
 
 from lbc.sensors.bev import BevConfig, BevRenderer, world_to_bev_pixel
-from lbc.sim.roadmap import CAR_CLASS, load_roadmap
+from lbc.sensors.camera_demo import lane_points, lane_shapes
+from lbc.sim.roadmap import load_roadmap
 from lbc.sim.snapshot import EgoState, WorldSnapshot
 from lbc.sim.towns import resolve_town
-
-
-def lane_points(lanes, n: int, rng: np.random.Generator) -> np.ndarray:
-    """``n`` rows (x, y, yaw) uniformly by length along the given sumolib lanes."""
-    shapes = [np.asarray(l.getShape(), dtype=np.float64) for l in lanes]
-    segs = [(a, b) for s in shapes for a, b in zip(s[:-1], s[1:]) if np.linalg.norm(b - a) > 1e-6]
-    starts = np.array([a for a, _ in segs])
-    deltas = np.array([b - a for a, b in segs])
-    lengths = np.linalg.norm(deltas, axis=1)
-    pick = rng.choice(len(segs), size=n, p=lengths / lengths.sum())
-    t = rng.uniform(0, 1, n)[:, None]
-    xy = starts[pick] + t * deltas[pick]
-    return np.column_stack([xy, np.arctan2(deltas[pick, 1], deltas[pick, 0])])
 
 
 def make_snapshots(town: str, n_veh: int, n_ped: int, frames: int, seed: int, packed: bool):
     rm = load_roadmap(resolve_town(town).net_path)
     rng = np.random.default_rng(seed)
-    edges = [e for e in rm.net.getEdges() if e.getFunction() == ""]
-    car_lanes = [l for e in edges for l in e.getLanes() if l.allows(CAR_CLASS)]
-    walk_lanes = [l for e in edges for l in e.getLanes() if l.allows("pedestrian") and not l.allows(CAR_CLASS)]
+    car_lanes, walk_lanes = lane_shapes(rm)
     signals = np.array([[s.x_m, s.y_m, s.yaw_rad, i % 3] for i, s in enumerate(rm.stop_lines)]).reshape(-1, 4)
     snaps = []
     for _ in range(frames):

@@ -57,11 +57,23 @@ def cmd_drive(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    from lbc.bench.world_speed import run_world_benchmark
+    if args.bench == "train":
+        from lbc.bench.train_speed import run_train_benchmark
+        from lbc.profiles import get_profile
 
+        records = run_train_benchmark(get_profile(args.profile), args.data, args.batches, args.workers)
+        print(json.dumps(records, indent=None if args.json else 2))
+        return 0
+    from lbc.bench.world_speed import run_world_benchmark
+    from lbc.sensors.camera import CameraConfig
+
+    try:
+        width, height = (int(v) for v in args.camera.lower().split("x"))
+    except ValueError:
+        raise LbcError(f"--camera must look like 384x160, got {args.camera!r}") from None
     records = run_world_benchmark(town=args.town, steps=args.steps, seed=args.seed,
                                   traffic_levels=tuple(args.traffic), sensor_sets=tuple(args.sensors),
-                                  progress=not args.json)
+                                  camera=CameraConfig(width_px=width, height_px=height), progress=not args.json)
     print(json.dumps(records, indent=None if args.json else 2))
     return 0
 
@@ -230,8 +242,17 @@ def build_parser() -> argparse.ArgumentParser:
     w.add_argument("--seed", type=int, default=0)
     w.add_argument("--traffic", nargs="+", default=["empty", "regular", "dense"], help="traffic levels")
     w.add_argument("--sensors", nargs="+", default=["none", "bev", "camera", "both"], help="sensor sets")
+    w.add_argument("--camera", default="384x160", help="camera resolution WIDTHxHEIGHT")
     w.add_argument("--json", action="store_true", help="print only the JSON list (one line)")
     w.set_defaults(func=cmd_bench)
+    tr = bsub.add_parser("train", help="training samples/s per stage and loader frames/s (JSON)",
+                         formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    tr.add_argument("--profile", default="cpu", help="run profile whose nets and inputs are timed")
+    tr.add_argument("--data", type=Path, required=True, help="a dataset collected with that profile")
+    tr.add_argument("--batches", type=int, default=20, help="timed batches per stage")
+    tr.add_argument("--workers", type=int, default=1, help="data-loader worker processes")
+    tr.add_argument("--json", action="store_true", help="print the JSON list on one line")
+    tr.set_defaults(func=cmd_bench)
     return parser
 
 

@@ -9,7 +9,8 @@ import libsumo
 from tqdm import tqdm
 
 from lbc.sensors.bev import BevRenderer
-from lbc.sensors.camera import CameraRenderer
+from lbc.errors import choose
+from lbc.sensors.camera import CameraConfig, CameraRenderer
 from lbc.sim.traffic import TrafficConfig
 from lbc.sim.world import World, WorldConfig
 
@@ -19,15 +20,17 @@ WARMUP_STEPS = 50
 
 def run_world_benchmark(town: str = "town01", steps: int = 300, seed: int = 0,
                         traffic_levels: tuple[str, ...] = ("empty", "regular", "dense"),
-                        sensor_sets: tuple[str, ...] = tuple(SENSOR_SETS), progress: bool = True) -> list[dict]:
+                        sensor_sets: tuple[str, ...] = tuple(SENSOR_SETS), camera: CameraConfig = CameraConfig(),
+                        progress: bool = True) -> list[dict]:
     """One record per (traffic, sensors): full-step rate and the raw ``simulationStep`` rate."""
     cv2.setNumThreads(1)
     records = []
+    sensor_sets = tuple(choose("sensor set", s, tuple(SENSOR_SETS)) for s in sensor_sets)
     combos = [(t, s) for t in traffic_levels for s in sensor_sets]
     for traffic, sensors in tqdm(combos, disable=not progress, desc="bench world"):
         world = World(WorldConfig(town=town, traffic=TrafficConfig(traffic), ego_driver="autopilot"))
         bev = BevRenderer(world.roadmap) if "bev" in SENSOR_SETS[sensors] else None
-        cam = CameraRenderer(world.roadmap) if "rgb" in SENSOR_SETS[sensors] else None
+        cam = CameraRenderer(world.roadmap, camera) if "rgb" in SENSOR_SETS[sensors] else None
         world.reset(seed=seed)
         for _ in range(WARMUP_STEPS):
             world.step()
@@ -48,5 +51,6 @@ def run_world_benchmark(town: str = "town01", steps: int = 300, seed: int = 0,
         world.close()
         records.append({"town": world.town.name, "traffic": traffic, "sensors": sensors,
                         "vehicles": n_vehicles, "pedestrians": n_peds, "steps": steps,
+                        "camera": f"{camera.width_px}x{camera.height_px}",
                         "steps_per_s": round(steps / full_s, 1), "sumo_only_steps_per_s": round(steps / sumo_s, 1)})
     return records

@@ -1,0 +1,65 @@
+"""Training throughput: samples/s of each stage's optimisation step with its real data loader,
+and the loader's own frames/s, on a collected dataset."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import torch
+
+from lbc.data.dataset import DrivingFrames, load_episodes
+from lbc.profiles import Profile
+from lbc.train.common import build_net, epoch_batches, make_loader, pick_device, to_device
+from lbc.train.distill import CameraLoss
+from lbc.train.privileged import privileged_loss
+
+
+def _time_loader(ds, batch_size: int, batches: int, workers: int) -> float:
+    loader = make_loader(ds, epoch_batches(len(ds), batch_size, 0, 0)[:batches], workers)
+    start, n = time.perf_counter(), 0
+    for batch in loader:
+        n += len(batch["speed"])
+    return n / (time.perf_counter() - start)
+
+
+def _time_steps(net, loss_fn, ds, batch_size: int, batches: int, workers: int) -> float:
+    opt = torch.optim.Adam(net.parameters(), lr=1e-4)
+    device = next(net.parameters()).device
+    loader = make_loader(ds, epoch_batches(len(ds), batch_size, 0, 1)[:batches + 2], workers)
+    n, start = 0, None
+    for i, batch in enumerate(loader):
+        if i == 2:  # warm-up done
+            start, n = time.perf_counter(), 0
+        loss = loss_fn(to_device(batch, device)).mean()
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        opt.step()
+        n += len(batch["speed"])
+    return n / (time.perf_counter() - start)
+
+
+def run_train_benchmark(profile: Profile, data: Path, batches: int = 20, workers: int = 1) -> list[dict]:
+    """One record per stage: optimisation samples/s (loader included) and loader-only frames/s."""
+    episodes = load_episodes(data, profile)
+    device = pick_device()
+    bs = profile.privileged.batch_size
+    priv_ds = DrivingFrames(episodes, profile, bev=True, rgb=False, need_future=True, augment_bev=True)
+    cam_ds = DrivingFrames(episodes, profile, bev=True, rgb=True, need_future=False, augment_rgb=True)
+    direct_ds = DrivingFrames(episodes, profile, bev=False, rgb=True, need_future=True, augment_rgb=True)
+    teacher = build_net("privileged", profile).to(device).eval()
+    records = []
+    priv = build_net("privileged", profile).to(device)
+    records.append({"stage": "privileged", "samples_per_s": round(_time_steps(
+        priv, lambda b: privileged_loss(priv, b), priv_ds, bs, batches, workers), 1),
+        "loader_frames_per_s": round(_time_loader(priv_ds, bs, batches, workers), 1)})
+    for stage, ds, loss in (("distill", cam_ds, CameraLoss(profile, teacher, "all")),
+                            ("direct", direct_ds, CameraLoss(profile, None, "taken"))):
+        cam = build_net("camera", profile).to(device)
+        bs_cam = profile.distill.batch_size
+        records.append({"stage": stage, "samples_per_s": round(_time_steps(
+            cam, lambda b: loss(cam, b, image_space=False), ds, bs_cam, batches, workers), 1),
+            "loader_frames_per_s": round(_time_loader(ds, bs_cam, batches, workers), 1)})
+    for r in records:
+        r.update(profile=profile.name, device=str(device), loader_workers=workers, torch_threads=torch.get_num_threads())
+    return records
