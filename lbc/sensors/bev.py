@@ -24,7 +24,10 @@ ROAD, LANE, RED_LIGHT, YELLOW_LIGHT, GREEN_LIGHT, VEHICLE, PEDESTRIAN = range(le
 SIGNAL_CHANNEL: dict[int, int] = {SIGNAL_RED: RED_LIGHT, SIGNAL_YELLOW: YELLOW_LIGHT, SIGNAL_GREEN: GREEN_LIGHT}
 
 # The network input: rows/cols of the 320x320 BEV kept by :func:`crop` (192x192, official LBC).
-CROP_ROWS: tuple[int, int] = (58, 250)
+# The official agent's rows 58-250 leave the ego 10 px below the crop, so waypoints within 2 m of the
+# ego (every start from standstill) cannot be expressed by a soft-argmax over the crop; we shift the
+# crop 20 px down (rows 78-270): same 38.4 m x 38.4 m, the ego 10 px above the bottom edge.
+CROP_ROWS: tuple[int, int] = (78, 270)
 CROP_COLS: tuple[int, int] = (64, 256)
 
 STATIC_MARGIN_M = 20.0  # free border around the town in the pre-rendered static image

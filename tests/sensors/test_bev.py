@@ -280,9 +280,9 @@ def test_bev_to_rgb(renderer, roadmap):
     assert ego_colour != tuple(rgb[0, 0])
     small = bev_to_rgb(crop(bev))
     assert small.shape == (192, 192, 3)
-    # The official crop ends 10 px ahead of the ego centre: only the ego's front is inside.
+    # The crop ends 10 px behind the ego centre: the ego is inside it, near the bottom.
     col, row = ego_to_crop_pixel(np.array([[0.0, 0.0]]))[0]
-    assert row > 192 and tuple(small[191, int(col)]) == ego_colour
+    assert 180 < row < 192 and tuple(small[int(row), int(col)]) == ego_colour
     assert bev_to_rgb(bev[:, :100, :50]).shape == (100, 50, 3)  # other shapes: no ego box, no error
 
 

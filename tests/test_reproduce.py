@@ -1,0 +1,45 @@
+"""`lbc reproduce --profile smoke --quick`: the whole chain end to end, then a resume that skips everything."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("repro")
+    cmd = [sys.executable, "-m", "lbc.cli", "reproduce", "--profile", "smoke", "--quick", "--workers", "1",
+           "--out", str(out)]
+    first = subprocess.run(cmd, capture_output=True, text=True, timeout=1200)
+    return out, cmd, first
+
+
+def test_every_stage_runs_and_the_report_is_written(run):
+    out, _, first = run
+    assert first.returncode == 0, first.stderr[-2000:]
+    summary = json.loads(first.stdout.strip().splitlines()[-1])
+    stages = json.loads((out / "stages.json").read_text())
+    for name in ("collect", "train privileged", "train distill (all branches)", "train dagger", "train direct",
+                 "ablation: distill (taken branch)", "ablation: dagger (taken branch)", "report"):
+        assert name in stages
+    assert summary["stages"] == len(stages)
+    report = (out / "report" / "report.md").read_text()
+    assert "NoCrash" in report and "CoRL2017" in report and "Ablation" in report
+    for label in ("AT", "PV", "LBC", "direct"):
+        assert (out / "bench" / f"nocrash_town02_test_{label}" / "episodes.jsonl").exists()
+
+
+def test_rerun_resumes_without_redoing_work(run):
+    out, cmd, _ = run
+    again = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    assert again.returncode == 0, again.stderr[-2000:]
+    assert "[run ]" not in again.stdout and "[skip] train dagger" in again.stdout
+
+
+def test_other_settings_are_refused(run):
+    out, _, _ = run
+    r = subprocess.run([sys.executable, "-m", "lbc.cli", "reproduce", "--profile", "smoke", "--out", str(out)],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and "holds a reproduction with other settings" in r.stderr
