@@ -43,6 +43,10 @@ class ControllerConfig:
     lateral_window: int = 10
     speed_window: int = 30
     max_throttle: float = 0.75
+    # Our addition: CARLA's cars slow down noticeably when coasting, ours (rolling + air resistance
+    # only, lbc/sim/ego.py) hardly do, so a target well below the current speed brakes too.
+    brake_per_mps: float = 0.25  # brake = -(speed PID output) * this, when the output is negative
+    max_brake: float = 0.6
 
 
 PRIVILEGED_CONTROLLER = ControllerConfig()
@@ -146,4 +150,6 @@ class WaypointController:
         throttle = self.speed.step(target - speed_mps)
         if target < self.cfg.brake_below_mps:
             return Control(0.0, 0.0, 1.0)
-        return Control(steer, min(max(throttle, 0.0), self.cfg.max_throttle), 0.0)
+        if throttle < 0.0:
+            return Control(steer, 0.0, min(-throttle * self.cfg.brake_per_mps, self.cfg.max_brake))
+        return Control(steer, min(throttle, self.cfg.max_throttle), 0.0)
