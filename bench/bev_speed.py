@@ -21,6 +21,7 @@ from lbc.sensors.camera_demo import lane_points, lane_shapes
 from lbc.sim.roadmap import load_roadmap
 from lbc.sim.snapshot import EgoState, WorldSnapshot
 from lbc.sim.towns import resolve_town
+from timing import time_frames  # bench/timing.py (scripts run from the repo root)
 
 
 def make_snapshots(town: str, n_veh: int, n_ped: int, frames: int, seed: int, packed: bool):
@@ -50,18 +51,6 @@ def make_snapshots(town: str, n_veh: int, n_ped: int, frames: int, seed: int, pa
     return rm, snaps
 
 
-def time_frames(renderer: BevRenderer, snaps) -> dict:
-    for s in snaps[:50]:  # warm-up
-        renderer.render(s)
-    times = []
-    for s in snaps:
-        t0 = time.perf_counter()
-        renderer.render(s)
-        times.append(time.perf_counter() - t0)
-    ms = np.array(times) * 1e3
-    return {"mean": float(ms.mean()), "p50": float(np.median(ms)), "p95": float(np.percentile(ms, 95))}
-
-
 def visible_counts(snaps, cfg: BevConfig) -> dict:
     def count(rows, s):
         px = world_to_bev_pixel(rows[:, :2], s.ego.pose, cfg)
@@ -86,8 +75,8 @@ def main() -> None:
     t0 = time.perf_counter()
     renderer = BevRenderer(rm, cfg)
     static_ms = (time.perf_counter() - t0) * 1e3
-    town = time_frames(renderer, town_snaps)
-    packed = time_frames(renderer, packed_snaps)
+    town = time_frames(renderer, town_snaps, 50)
+    packed = time_frames(renderer, packed_snaps, 50)
     print(json.dumps({
         "ms_per_frame": round(town["mean"], 4), "p50_ms": round(town["p50"], 4), "p95_ms": round(town["p95"], 4),
         "all_in_view_ms_per_frame": round(packed["mean"], 4), "all_in_view_p95_ms": round(packed["p95"], 4),

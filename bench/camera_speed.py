@@ -21,6 +21,7 @@ from lbc.sensors.camera import CameraConfig, CameraRenderer
 from lbc.sensors.camera_demo import demo_snapshot, lane_points, lane_shapes
 from lbc.sim.roadmap import load_roadmap
 from lbc.sim.towns import resolve_town
+from timing import time_frames  # bench/timing.py (scripts run from the repo root)
 
 
 def make_snapshots(rm, weather: str, n_veh: int, n_ped: int, frames: int, seed: int) -> list:
@@ -29,19 +30,6 @@ def make_snapshots(rm, weather: str, n_veh: int, n_ped: int, frames: int, seed: 
     poses = lane_points(cars, frames, rng)
     return [demo_snapshot(rm, weather=weather, n_vehicles=n_veh, n_pedestrians=n_ped, seed=seed + i,
                           ego_pose=tuple(poses[i]), time_s=0.1 * i) for i in range(frames)]
-
-
-def time_frames(renderer: CameraRenderer, snaps: list) -> dict:
-    for s in snaps[:20]:  # warm-up (also builds the weather's sky and shading once)
-        renderer.render(s)
-    times = []
-    for s in snaps:
-        t0 = time.perf_counter()
-        renderer.render(s)
-        times.append(time.perf_counter() - t0)
-    ms = np.array(times) * 1e3
-    return {"mean": round(float(ms.mean()), 3), "p50": round(float(np.median(ms)), 3),
-            "p95": round(float(np.percentile(ms, 95)), 3)}
 
 
 def main() -> None:
@@ -67,7 +55,7 @@ def main() -> None:
     results = {}
     for threads in (int(t) for t in args.threads.split(",")):
         cv2.setNumThreads(threads if threads > 0 else default_threads)
-        results[str(threads)] = {w: time_frames(renderer, snaps[w]) for w in weathers}
+        results[str(threads)] = {w: time_frames(renderer, snaps[w], 20) for w in weathers}
     cv2.setNumThreads(default_threads)
     one = results.get("1", next(iter(results.values())))
     print(json.dumps({
