@@ -12,7 +12,7 @@ from lbc.sensors.bev import BevRenderer
 from lbc.errors import choose
 from lbc.sensors.camera import CameraConfig, CameraRenderer
 from lbc.sim.traffic import TrafficConfig
-from lbc.sim.world import World, WorldConfig
+from lbc.sim.world import EGO_ID, World, WorldConfig
 
 SENSOR_SETS: dict[str, tuple[str, ...]] = {"none": (), "bev": ("bev",), "camera": ("rgb",), "both": ("bev", "rgb")}
 WARMUP_STEPS = 50
@@ -34,7 +34,8 @@ def run_world_benchmark(town: str = "town01", steps: int = 300, seed: int = 0,
         world.reset(seed=seed)
         for _ in range(WARMUP_STEPS):
             world.step()
-        n_vehicles, n_peds = libsumo.vehicle.getIDCount() - 1, libsumo.person.getIDCount()
+        n_vehicles = sum(1 for v in libsumo.vehicle.getIDList() if v != EGO_ID)
+        n_peds = libsumo.person.getIDCount()
         t0 = time.perf_counter()
         for _ in range(steps):
             world.step()

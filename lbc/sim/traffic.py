@@ -160,9 +160,10 @@ class Population:
                 removed += 1
         return removed
 
-    def replenish(self, ego_xy: tuple[float, float] | None) -> None:
+    def replenish(self, ego_xy: tuple[float, float] | None, ego_id: str) -> None:
         """Top both populations up to their targets (vehicles waiting for insertion count)."""
-        vehicles = libsumo.vehicle.getIDCount() - 1 + len(libsumo.simulation.getPendingVehicles())
+        ids = list(libsumo.vehicle.getIDList()) + list(libsumo.simulation.getPendingVehicles())
+        vehicles = sum(1 for v in ids if v != ego_id)
         for _ in range(max(self.n_vehicles - vehicles, 0)):
             if not self._add_vehicle(ego_xy):
                 break

@@ -105,7 +105,7 @@ class World:
         self._add_ego()
         self.population = Population(self.roadmap, self.n_vehicles, self.n_pedestrians,
                                      self.cfg.traffic.jaywalk_share, self.rng)
-        self.population.replenish(self._pose[:2])
+        self.population.replenish(self._pose[:2], EGO_ID)
         self.tracker = RouteTracker(self.route)
         self.guard = PedestrianGuard(self.cfg.vehicle.length_m, self.cfg.vehicle.width_m)
         self.contacts = ContactTracker()
@@ -211,7 +211,7 @@ class World:
         events = self._events(step_m, lost)
         if self.step_count % REPLENISH_EVERY_STEPS == 0:
             self.population.clear_jams(EGO_ID)
-            self.population.replenish(self._pose[:2])
+            self.population.replenish(self._pose[:2], EGO_ID)
         return events
 
     def _read_state(self) -> bool:

@@ -138,3 +138,14 @@ def test_pedestrians_skipped_without_sidewalks(tmp_path):
     for _ in range(20):
         world.step(follow(world, 5.0))
     assert libsumo.person.getIDCount() == 0
+
+
+def test_empty_traffic_is_empty_and_counts_are_kept():
+    for level, expected in (("empty", 0), ("regular", 15)):
+        world = World(WorldConfig(town="town02", traffic=TrafficConfig(level)))
+        world.reset(seed=0)
+        for _ in range(30):
+            world.step(follow(world, 5.0))
+        npcs = [v for v in libsumo.vehicle.getIDList() if v != "ego"] + \
+               [v for v in libsumo.simulation.getPendingVehicles() if v != "ego"]
+        assert len(npcs) == expected
