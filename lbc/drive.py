@@ -2,15 +2,12 @@
 
 from __future__ import annotations
 
-import json
-import os
 import time
 from pathlib import Path
 
 from tqdm import tqdm
 
 from lbc.agents.base import Agent
-from lbc.fileio import write_json_atomic
 from lbc.env.urban import SENSORS, EnvConfig, UrbanDriveEnv
 from lbc.env.wrappers import VideoRecorder
 

@@ -5,10 +5,10 @@
 from __future__ import annotations
 
 import dataclasses
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
-from lbc.errors import LbcError, choose
+from lbc.errors import choose
 from lbc.sensors.camera import CameraConfig
 
 

@@ -14,13 +14,11 @@ from gymnasium import spaces
 
 from lbc.errors import LbcError, choose
 from lbc.geometry import CONTROL_DT_S
-from lbc.sensors.bev import BEV_CHANNELS, BevConfig, BevRenderer, bev_to_rgb
+from lbc.sensors.bev import BEV_CHANNELS, BevConfig, BevRenderer
 from lbc.sensors.camera import CameraConfig, CameraRenderer
 from lbc.sensors.weather import WEATHERS
 from lbc.sim.ego import Control
-from lbc.sim.roadmap import load_roadmap
 from lbc.sim.routes import Command, Route, build_route, shortest_route
-from lbc.sim.traffic import TrafficConfig
 from lbc.sim.world import World, WorldConfig
 
 SENSORS: tuple[str, ...] = ("bev", "rgb")

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import libsumo
 import numpy as np
 
-from lbc.errors import LbcError, choose
+from lbc.errors import choose
 from lbc.geometry import CONTROL_DT_S, sumo_angle_from_yaw, wrap_angle, yaw_from_sumo_angle
 from lbc.sim.autopilot import PedestrianGuard
 from lbc.sim.ego import Control, VehicleModel, control_from_motion, step_bicycle
