@@ -19,7 +19,7 @@ from lbc.sensors.camera_meshes import Faces, Mesh, box, instance, upright_quad
 from lbc.sim.snapshot import SIGNAL_GREEN, SIGNAL_RED, SIGNAL_YELLOW, WorldSnapshot
 
 ACTOR_VIEW_M = 70.0  # vehicles, pedestrians and signals farther than this are not drawn
-BUILDING_VIEW_M = 110.0
+BUILDING_VIEW_M = 80.0
 FADE_M = 25.0  # objects dissolve into the haze over this last stretch before their view limit
 DECAL_SUB = -1  # part order of ground decals (wet reflections): drawn before every object
 

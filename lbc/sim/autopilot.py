@@ -15,7 +15,7 @@ WAITING_MARGIN_M = 0.35  # pedestrians standing at a kerb corner count only when
 REACTION_M = 6.0  # stop this far short of a pedestrian (beyond braking distance)
 COMFORT_DECEL_MPS2 = 4.0
 PREDICT_S = (0.0, 0.7, 1.4, 2.0)  # pedestrian positions checked along their current velocity
-RELEASE_STEPS = 10  # the path must stay clear this many steps before the guard lets go
+RELEASE_STEPS = 5  # the path must stay clear this many guard decisions (5 Hz: 1 s) before it lets go
 
 
 class PedestrianGuard:

@@ -29,6 +29,7 @@ EGO_DRIVERS: tuple[str, ...] = ("agent", "autopilot")
 CONTEXT_RADIUS_M = 80.0  # actors farther than this from the ego are not read (sensors see less)
 ARRIVAL_RADIUS_M = 5.0
 REPLENISH_EVERY_STEPS = 10
+GUARD_EVERY_STEPS = 2  # the autopilot's pedestrian guard decides at 5 Hz (its margins cover the 0.1 s)
 _VEHICLE_VARS = [libsumo.VAR_POSITION, libsumo.VAR_ANGLE, libsumo.VAR_SPEED, libsumo.VAR_LENGTH, libsumo.VAR_WIDTH]
 _PERSON_VARS = [libsumo.VAR_POSITION, libsumo.VAR_ANGLE, libsumo.VAR_SPEED, libsumo.VAR_ROAD_ID]
 _EGO_VARS = [libsumo.VAR_POSITION, libsumo.VAR_ANGLE, libsumo.VAR_SPEED, libsumo.VAR_ROAD_ID]
@@ -200,10 +201,12 @@ class World:
         self.step_count += 1
         lost = self._read_state()
         if self.cfg.ego_driver == "autopilot" and not lost:
-            s_now, _ = self.tracker.project(self._pose[:2])
-            hold = self.guard.update(self.route, s_now, self._speed, self._pedestrians, self.roadmap, self._ped_waiting)
-            if hold is not None:
-                libsumo.vehicle.setSpeed(EGO_ID, 0.0 if hold else -1.0)
+            if self.step_count % GUARD_EVERY_STEPS == 0:
+                s_now, _ = self.tracker.project(self._pose[:2])
+                hold = self.guard.update(self.route, s_now, self._speed, self._pedestrians, self.roadmap,
+                                         self._ped_waiting)
+                if hold is not None:
+                    libsumo.vehicle.setSpeed(EGO_ID, 0.0 if hold else -1.0)
             yaw_rate = wrap_angle(self._pose[2] - prev_yaw) / CONTROL_DT_S
             self.applied = control_from_motion(prev_speed, self._speed, yaw_rate, self.cfg.vehicle, CONTROL_DT_S)
         step_m = math.dist(prev_xy, self._pose[:2])
