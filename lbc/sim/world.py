@@ -200,9 +200,10 @@ class World:
         libsumo.simulationStep()
         self.step_count += 1
         lost = self._read_state()
+        prev_s = self.tracker.s_m
+        s_now, _ = self.tracker.project(self._pose[:2])  # once per step: events and the guard share it
         if self.cfg.ego_driver == "autopilot" and not lost:
             if self.step_count % GUARD_EVERY_STEPS == 0:
-                s_now, _ = self.tracker.project(self._pose[:2])
                 hold = self.guard.update(self.route, s_now, self._speed, self._pedestrians, self.roadmap,
                                          self._ped_waiting)
                 if hold is not None:
@@ -211,7 +212,7 @@ class World:
             self.applied = control_from_motion(prev_speed, self._speed, yaw_rate, self.cfg.vehicle, CONTROL_DT_S)
         step_m = math.dist(prev_xy, self._pose[:2])
         self.distance_m += step_m
-        events = self._events(step_m, lost)
+        events = self._events(step_m, lost, prev_s, s_now)
         if self.step_count % REPLENISH_EVERY_STEPS == 0:
             self.population.clear_jams(EGO_ID)
             self.population.replenish(self._pose[:2], EGO_ID)
@@ -261,10 +262,9 @@ class World:
         m = self.cfg.vehicle
         return np.array([*self._pose, m.length_m, m.width_m, self._speed])
 
-    def _events(self, step_m: float, lost: bool) -> StepEvents:
+    def _events(self, step_m: float, lost: bool, prev_s: float, s: float) -> StepEvents:
+        """Events of the step during which the ego's route position moved from ``prev_s`` to ``s``."""
         route, t = self.route, self.time_s
-        prev_s = self.tracker.s_m
-        s, _lateral = self.tracker.project(self._pose[:2])
         ego_row = self._ego_row()
         contacts = {f"vehicle:{self._vehicle_ids[i]}": r for i, r in find_contacts(ego_row, self._vehicles).items()}
         contacts.update({f"pedestrian:{self._ped_ids[i]}": r for i, r in find_contacts(ego_row, self._pedestrians).items()})

@@ -149,3 +149,27 @@ def test_empty_traffic_is_empty_and_counts_are_kept():
         npcs = [v for v in libsumo.vehicle.getIDList() if v != "ego"] + \
                [v for v in libsumo.simulation.getPendingVehicles() if v != "ego"]
         assert len(npcs) == expected
+
+
+
+def test_autopilot_red_light_crossings_are_seen_on_every_step():
+    """The pedestrian guard runs every other step; a red-light crossing must be seen on any step."""
+    world = World(WorldConfig(town="town01", traffic=TrafficConfig("empty"), ego_driver="autopilot"))
+    world.reset(seed=0, route=shortest_route(world.roadmap, "a0a1", "a1a2", start_pos_m=40.0))
+    j = world.route.junctions[0]
+    red, forced, released = [], False, False
+    libsumo.vehicle.setSpeed("ego", 0.0)  # wait at the start for the red phase ...
+    for _ in range(1500):
+        state = libsumo.trafficlight.getRedYellowGreenState(j.tls_id)[j.link_index]
+        if not released and state == "r":
+            libsumo.vehicle.setSpeed("ego", -1.0)  # ... then let the autopilot drive up to the red light
+            released = True
+        front_s = world.tracker.s_m + 0.5 * world.cfg.vehicle.length_m
+        if not forced and state == "r" and world.speed_mps < 0.1 and j.s_entry_m - front_s < 10.0:
+            libsumo.vehicle.setSpeedMode("ego", 0)  # waiting at the red light: make it run the light
+            libsumo.vehicle.setSpeed("ego", 8.0)
+            forced = True
+        red += world.step().red_lights
+        if world.tracker.s_m > j.s_exit_m + 5.0:
+            break
+    assert forced and len(red) == 1 and red[0].tls_id == j.tls_id
