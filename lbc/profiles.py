@@ -43,6 +43,8 @@ class TrainConfig:
     lr: float = 1e-4
     val_fraction: float = 0.05
     warmup_iters: int = 0  # distillation: iterations in image space first
+    lr_schedule: str = "constant"  # or "cosine": decay to final_lr_fraction * lr over the stage
+    final_lr_fraction: float = 0.02
     max_iters: int | None = None  # cap on optimisation steps (smoke)
     log_every: int = 50
 
@@ -85,9 +87,9 @@ PROFILES: dict[str, Profile] = {
     "cpu": Profile(
         name="cpu", bev_crop_px=96, camera=CameraConfig(width_px=192, height_px=96),
         privileged_net=NetConfig("resnet18", 16, 7, 32), camera_net=NetConfig("resnet18", 16, 3, 32),
-        collect=CollectConfig(episodes=24, max_frames=1200, min_frames=100),
-        privileged=TrainConfig(epochs=4, batch_size=32, lr=1e-3),
-        distill=TrainConfig(epochs=3, batch_size=32, lr=5e-4, warmup_iters=300),
+        collect=CollectConfig(episodes=30, max_frames=1200, min_frames=100),
+        privileged=TrainConfig(epochs=4, batch_size=32, lr=1e-3, lr_schedule="cosine"),
+        distill=TrainConfig(epochs=3, batch_size=32, lr=5e-4, warmup_iters=300, lr_schedule="cosine"),
         dagger=DaggerConfig(iterations=2, frames_per_iteration=2000, epochs_per_iteration=1, buffer_frames=20_000),
     ),
     "smoke": Profile(

@@ -52,6 +52,9 @@ class WorldConfig:
     ego_driver: str = "agent"  # "agent": our bicycle model; "autopilot": SUMO's driver model
     add_signals: bool = True  # signalise 3+-leg junctions of nets that have no signals
     vehicle: VehicleModel = field(default_factory=VehicleModel)
+    # The autopilot's top speed: 25 km/h, near the 20 km/h of the CARLA roaming agent LBC's expert
+    # was, instead of the 50 km/h road limit (slower expert -> waypoints well inside the BEV crop).
+    autopilot_max_speed_mps: float = 25.0 / 3.6
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "ego_driver", choose("ego driver", self.ego_driver, EGO_DRIVERS))
@@ -143,6 +146,8 @@ class World:
         libsumo.vehicletype.setAccel("ego_type", 2.6)
         libsumo.vehicletype.setDecel("ego_type", 4.5)
         libsumo.vehicletype.setImperfection("ego_type", 0.0)
+        libsumo.vehicletype.setMaxSpeed("ego_type", self.cfg.autopilot_max_speed_mps)
+        libsumo.vehicletype.setSpeedDeviation("ego_type", 0.0)
         edges = list(route.edges)
         last = self.roadmap.net.getEdge(edges[-1])
         onward = [e for e in last.getOutgoing() if e.getFunction() == "" and e.allows(CAR_CLASS)]

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import math
 import os
 import time
 from pathlib import Path
@@ -135,6 +136,16 @@ def tensorboard(out: Path):
 CHECKPOINT_EVERY_BATCHES = 200
 
 
+def lr_factor(cfg: Any, step: int, total_steps: int) -> float:
+    """Share of the base learning rate at ``step``: 1 (constant) or a cosine decay to
+    ``cfg.final_lr_fraction`` at ``total_steps``."""
+    if getattr(cfg, "lr_schedule", "constant") != "cosine" or total_steps <= 1:
+        return 1.0
+    floor = cfg.final_lr_fraction
+    progress = min(step / (total_steps - 1), 1.0)
+    return floor + (1.0 - floor) * 0.5 * (1.0 + math.cos(math.pi * progress))
+
+
 def fit(net: torch.nn.Module, opt: torch.optim.Optimizer, ds: Any, cfg: Any, *, seed: int, workers: int,
         progress: bool, desc: str, sample_loss, validate, publish, log, state_path: Path | None,
         resume: dict[str, Any] | None = None, epochs: int | None = None, epoch_offset: int = 0,
@@ -154,6 +165,12 @@ def fit(net: torch.nn.Module, opt: torch.optim.Optimizer, ds: Any, cfg: Any, *, 
         opt.load_state_dict(resume["optimizer"])
         epoch, batch_in_epoch, step = resume["epoch"], resume["batch_in_epoch"], resume["step"]
     start, samples, val_loss = time.perf_counter(), 0, float("nan")
+    base_lrs = [g.get("initial_lr", g["lr"]) for g in opt.param_groups]
+    for g, lr in zip(opt.param_groups, base_lrs):
+        g["initial_lr"] = lr
+    total_steps = epochs * max(1, -(-len(ds) // cfg.batch_size))
+    if cfg.max_iters is not None:
+        total_steps = min(total_steps, cfg.max_iters)
 
     def save_state() -> None:
         if state_path is not None:
@@ -167,6 +184,8 @@ def fit(net: torch.nn.Module, opt: torch.optim.Optimizer, ds: Any, cfg: Any, *, 
                    desc=f"{desc} epoch {epoch + 1}/{epochs}")
         for batch in bar:
             batch = to_device(batch, device)
+            for g, lr in zip(opt.param_groups, base_lrs):
+                g["lr"] = lr * lr_factor(cfg, step, total_steps)
             per_sample = sample_loss(batch, step)
             loss = per_sample.mean()
             opt.zero_grad(set_to_none=True)
@@ -179,6 +198,7 @@ def fit(net: torch.nn.Module, opt: torch.optim.Optimizer, ds: Any, cfg: Any, *, 
             samples += len(per_sample)
             if step % cfg.log_every == 0:
                 log.add_scalar(log_tag(step), loss.item(), step)
+                log.add_scalar("train/lr", opt.param_groups[0]["lr"], step)
                 bar.set_postfix(loss=f"{loss.item():.4f}")
             if step % CHECKPOINT_EVERY_BATCHES == 0:
                 save_state()
