@@ -57,6 +57,15 @@ def cmd_drive(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
+    if args.bench == "controller":
+        from lbc.agents.control import CAMERA_CONTROLLER, PRIVILEGED_CONTROLLER
+        from lbc.bench.controller_tuning import tune
+
+        base = PRIVILEGED_CONTROLLER if args.controller == "privileged" else CAMERA_CONTROLLER
+        rows = tune(args.town, args.routes, args.seed, base, tuple(args.turn_kp), tuple(args.follow_kp))
+        print(json.dumps([{"controller": args.controller, "town": args.town, "routes": args.routes, **r}
+                          for r in rows], indent=None if args.json else 2))
+        return 0
     if args.bench == "train":
         from lbc.bench.train_speed import run_train_benchmark
         from lbc.profiles import get_profile
@@ -253,6 +262,19 @@ def build_parser() -> argparse.ArgumentParser:
     tr.add_argument("--workers", type=int, default=1, help="data-loader worker processes")
     tr.add_argument("--json", action="store_true", help="print the JSON list on one line")
     tr.set_defaults(func=cmd_bench)
+    ct = bsub.add_parser("controller", help="score lateral gains: the car follows ideal waypoints on random routes "
+                         "of an empty training town (lateral error, off-road contacts; JSON)",
+                         formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    ct.add_argument("--controller", choices=("privileged", "camera"), default="privileged",
+                    help="whose defaults (waypoint choice, integral gains, speed PID) are varied")
+    ct.add_argument("--town", default="town01", help="town name or .net.xml path")
+    ct.add_argument("--routes", type=int, default=6, help="random routes (300-800 m) per gain pair")
+    ct.add_argument("--seed", type=int, default=0, help="route seed")
+    ct.add_argument("--turn-kp", type=float, nargs="+", default=[0.8, 1.0, 1.3], help="LEFT/RIGHT proportional gains")
+    ct.add_argument("--follow-kp", type=float, nargs="+", default=[0.8, 1.2, 1.6],
+                    help="STRAIGHT/FOLLOW proportional gains")
+    ct.add_argument("--json", action="store_true", help="print the JSON list on one line")
+    ct.set_defaults(func=cmd_bench)
     return parser
 
 

@@ -22,6 +22,10 @@ class NetConfig:
     speed_channels: int = 128  # speed repeated over this many feature channels
     n_waypoints: int = 5
     n_commands: int = 4
+    # "transpose": the paper's ConvTranspose(k3, s2) up-sampling; "resize": bilinear x2 + 3x3 conv, which
+    # avoids the transposed convolution's checkerboard (heatmap mass only on every other row/column, which
+    # saturated soft-argmax channels of the small cpu nets onto the wrong row; see docs/RESULTS.md)
+    upsample: str = "transpose"
 
 
 @dataclass(frozen=True)
@@ -86,7 +90,8 @@ PROFILES: dict[str, Profile] = {
     ),
     "cpu": Profile(
         name="cpu", bev_crop_px=96, camera=CameraConfig(width_px=192, height_px=96),
-        privileged_net=NetConfig("resnet18", 16, 7, 32), camera_net=NetConfig("resnet18", 16, 3, 32),
+        privileged_net=NetConfig("resnet18", 16, 7, 32, upsample="resize"),
+        camera_net=NetConfig("resnet18", 16, 3, 32, upsample="resize"),
         collect=CollectConfig(episodes=30, max_frames=1200, min_frames=100),
         privileged=TrainConfig(epochs=4, batch_size=32, lr=1e-3, lr_schedule="cosine"),
         distill=TrainConfig(epochs=3, batch_size=32, lr=5e-4, warmup_iters=300, lr_schedule="cosine"),

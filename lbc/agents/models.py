@@ -54,6 +54,15 @@ class ResNetBackbone(nn.Module):
         return self.body(x)
 
 
+def _upsample_x2(kind: str, c_in: int, c_out: int) -> list[nn.Module]:
+    """Doubling of the feature map: the paper's transposed convolution, or resize + convolution."""
+    if kind == "transpose":
+        return [nn.ConvTranspose2d(c_in, c_out, 3, 2, 1, 1)]
+    if kind == "resize":
+        return [nn.Upsample(scale_factor=2, mode="bilinear", align_corners=False), nn.Conv2d(c_in, c_out, 3, 1, 1)]
+    raise ValueError(f"unknown up-sampling {kind!r} (transpose | resize)")
+
+
 def spatial_softargmax(heatmaps: torch.Tensor) -> torch.Tensor:
     """(B, K, H, W) logits -> (B, K, 2) expected (x, y) in [-1, 1] (softmax over each map, beta = 1)."""
     b, k, h, w = heatmaps.shape
@@ -77,7 +86,7 @@ class WaypointNet(nn.Module):
         widths = [c, c * 2 // 5, c // 5, c // 10]  # 640 -> 256 -> 128 -> 64 at the paper's size
         ups: list[nn.Module] = []
         for a, b in zip(widths[:-1], widths[1:]):
-            ups += [nn.BatchNorm2d(a), nn.ConvTranspose2d(a, b, 3, 2, 1, 1), nn.ReLU(inplace=True)]
+            ups += [nn.BatchNorm2d(a), *_upsample_x2(cfg.upsample, a, b), nn.ReLU(inplace=True)]
         self.up = nn.Sequential(*ups)
         self.heads = nn.ModuleList(
             nn.Sequential(nn.BatchNorm2d(widths[-1]), nn.Conv2d(widths[-1], cfg.n_waypoints, 1))

@@ -55,6 +55,9 @@ class WorldConfig:
     # The autopilot's top speed: 25 km/h, near the 20 km/h of the CARLA roaming agent LBC's expert
     # was, instead of the 50 km/h road limit (slower expert -> waypoints well inside the BEV crop).
     autopilot_max_speed_mps: float = 25.0 / 3.6
+    # ... and 15 km/h from the LEFT/RIGHT command on until the turn is done (SUMO's own turn speeds come
+    # from a 5.5 m/s^2 lateral limit, ~7 m/s in town corners, faster than a careful driver)
+    autopilot_turn_speed_mps: float = 15.0 / 3.6
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "ego_driver", choose("ego driver", self.ego_driver, EGO_DRIVERS))
@@ -147,6 +150,7 @@ class World:
         libsumo.vehicletype.setDecel("ego_type", 4.5)
         libsumo.vehicletype.setImperfection("ego_type", 0.0)
         libsumo.vehicletype.setMaxSpeed("ego_type", self.cfg.autopilot_max_speed_mps)
+        self._autopilot_limit_mps = self.cfg.autopilot_max_speed_mps
         libsumo.vehicletype.setSpeedDeviation("ego_type", 0.0)
         edges = list(route.edges)
         last = self.roadmap.net.getEdge(edges[-1])
@@ -208,6 +212,7 @@ class World:
         prev_s = self.tracker.s_m
         s_now, _ = self.tracker.project(self._pose[:2])  # once per step: events and the guard share it
         if self.cfg.ego_driver == "autopilot" and not lost:
+            self._limit_autopilot_speed(s_now)
             if self.step_count % GUARD_EVERY_STEPS == 0:
                 hold = self.guard.update(self.route, s_now, self._speed, self._pedestrians, self.roadmap,
                                          self._ped_waiting)
@@ -222,6 +227,14 @@ class World:
             self.population.clear_jams(EGO_ID)
             self.population.replenish(self._pose[:2], EGO_ID)
         return events
+
+    def _limit_autopilot_speed(self, s_m: float) -> None:
+        """Cruise limit, lowered to the turn speed while the route's command is LEFT or RIGHT."""
+        turning = self.route.command_at(s_m) in (Command.LEFT, Command.RIGHT)
+        limit = self.cfg.autopilot_turn_speed_mps if turning else self.cfg.autopilot_max_speed_mps
+        if limit != self._autopilot_limit_mps:
+            libsumo.vehicle.setMaxSpeed(EGO_ID, limit)
+            self._autopilot_limit_mps = limit
 
     def _read_state(self) -> bool:
         """Read ego, nearby actors and signals from SUMO; returns True when the ego is gone."""

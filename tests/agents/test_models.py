@@ -1,3 +1,5 @@
+import dataclasses
+
 import pytest
 import torch
 
@@ -45,3 +47,31 @@ def test_missing_imagenet_weights_is_clear(tmp_path):
 
     with pytest.raises(LbcError, match="not found; nothing can be downloaded"):
         CameraNet(PROFILES["paper"].camera_net, imagenet_weights=tmp_path / "resnet34.pth")
+
+
+@pytest.mark.parametrize("upsample", ["transpose", "resize"])
+def test_upsampling_keeps_the_heatmap_size(upsample):
+    cfg = dataclasses.replace(PROFILES["smoke"].privileged_net, upsample=upsample)
+    net = PrivilegedNet(cfg)
+    assert net(torch.rand(2, 7, 64, 64), torch.zeros(2)).shape == (2, 4, 5, 2)
+    feats = net.up(torch.cat([net.backbone(torch.rand(2, 7, 64, 64)), torch.zeros(2, cfg.speed_channels, 2, 2)], 1))
+    assert feats.shape[-2:] == (16, 16)  # stride 4, either way
+
+
+def test_resize_upsampling_has_no_checkerboard():
+    """An impulse up-sampled by resize + conv spreads over neighbouring rows, not every other one."""
+    from lbc.agents.models import _upsample_x2
+
+    up, conv = _upsample_x2("resize", 1, 1)
+    torch.nn.init.constant_(conv.weight, 1.0)
+    torch.nn.init.zeros_(conv.bias)
+    x = torch.zeros(1, 1, 4, 4)
+    x[0, 0, 1, 1] = 1.0
+    rows = conv(up(x))[0, 0].sum(1)
+    assert (rows[1:5] > 0).all()
+
+
+def test_unknown_upsampling_is_refused():
+    cfg = dataclasses.replace(PROFILES["smoke"].privileged_net, upsample="pixelshuffle")
+    with pytest.raises(ValueError, match="up-sampling"):
+        PrivilegedNet(cfg)
