@@ -92,9 +92,9 @@ PROFILES: dict[str, Profile] = {
         name="cpu", bev_crop_px=96, camera=CameraConfig(width_px=192, height_px=96),
         privileged_net=NetConfig("resnet18", 16, 7, 32, upsample="resize"),
         camera_net=NetConfig("resnet18", 16, 3, 32, upsample="resize"),
-        collect=CollectConfig(episodes=30, max_frames=1200, min_frames=100),
-        privileged=TrainConfig(epochs=4, batch_size=32, lr=1e-3, lr_schedule="cosine"),
-        distill=TrainConfig(epochs=3, batch_size=32, lr=5e-4, warmup_iters=300, lr_schedule="cosine"),
+        collect=CollectConfig(episodes=80, max_frames=800, min_frames=100),
+        privileged=TrainConfig(epochs=3, batch_size=32, lr=1e-3, lr_schedule="cosine"),
+        distill=TrainConfig(epochs=2, batch_size=32, lr=5e-4, warmup_iters=300, lr_schedule="cosine"),
         dagger=DaggerConfig(iterations=2, frames_per_iteration=2000, epochs_per_iteration=1, buffer_frames=20_000),
     ),
     "smoke": Profile(

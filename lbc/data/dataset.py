@@ -88,14 +88,30 @@ def future_waypoints(ep: Episode, t: int) -> np.ndarray:
     return world_to_ego(pose[idx, :2], tuple(pose[t])).astype(np.float32)
 
 
+STANDSTILL_KEEP_EVERY = 5  # of the frames where the expert stands and still stands 2.5 s later, keep every 5th
+STANDSTILL_M = 0.1
+
+
+def standing_still(ep: Episode, frames: np.ndarray) -> np.ndarray:
+    """Frames (with a full future) at which the expert stands still and has not moved 2.5 s later."""
+    pose = ep["pose"]
+    moved = np.linalg.norm(pose[frames + FUTURE_FRAMES, :2] - pose[frames, :2], axis=1)
+    return (ep["speed_mps"][frames] < STANDSTILL_M) & (moved < STANDSTILL_M)
+
+
 class FrameIndex:
-    """(episode, frame) pairs; with ``need_future`` only frames followed by a full future."""
+    """(episode, frame) pairs; with ``need_future`` only frames followed by a full future, and long waits
+    (at red lights, in queues: ~40% of the expert's frames) thinned to every ``STANDSTILL_KEEP_EVERY``-th
+    frame, so training time goes to driving; the moments the expert sets off are all kept."""
 
     def __init__(self, episodes: list[Episode], need_future: bool):
         pairs = []
         for e, ep in enumerate(episodes):
-            n = len(ep) - (FUTURE_FRAMES if need_future else 0)
-            pairs += [(e, t) for t in range(max(n, 0))]
+            frames = np.arange(max(len(ep) - (FUTURE_FRAMES if need_future else 0), 0))
+            if need_future and len(frames):
+                still = standing_still(ep, frames)
+                frames = frames[~still | (frames % STANDSTILL_KEEP_EVERY == 0)]
+            pairs += [(e, int(t)) for t in frames]
         self.pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
 
     def __len__(self) -> int:
