@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from lbc.sim.ego import Control
+from lbc.sim.ego import Control, VehicleModel
 from lbc.sim.routes import Command
 
 N_WAYPOINTS = 5
@@ -47,6 +47,13 @@ class ControllerConfig:
     # only, lbc/sim/ego.py) hardly do, so a target well below the current speed brakes too.
     brake_per_mps: float = 0.25  # brake = -(speed PID output) * this, when the output is negative
     max_brake: float = 0.6
+    # Our second addition: the lateral PID acts on the pure-pursuit wheel angle of our car (as a share of its
+    # steering lock) instead of the bare angle to the waypoint. LBC's gains were tuned on CARLA's cars; on ours
+    # the bare angle under-steers in town corners at 25 km/h (the wheel angle needed grows as the lookahead
+    # shrinks). "angle" keeps the official behaviour.
+    steer_input: str = "pure_pursuit"
+    wheelbase_m: float = VehicleModel().wheelbase_m
+    max_steer_rad: float = VehicleModel().max_steer_rad
 
 
 PRIVILEGED_CONTROLLER = ControllerConfig()
@@ -133,20 +140,31 @@ class WaypointController:
         self.lateral = {c: PID(g, self.cfg.lateral_window) for c, g in self.cfg.lateral.items()}
         self.speed = PID(self.cfg.speed, self.cfg.speed_window)
 
-    def steer_angle_rad(self, waypoints: np.ndarray, command: int) -> float:
-        """Signed angle (left positive) to the command's waypoint projected on the fitted arc."""
+    def steer_target(self, waypoints: np.ndarray, command: int) -> np.ndarray:
+        """The command's waypoint projected on the fitted arc (ego metres)."""
         w = np.asarray(waypoints, dtype=np.float64)
         target = w[min(self.cfg.waypoint_index[int(command)], len(w)) - 1]
         circle = fit_circle_through_origin(w)
-        if circle is not None:
-            target = project_on_circle(target, *circle)
+        return project_on_circle(target, *circle) if circle is not None else target
+
+    def steer_angle_rad(self, waypoints: np.ndarray, command: int) -> float:
+        """Signed angle (left positive) to the command's waypoint projected on the fitted arc."""
+        target = self.steer_target(waypoints, command)
         return math.atan2(target[1], max(target[0], 1e-3))
+
+    def lateral_error(self, waypoints: np.ndarray, command: int) -> float:
+        """What the lateral PID acts on: the angle to the steering point, or (``pure_pursuit``) the wheel
+        angle that puts our car's arc through it, as a share of the steering lock."""
+        alpha = self.steer_angle_rad(waypoints, command)
+        if self.cfg.steer_input == "angle":
+            return alpha
+        lookahead = max(float(np.hypot(*self.steer_target(waypoints, command))), 1.0)
+        return math.atan(2.0 * self.cfg.wheelbase_m * math.sin(alpha) / lookahead) / self.cfg.max_steer_rad
 
     def step(self, waypoints: np.ndarray, command: int, speed_mps: float) -> Control:
         command = int(command) if int(command) in self.cfg.lateral else int(Command.FOLLOW)
         target = target_speed_mps(waypoints)
-        alpha = self.steer_angle_rad(waypoints, command)
-        steer = self.lateral[command].step(alpha)
+        steer = self.lateral[command].step(self.lateral_error(waypoints, command))
         throttle = self.speed.step(target - speed_mps)
         if target < self.cfg.brake_below_mps:
             return Control(0.0, 0.0, 1.0)
