@@ -10,7 +10,8 @@ from typing import Iterable
 
 import numpy as np
 
-from lbc.agents.control import N_WAYPOINTS, WAYPOINT_GAP_S, ControllerConfig, PIDGains, WaypointController
+from lbc.agents.control import (N_WAYPOINTS, PRIVILEGED_CONTROLLER, WAYPOINT_GAP_S, ControllerConfig, PIDGains,
+                                WaypointController)
 from lbc.geometry import world_to_ego
 from lbc.sim.routes import Command, Route, random_route
 
@@ -30,7 +31,7 @@ def ideal_speed_mps(route: Route, s_m: float, cruise_mps: float) -> float:
 def ideal_waypoints(route: Route, s_m: float, pose: tuple[float, float, float], cruise_mps: float) -> np.ndarray:
     """Ego-frame waypoints (K, 2) an ideal driver at ``s_m`` would reach every 0.5 s."""
     s, pts = s_m, []
-    end_x, end_y, end_yaw = route.point_at(route.length_m)
+    end_yaw = route.point_at(route.length_m)[2]
     for _ in range(N_WAYPOINTS):
         s += ideal_speed_mps(route, s, cruise_mps) * WAYPOINT_GAP_S
         beyond = max(s - route.length_m, 0.0)  # drive on past the goal, straight ahead
@@ -71,7 +72,6 @@ def score(cfg: ControllerConfig, routes: Iterable[Route], world, cruise_mps: flo
 def tune(town: str = "town01", n_routes: int = 6, seed: int = 0, cfg: ControllerConfig | None = None,
          turn_kps: tuple[float, ...] = (1.0, 1.5, 2.0), follow_kps: tuple[float, ...] = (0.8, 1.2, 1.6)) -> list[dict]:
     """Score every (turn kp, follow kp) pair on ``n_routes`` random routes of an empty ``town``."""
-    from lbc.agents.control import PRIVILEGED_CONTROLLER
     from lbc.sim.traffic import TrafficConfig
     from lbc.sim.world import World, WorldConfig
 

@@ -101,7 +101,7 @@ def standing_still(ep: Episode, frames: np.ndarray) -> np.ndarray:
 
 class FrameIndex:
     """(episode, frame) pairs; with ``need_future`` only frames followed by a full future, and long waits
-    (at red lights, in queues: ~40% of the expert's frames) thinned to every ``STANDSTILL_KEEP_EVERY``-th
+    (at red lights, in queues: about a third of the expert's frames) thinned to every ``STANDSTILL_KEEP_EVERY``-th
     frame, so training time goes to driving; the moments the expert sets off are all kept."""
 
     def __init__(self, episodes: list[Episode], need_future: bool):
