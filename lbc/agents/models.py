@@ -94,6 +94,8 @@ class WaypointNet(nn.Module):
 
     def forward(self, image: torch.Tensor, speed_mps: torch.Tensor) -> torch.Tensor:
         f = self.backbone(image)
+        if not self.cfg.speed_input:
+            speed_mps = torch.zeros_like(speed_mps)
         s = speed_mps.reshape(-1, 1, 1, 1).to(f.dtype).expand(-1, self.cfg.speed_channels, f.shape[2], f.shape[3])
         f = self.up(torch.cat([f, s], dim=1))
         return torch.stack([spatial_softargmax(head(f)) for head in self.heads], dim=1)

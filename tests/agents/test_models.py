@@ -75,3 +75,12 @@ def test_unknown_upsampling_is_refused():
     cfg = dataclasses.replace(PROFILES["smoke"].privileged_net, upsample="pixelshuffle")
     with pytest.raises(ValueError, match="up-sampling"):
         PrivilegedNet(cfg)
+
+
+def test_speed_free_net_ignores_speed():
+    cfg = dataclasses.replace(PROFILES["smoke"].privileged_net, speed_input=False)
+    net = PrivilegedNet(cfg).eval()
+    bev = torch.rand(2, 7, 64, 64)
+    assert torch.equal(net(bev, torch.tensor([0.0, 0.0])), net(bev, torch.tensor([3.0, 9.0])))
+    with_speed = PrivilegedNet(PROFILES["smoke"].privileged_net).eval()
+    assert not torch.equal(with_speed(bev, torch.tensor([0.0, 0.0])), with_speed(bev, torch.tensor([3.0, 9.0])))
