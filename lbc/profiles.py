@@ -26,8 +26,9 @@ class NetConfig:
     # avoids the transposed convolution's checkerboard (heatmap mass only on every other row/column, which
     # saturated soft-argmax channels of the small cpu nets onto the wrong row; see docs/RESULTS.md)
     upsample: str = "transpose"
-    # False: the net does not see the ego's speed (its speed channels hold zeros). Against the inertia of
-    # behaviour cloning: with speed, the cpu nets learned "future speed ~ current speed" and, once slow, stayed slow
+    # False: the net does not see the ego's speed (its speed channels hold zeros), an option against the
+    # inertia of behaviour cloning; on the cpu privileged net it traded stuck episodes for off-road ones
+    # (docs/RESULTS.md), so the profiles keep the paper's speed input
     speed_input: bool = True
 
 
@@ -93,7 +94,7 @@ PROFILES: dict[str, Profile] = {
     ),
     "cpu": Profile(
         name="cpu", bev_crop_px=96, camera=CameraConfig(width_px=192, height_px=96),
-        privileged_net=NetConfig("resnet18", 16, 7, 32, upsample="resize", speed_input=False),
+        privileged_net=NetConfig("resnet18", 16, 7, 32, upsample="resize"),
         camera_net=NetConfig("resnet18", 16, 3, 32, upsample="resize"),
         collect=CollectConfig(episodes=80, max_frames=800, min_frames=100),
         privileged=TrainConfig(epochs=3, batch_size=32, lr=1e-3, lr_schedule="cosine"),
