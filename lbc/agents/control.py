@@ -56,7 +56,11 @@ class ControllerConfig:
     max_steer_rad: float = VehicleModel().max_steer_rad
 
 
-PRIVILEGED_CONTROLLER = ControllerConfig()
+# Lateral gains raised from the official (1.0 turns, 0.8 lanes) on our car: on the 25 town01 NoCrash-regular
+# routes (the training town) the cpu privileged agent completed 1 / 1 / 4 / 5 of 25 with turn/lane kp
+# 0.7/0.6, 1.0/0.8, 1.5/1.3, 2.0/1.8 (docs/results/cpu-session2/privileged_gain_sweep.json).
+PRIVILEGED_CONTROLLER = ControllerConfig(lateral={
+    1: PIDGains(2.0, 0.1, 0.0), 2: PIDGains(2.0, 0.1, 0.0), 3: PIDGains(1.8, 0.1, 0.0), 4: PIDGains(1.8, 0.1, 0.0)})
 CAMERA_CONTROLLER = ControllerConfig(
     waypoint_index={1: 4, 2: 3, 3: 2, 4: 2},
     lateral={1: PIDGains(0.5, 0.2, 0.0), 2: PIDGains(0.7, 0.1, 0.0), 3: PIDGains(1.0, 0.1, 0.0),

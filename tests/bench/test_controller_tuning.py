@@ -41,4 +41,6 @@ def test_default_privileged_controller_follows_ideal_waypoints(world):
     routes = [random_route(world.roadmap, np.random.default_rng(s), 150.0, 300.0) for s in (0, 1)]
     result = score(PRIVILEGED_CONTROLLER, routes, world, 6.9)
     assert result["off_road"] == 0 and result["arrived"] == 2
-    assert result["max_lateral_m"] < 1.0
+    # the raised lateral gains (tuned with the learned agent, which under-predicts curvature) overshoot ideal
+    # waypoints by up to ~1.4 m in town02's corners; the lane edge is ~0.8 m further out
+    assert result["max_lateral_m"] < 1.6
