@@ -15,9 +15,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from lbc.errors import choose
 from lbc.sim.ego import Control, VehicleModel
 from lbc.sim.routes import Command
 
+STEER_INPUTS = ("pure_pursuit", "angle")
 N_WAYPOINTS = 5
 WAYPOINT_GAP_S = 0.5  # 5 frames at 10 Hz
 STRAIGHT_TOLERANCE = 0.01  # waypoints this close to their chord (share of its length) count as straight
@@ -54,6 +56,9 @@ class ControllerConfig:
     steer_input: str = "pure_pursuit"
     wheelbase_m: float = VehicleModel().wheelbase_m
     max_steer_rad: float = VehicleModel().max_steer_rad
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "steer_input", choose("controller steer input", self.steer_input, STEER_INPUTS))
 
 
 # Lateral gains raised from the official (1.0 turns, 0.8 lanes) on our car: on the 25 town01 NoCrash-regular
@@ -133,6 +138,10 @@ def target_speed_mps(waypoints: np.ndarray) -> float:
     return float(np.linalg.norm(np.diff(w, axis=0), axis=1).mean() / WAYPOINT_GAP_S)
 
 
+def _angle_to(point: np.ndarray) -> float:
+    return math.atan2(point[1], max(point[0], 1e-3))
+
+
 class WaypointController:
     """Turns predicted ego-frame waypoints + command + speed into a :class:`Control`."""
 
@@ -153,16 +162,16 @@ class WaypointController:
 
     def steer_angle_rad(self, waypoints: np.ndarray, command: int) -> float:
         """Signed angle (left positive) to the command's waypoint projected on the fitted arc."""
-        target = self.steer_target(waypoints, command)
-        return math.atan2(target[1], max(target[0], 1e-3))
+        return _angle_to(self.steer_target(waypoints, command))
 
     def lateral_error(self, waypoints: np.ndarray, command: int) -> float:
         """What the lateral PID acts on: the angle to the steering point, or (``pure_pursuit``) the wheel
         angle that puts our car's arc through it, as a share of the steering lock."""
-        alpha = self.steer_angle_rad(waypoints, command)
+        target = self.steer_target(waypoints, command)  # one arc fit per step
+        alpha = _angle_to(target)
         if self.cfg.steer_input == "angle":
             return alpha
-        lookahead = max(float(np.hypot(*self.steer_target(waypoints, command))), 1.0)
+        lookahead = max(float(np.hypot(*target)), 1.0)
         return math.atan(2.0 * self.cfg.wheelbase_m * math.sin(alpha) / lookahead) / self.cfg.max_steer_rad
 
     def step(self, waypoints: np.ndarray, command: int, speed_mps: float) -> Control:
