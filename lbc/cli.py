@@ -110,6 +110,15 @@ def cmd_train(args: argparse.Namespace) -> int:
         from lbc.train.privileged import train_privileged
 
         result = train_privileged(profile, args.data, args.out, **common)
+    elif args.stage == "recover":
+        from lbc.train.recover import train_recover
+
+        if args.init is None:
+            raise LbcError("`lbc train recover` needs --init (the privileged model.pt of `lbc train privileged`)")
+        if args.rollout_workers < 1:
+            raise LbcError(f"--rollout-workers must be >= 1, got {args.rollout_workers}")
+        result = train_recover(profile, args.data, args.out, init=args.init, town=args.town,
+                               rollout_workers=args.rollout_workers, **common)
     elif args.stage in ("distill", "direct"):
         from lbc.train.distill import train_camera
 
@@ -190,21 +199,25 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--quiet", action="store_true", help="no progress bar")
     c.set_defaults(func=cmd_collect)
 
-    t = sub.add_parser("train", help="train a stage: privileged, distill, dagger, direct; resumable",
+    t = sub.add_parser("train", help="train a stage: privileged, recover, distill, dagger, direct; resumable",
                        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
-    t.add_argument("stage", choices=["privileged", "distill", "dagger", "direct"],
-                   help="privileged: BEV behaviour cloning; distill: camera net imitates the privileged net "
-                        "(off-policy, white-box); dagger: on-policy iterations; direct: the camera baseline "
-                        "imitating the expert directly")
+    t.add_argument("stage", choices=["privileged", "recover", "distill", "dagger", "direct"],
+                   help="privileged: BEV behaviour cloning; recover: on-policy recovery iterations for the "
+                        "privileged agent (the autopilot takes over from where it drove; our addition); distill: "
+                        "camera net imitates the privileged net (off-policy, white-box); dagger: on-policy "
+                        "iterations; direct: the camera baseline imitating the expert directly")
     t.add_argument("--profile", default="cpu", help="run profile: paper, cpu, smoke")
     t.add_argument("--data", type=Path, required=True, help="expert dataset folder written by `lbc collect`")
     t.add_argument("--out", type=Path, required=True, help="output folder: model.pt, config.json, last.pt, tb/")
     t.add_argument("--teacher", type=Path, default=None, help="privileged model.pt (distill, dagger)")
-    t.add_argument("--init", type=Path, default=None, help="camera model.pt to start from (dagger: required)")
+    t.add_argument("--init", type=Path, default=None,
+                   help="model.pt to start from (dagger: the distilled camera model; recover: the privileged one)")
     t.add_argument("--branches", default="all", help="distill: supervise all command branches or only the taken one")
-    t.add_argument("--town", default="town01", help="dagger: town the student drives in")
+    t.add_argument("--town", default="town01", help="dagger, recover: town the agent drives in")
     t.add_argument("--seed", type=int, default=0)
     t.add_argument("--workers", type=int, default=1, help="data-loader worker processes (0 = in the main process)")
+    t.add_argument("--rollout-workers", type=int, default=1,
+                   help="recover: driving processes (one SUMO each) for the on-policy episodes")
     t.add_argument("--quiet", action="store_true", help="no progress bars")
     t.set_defaults(func=cmd_train)
 

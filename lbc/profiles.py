@@ -68,6 +68,26 @@ class DaggerConfig:
 
 
 @dataclass(frozen=True)
+class RecoverConfig:
+    """On-policy recovery iterations for the teacher (our addition to the paper, see docs/RESULTS.md): the
+    privileged agent drives, SUMO's autopilot takes over at random moments for ``takeover_s``; the frames
+    whose next 2.5 s the autopilot drove are labelled with its trajectory, those the agent drove near its route
+    with the route's centre line (lbc/train/recover.py); the teacher is fine-tuned on the expert data plus
+    these frames. (CARLA's expert was a PID-driven car that wandered and corrected itself;
+    SUMO's drives the lane centre exactly, so the expert data alone never shows a way back.)"""
+
+    iterations: int = 3
+    labelled_frames_per_iteration: int = 5000
+    agent_s: tuple[float, float] = (2.0, 6.0)  # the agent drives a uniform random time in this range ...
+    takeover_s: float = 4.0  # ... then the autopilot this long (frames of its first 1.5 s are labelled)
+    train_steps_per_iteration: int = 1500
+    recover_share: float = 0.5  # share of the training draws that come from the recovery frames
+    lr: float = 2e-4
+    traffic: str = "dense"
+    buffer_frames: int = 200_000  # on-disk bound on the recovery episodes kept (all frames, labelled or not)
+
+
+@dataclass(frozen=True)
 class Profile:
     name: str
     bev_crop_px: int  # the 192x192 crop (38.4 m) resampled to this many pixels
@@ -78,6 +98,7 @@ class Profile:
     privileged: TrainConfig
     distill: TrainConfig
     dagger: DaggerConfig
+    recover: RecoverConfig = RecoverConfig()
 
     def to_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
@@ -100,6 +121,8 @@ PROFILES: dict[str, Profile] = {
         privileged=TrainConfig(epochs=3, batch_size=32, lr=1e-3, lr_schedule="cosine"),
         distill=TrainConfig(epochs=2, batch_size=32, lr=5e-4, warmup_iters=300, lr_schedule="cosine"),
         dagger=DaggerConfig(iterations=2, frames_per_iteration=2000, epochs_per_iteration=1, buffer_frames=20_000),
+        recover=RecoverConfig(iterations=2, labelled_frames_per_iteration=15000, train_steps_per_iteration=2000,
+                              lr=3e-4, buffer_frames=100_000),
     ),
     "smoke": Profile(
         name="smoke", bev_crop_px=48, camera=CameraConfig(width_px=96, height_px=64),
@@ -110,6 +133,8 @@ PROFILES: dict[str, Profile] = {
         distill=TrainConfig(epochs=1, batch_size=8, lr=1e-3, warmup_iters=2, max_iters=4, log_every=1),
         dagger=DaggerConfig(iterations=1, frames_per_iteration=30, epochs_per_iteration=1, buffer_frames=200,
                             traffic="regular"),
+        recover=RecoverConfig(iterations=1, labelled_frames_per_iteration=10, agent_s=(1.0, 2.0), takeover_s=3.0,
+                              train_steps_per_iteration=3, traffic="regular", buffer_frames=2000),
     ),
 }
 

@@ -1,4 +1,4 @@
-"""``lbc reproduce``: the whole chain, every stage resumable — collect, privileged, distill, dagger,
+"""``lbc reproduce``: the whole chain, every stage resumable — collect, privileged, recover, distill, dagger,
 the direct baseline and the ablation variants, every benchmark for every agent, the report."""
 
 from __future__ import annotations
@@ -73,6 +73,7 @@ def reproduce(profile_name: str, out: Path, quick: bool = False, workers: int = 
     from lbc.train.dagger import train_dagger
     from lbc.train.distill import train_camera
     from lbc.train.privileged import train_privileged
+    from lbc.train.recover import train_recover
 
     profile = get_profile(profile_name)
     if workers < 1:
@@ -86,12 +87,15 @@ def reproduce(profile_name: str, out: Path, quick: bool = False, workers: int = 
                        "use another --out")
     write_json_atomic(settings_path, settings)
     st = Stages(out, progress)
-    data, teacher = out / "data", out / "privileged" / "model.pt"
+    data, teacher = out / "data", out / "recover" / "model.pt"
     loader_workers = 0 if profile.name == "smoke" else 1
     train = dict(workers=loader_workers, progress=progress)
     town_arg = profile.collect.town
     st.run("collect", lambda: collect(data, profile, workers=workers, progress=progress))
     st.run("train privileged", lambda: train_privileged(profile, data, out / "privileged", **train))
+    st.run("train recover", lambda: train_recover(profile, data, out / "recover",
+                                                  init=out / "privileged" / "model.pt", town=town_arg,
+                                                  rollout_workers=workers, **train))
     st.run("train distill (all branches)", lambda: train_camera(profile, data, out / "distill", teacher_path=teacher,
                                                                  **train))
     st.run("train dagger", lambda: train_dagger(profile, data, out / "dagger", teacher_path=teacher,

@@ -21,8 +21,8 @@ def test_every_stage_runs_and_the_report_is_written(run):
     assert first.returncode == 0, first.stderr[-2000:]
     summary = json.loads(first.stdout.strip().splitlines()[-1])
     stages = json.loads((out / "stages.json").read_text())
-    for name in ("collect", "train privileged", "train distill (all branches)", "train dagger", "train direct",
-                 "ablation: distill (taken branch)", "ablation: dagger (taken branch)", "report"):
+    for name in ("collect", "train privileged", "train recover", "train distill (all branches)", "train dagger",
+                 "train direct", "ablation: distill (taken branch)", "ablation: dagger (taken branch)", "report"):
         assert name in stages
     assert summary["stages"] == len(stages)
     report = (out / "report" / "report.md").read_text()

@@ -28,11 +28,13 @@ class _WaypointAgent:
         self.device = next(net.parameters()).device
         self.waypoints_bev_px: np.ndarray | None = None
         self.waypoints_rgb_px: np.ndarray | None = None
+        self.waypoints_ego: np.ndarray | None = None  # the last waypoints driven to (ego frame, metres)
 
     def reset(self) -> None:
         self.controller.reset()
 
     def _control(self, waypoints_ego: np.ndarray, obs: dict[str, Any]) -> np.ndarray:
+        self.waypoints_ego = waypoints_ego
         self.waypoints_bev_px = ego_to_bev_pixel(waypoints_ego)
         c = self.controller.step(waypoints_ego, int(obs["command"]), float(obs["speed_mps"][0]))
         return np.array([c.steer, c.throttle, c.brake], np.float32)

@@ -99,16 +99,47 @@ def standing_still(ep: Episode, frames: np.ndarray) -> np.ndarray:
     return (ep["speed_mps"][frames] < STANDSTILL_M) & (moved < STANDSTILL_M)
 
 
+def full_expert_future(expert_steps: np.ndarray, frames: np.ndarray) -> np.ndarray:
+    """Which ``frames`` (each with a full future) had their next ``FUTURE_FRAMES`` steps driven by the expert,
+    given ``expert_steps[k]``: the expert drove the step from frame k to k + 1."""
+    driven = np.concatenate([[0], np.cumsum(~np.asarray(expert_steps, bool))])  # agent steps before each frame
+    return driven[frames + FUTURE_FRAMES] == driven[frames]
+
+
+def expert_future(ep: Episode, frames: np.ndarray) -> np.ndarray:
+    """Frames whose whole future the expert drove: all of them in expert episodes; in recovery episodes
+    (an ``expert`` flag per step) those where the autopilot drove the next ``FUTURE_FRAMES`` steps."""
+    if "expert" not in ep.arrays:
+        return np.ones(len(frames), bool)
+    return full_expert_future(ep["expert"], frames)
+
+
+def has_label(ep: Episode, frames: np.ndarray) -> np.ndarray:
+    """Frames that carry their own target waypoints (``labels``: recovery episodes' route labels)."""
+    if "labels" not in ep.arrays:
+        return np.zeros(len(frames), bool)
+    return np.isfinite(ep["labels"][frames]).all(axis=(1, 2))
+
+
+def target_waypoints(ep: Episode, t: int) -> np.ndarray:
+    """Frame t's training target (K, 2): its own label if it has one, else the expert's future positions."""
+    if "labels" in ep.arrays and np.isfinite(ep["labels"][t]).all():
+        return ep["labels"][t].astype(np.float32)
+    return future_waypoints(ep, t)
+
+
 class FrameIndex:
-    """(episode, frame) pairs; with ``need_future`` only frames followed by a full future, and long waits
-    (at red lights, in queues: about a third of the expert's frames) thinned to every ``STANDSTILL_KEEP_EVERY``-th
-    frame, so training time goes to driving; the moments the expert sets off are all kept."""
+    """(episode, frame) pairs; with ``need_future`` only frames followed by a full future of the expert's,
+    and long waits (at red lights, in queues: about a third of the expert's frames) thinned to every
+    ``STANDSTILL_KEEP_EVERY``-th frame, so training time goes to driving; the moments the expert sets off are
+    all kept."""
 
     def __init__(self, episodes: list[Episode], need_future: bool):
         pairs = []
         for e, ep in enumerate(episodes):
             frames = np.arange(max(len(ep) - (FUTURE_FRAMES if need_future else 0), 0))
             if need_future and len(frames):
+                frames = frames[expert_future(ep, frames) | has_label(ep, frames)]
                 still = standing_still(ep, frames)
                 frames = frames[~still | (frames % STANDSTILL_KEEP_EVERY == 0)]
             pairs += [(e, int(t)) for t in frames]
@@ -143,7 +174,7 @@ class DrivingFrames(Dataset):
             "command": torch.tensor(int(ep["command"][t])),
             "index": torch.tensor(int(i)),
         }
-        target = future_waypoints(ep, t) if self.need_future else None
+        target = target_waypoints(ep, t) if self.need_future else None
         if self.use_bev:
             bev = ep.bev(t)
             if self.augment_bev:  # rotation/shift: the map and its targets alike

@@ -68,6 +68,7 @@ class EpisodeWriter:
         self._rgb = open(self.tmp / "rgb.bin", "wb")
         self._cols: dict[str, list] = {k: [] for k in _ARRAYS}
         self._labels: list[np.ndarray] = []
+        self._expert: list[bool] = []
         self._bev_off, self._rgb_off = [0], [0]
         self.bev_shape: tuple[int, ...] | None = None
         self.rgb_shape: tuple[int, ...] | None = None
@@ -76,7 +77,9 @@ class EpisodeWriter:
         return len(self._cols["pose"])
 
     def add(self, *, pose, speed_mps, command, control, time_s, bev: np.ndarray, rgb: np.ndarray,
-            labels: np.ndarray | None = None) -> None:
+            labels: np.ndarray | None = None, expert: bool | None = None) -> None:
+        """One frame. ``expert`` (recovery episodes): whether the expert drove the step from this frame
+        to the next (frames are then labelled only where the expert drove their whole future)."""
         for key, value in zip(_ARRAYS, (pose, speed_mps, command, control, time_s)):
             self._cols[key].append(value)
         self.bev_shape, self.rgb_shape = bev.shape, rgb.shape
@@ -87,6 +90,8 @@ class EpisodeWriter:
         self._rgb_off.append(self._rgb_off[-1] + len(r))
         if labels is not None:
             self._labels.append(np.asarray(labels, np.float32))
+        if expert is not None:
+            self._expert.append(bool(expert))
 
     def drop_last(self, n: int) -> None:
         """Forget the last ``n`` frames (e.g. just before a collision)."""
@@ -98,6 +103,8 @@ class EpisodeWriter:
         del self._bev_off[-n:], self._rgb_off[-n:]
         if self._labels:
             del self._labels[-n:]
+        if self._expert:
+            del self._expert[-n:]
         self._bev.truncate(self._bev_off[-1])
         self._rgb.truncate(self._rgb_off[-1])
         self._bev.seek(self._bev_off[-1])
@@ -117,6 +124,8 @@ class EpisodeWriter:
         }
         if self._labels:
             arrays["labels"] = np.stack(self._labels)
+        if self._expert:
+            arrays["expert"] = np.asarray(self._expert, bool)
         np.savez(self.tmp / "frames.npz", **arrays)
         meta = {**self.meta, **(extra_meta or {}), "format_version": FORMAT_VERSION, "n_frames": len(self),
                 "bev_shape": list(self.bev_shape or ()), "rgb_shape": list(self.rgb_shape or ())}

@@ -38,6 +38,9 @@ _CODE_OF_CHAR = np.full(256, SIGNAL_RED, np.float64)
 for _char, _code in SIGNAL_STATE_CODES.items():
     _CODE_OF_CHAR[ord(_char)] = _code
 
+AUTOPILOT_ACCEL_MPS2, AUTOPILOT_DECEL_MPS2 = 2.6, 4.5  # the ego's SUMO vehicle type
+SUMO_DEFAULT_SPEED_MODE = 31  # all of SUMO's speed checks on (its default)
+SUMO_DEFAULT_LANE_CHANGE_MODE = 1621  # SUMO's default lane-change mode
 _owner: "World | None" = None  # libsumo runs one simulation per process
 _started = False
 
@@ -88,6 +91,7 @@ class World:
         self.n_vehicles, self.n_pedestrians = traffic_counts(cfg.traffic, self.town.name, self.roadmap)
         self.weather = cfg.weather
         self.route: Route | None = None
+        self.ego_driver = cfg.ego_driver  # who drives now (``set_ego_driver`` changes it mid-episode)
         self._tls_ids: list[str] = []
 
     # ----------------------------------------------------------------- lifecycle
@@ -96,6 +100,7 @@ class World:
         (a random 200-800 m route when None)."""
         global _owner, _started
         self.rng = np.random.default_rng(seed)
+        self.ego_driver = self.cfg.ego_driver
         self.weather = weather or self.cfg.weather
         self.route = route if route is not None else random_route(self.roadmap, self.rng)
         args = ["-n", str(self.town.net_path), "-a", str(additional_file(cache_dir())),
@@ -146,8 +151,8 @@ class World:
         libsumo.vehicletype.setLength("ego_type", model.length_m)
         libsumo.vehicletype.setWidth("ego_type", model.width_m)
         libsumo.vehicletype.setColor("ego_type", (220, 30, 30, 255))
-        libsumo.vehicletype.setAccel("ego_type", 2.6)
-        libsumo.vehicletype.setDecel("ego_type", 4.5)
+        libsumo.vehicletype.setAccel("ego_type", AUTOPILOT_ACCEL_MPS2)
+        libsumo.vehicletype.setDecel("ego_type", AUTOPILOT_DECEL_MPS2)
         libsumo.vehicletype.setImperfection("ego_type", 0.0)
         libsumo.vehicletype.setMaxSpeed("ego_type", self.cfg.autopilot_max_speed_mps)
         self._autopilot_limit_mps = self.cfg.autopilot_max_speed_mps
@@ -167,9 +172,33 @@ class World:
         # the ego's centre starts half a length ahead of the route start (its rear at the start)
         self._pose = (x + 0.5 * model.length_m * math.cos(yaw), y + 0.5 * model.length_m * math.sin(yaw), yaw)
         self._speed = 0.0
-        if self.cfg.ego_driver == "agent":
+        if self.ego_driver == "agent":
             libsumo.vehicle.setSpeedMode(EGO_ID, 0)
             libsumo.vehicle.setLaneChangeMode(EGO_ID, 0)
+
+    def set_ego_driver(self, driver: str) -> None:
+        """Hand the ego to SUMO's autopilot or back to the bicycle model mid-episode (expert takeover for
+        on-policy recovery data). SUMO continues from the ego's current position and speed; taking over
+        puts the car back on its lane's centre line."""
+        driver = choose("ego driver", driver, EGO_DRIVERS)
+        if driver == self.ego_driver:
+            return
+        if driver == "autopilot":
+            libsumo.vehicle.setSpeedMode(EGO_ID, SUMO_DEFAULT_SPEED_MODE)
+            libsumo.vehicle.setLaneChangeMode(EGO_ID, SUMO_DEFAULT_LANE_CHANGE_MODE)
+            libsumo.vehicle.setSpeed(EGO_ID, -1.0)
+            # SUMO would keep the agent's lateral offset from the lane: put the front bumper back on the route's
+            # centre line where it gets to in this step (the distance moved keeps the speed)
+            ahead_m = self.tracker.s_m + 0.5 * self.cfg.vehicle.length_m + self._speed * CONTROL_DT_S
+            x, y, yaw = self.route.point_at(ahead_m)
+            libsumo.vehicle.moveToXY(EGO_ID, "", -1, x, y, sumo_angle_from_yaw(yaw), 1)
+            self._autopilot_limit_mps = -1.0  # not kept up while the agent drove: set it afresh
+            self._limit_autopilot_speed(self.tracker.s_m)
+            self.guard = PedestrianGuard(self.cfg.vehicle.length_m, self.cfg.vehicle.width_m)
+        else:
+            libsumo.vehicle.setSpeedMode(EGO_ID, 0)
+            libsumo.vehicle.setLaneChangeMode(EGO_ID, 0)
+        self.ego_driver = driver
 
     def _body_pose(self, front_xy: tuple[float, float], lane_yaw: float) -> tuple[float, float, float]:
         """Centre pose of the SUMO-driven ego: its body spans from the front bumper back along the route
@@ -204,14 +233,14 @@ class World:
         """Advance 0.1 s. ``control`` drives the ego when ego_driver == 'agent' (ignored otherwise)."""
         self._check_owner()
         prev_xy, prev_speed, prev_yaw = self._pose[:2], self._speed, self._pose[2]
-        if self.cfg.ego_driver == "agent":
+        if self.ego_driver == "agent":
             self._drive_agent(control or Control())
         libsumo.simulationStep()
         self.step_count += 1
         lost = self._read_state()
         prev_s = self.tracker.s_m
         s_now, _ = self.tracker.project(self._pose[:2])  # once per step: events and the guard share it
-        if self.cfg.ego_driver == "autopilot" and not lost:
+        if self.ego_driver == "autopilot" and not lost:
             self._limit_autopilot_speed(s_now)
             if self.step_count % GUARD_EVERY_STEPS == 0:
                 hold = self.guard.update(self.route, s_now, self._speed, self._pedestrians, self.roadmap,
@@ -232,6 +261,8 @@ class World:
         """Cruise limit, lowered to the turn speed while the route's command is LEFT or RIGHT."""
         turning = self.route.command_at(s_m) in (Command.LEFT, Command.RIGHT)
         limit = self.cfg.autopilot_turn_speed_mps if turning else self.cfg.autopilot_max_speed_mps
+        if self._speed > limit:  # faster (the agent drove until now): brake at the vehicle type's rate, no jump
+            limit = max(limit, self._speed - AUTOPILOT_DECEL_MPS2 * CONTROL_DT_S)
         if limit != self._autopilot_limit_mps:
             libsumo.vehicle.setMaxSpeed(EGO_ID, limit)
             self._autopilot_limit_mps = limit
@@ -244,7 +275,7 @@ class World:
             self._ped_waiting = np.zeros(0, dtype=bool)
             self._signal_states = {t: libsumo.trafficlight.getRedYellowGreenState(t) for t in self._tls_ids}
             return True
-        if self.cfg.ego_driver == "autopilot":
+        if self.ego_driver == "autopilot":
             self._pose = self._body_pose(ego[libsumo.VAR_POSITION], yaw_from_sumo_angle(ego[libsumo.VAR_ANGLE]))
             self._speed = ego[libsumo.VAR_SPEED]
         else:

@@ -173,3 +173,28 @@ def test_autopilot_red_light_crossings_are_seen_on_every_step():
         if world.tracker.s_m > j.s_exit_m + 5.0:
             break
     assert forced and len(red) == 1 and red[0].tls_id == j.tls_id
+
+
+def test_autopilot_takes_over_and_hands_back():
+    """Mid-episode driver switch: SUMO continues from the agent's speed, puts the car back on the lane centre,
+    and the bicycle model drives on from SUMO's state."""
+    world = World(WorldConfig(town="town01", traffic=TrafficConfig("empty")))
+    world.reset(seed=4)
+    for _ in range(60):  # the agent drives off the centre line
+        world.step(Control(steer=0.02, throttle=0.4))
+    _, off_before = world.route.project_points(np.array([world._pose[:2]]), world.tracker.s_m - 5, world.tracker.s_m + 5)
+    speed_before = world.speed_mps
+    assert off_before[0] > 0.3 and speed_before > 3.0
+    world.set_ego_driver("autopilot")
+    world.step()
+    assert world.ego_driver == "autopilot" and abs(world.speed_mps - speed_before) < 0.5
+    for _ in range(20):
+        world.step()
+    _, off_after = world.route.project_points(np.array([world._pose[:2]]), world.tracker.s_m - 5, world.tracker.s_m + 5)
+    assert off_after[0] < 0.2
+    world.set_ego_driver("agent")
+    speed, xy = world.speed_mps, world._pose[:2]
+    world.step(Control(throttle=0.0))
+    assert world.ego_driver == "agent" and 0.0 < speed - world.speed_mps < 0.3  # coasting from SUMO's speed
+    assert 0.5 * speed * 0.1 < np.hypot(world._pose[0] - xy[0], world._pose[1] - xy[1]) < 1.5 * speed * 0.1
+    world.close()

@@ -1,9 +1,10 @@
-"""collect -> train privileged -> distill -> dagger (and direct) end to end, smoke profile, real SUMO."""
+"""collect -> train privileged -> recover -> distill -> dagger (and direct) end to end, smoke profile, real SUMO."""
 
 import json
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 import torch
 
@@ -14,6 +15,7 @@ from lbc.train.common import load_checkpoint
 from lbc.train.dagger import student_share, train_dagger
 from lbc.train.distill import train_camera
 from lbc.train.privileged import train_privileged
+from lbc.train.recover import draw_weights, train_recover
 
 SMOKE = get_profile("smoke")
 
@@ -24,6 +26,8 @@ def chain(tmp_path_factory):
     collect(root / "data", SMOKE, episodes=2, progress=False)
     out = {"root": root, "data": root / "data"}
     out["privileged"] = train_privileged(SMOKE, root / "data", root / "priv", workers=0, progress=False)
+    out["recover"] = train_recover(SMOKE, root / "data", root / "recover", init=root / "priv" / "model.pt",
+                                   workers=0, rollout_workers=2, progress=False)
     out["distill"] = train_camera(SMOKE, root / "data", root / "distill", teacher_path=root / "priv" / "model.pt",
                                   workers=0, progress=False)
     out["dagger"] = train_dagger(SMOKE, root / "data", root / "dagger", teacher_path=root / "priv" / "model.pt",
@@ -34,7 +38,8 @@ def chain(tmp_path_factory):
 
 def test_every_stage_writes_model_and_config(chain):
     root = chain["root"]
-    for stage, kind in (("priv", "privileged"), ("distill", "camera"), ("dagger", "camera"), ("direct", "camera")):
+    for stage, kind in (("priv", "privileged"), ("recover", "privileged"), ("distill", "camera"), ("dagger", "camera"),
+                        ("direct", "camera")):
         payload = load_checkpoint(root / stage / "model.pt", kind)
         assert payload["profile"] == "smoke"
         cfg = json.loads((root / stage / "config.json").read_text())
@@ -47,9 +52,40 @@ def test_every_stage_writes_model_and_config(chain):
 
 def test_training_moves_the_weights(chain):
     root = chain["root"]
-    a = load_checkpoint(root / "distill" / "model.pt")["model"]
-    b = load_checkpoint(root / "dagger" / "model.pt")["model"]
-    assert any(not torch.equal(a[k], b[k]) for k in a if a[k].is_floating_point())
+    for before, after in (("distill", "dagger"), ("priv", "recover")):
+        a = load_checkpoint(root / before / "model.pt")["model"]
+        b = load_checkpoint(root / after / "model.pt")["model"]
+        assert any(not torch.equal(a[k], b[k]) for k in a if a[k].is_floating_point())
+
+
+def test_recover_labels_expert_futures_and_agent_frames_near_the_route(chain):
+    from lbc.data.dataset import FUTURE_FRAMES, FrameIndex, load_episodes
+
+    hist = chain["recover"]["history"]
+    assert hist[0]["takeovers"] > 0 and hist[0]["labelled_frames"] >= SMOKE.recover.labelled_frames_per_iteration
+    eps = load_episodes(chain["root"] / "recover" / "buffer", SMOKE)
+    assert all(ep.meta["kind"] == "recover" and len(ep["expert"]) == len(ep) == len(ep["labels"]) for ep in eps)
+    assert any(ep["expert"].any() and not ep["expert"].all() for ep in eps)  # both drivers took turns
+    kinds = set()
+    for e, t in FrameIndex(eps, need_future=True).pairs:
+        ep = eps[e]
+        by_expert = bool(ep["expert"][t:t + FUTURE_FRAMES].all())
+        labelled = bool(np.isfinite(ep["labels"][t]).all())
+        assert by_expert != labelled  # an agent-driven frame has a route label, an expert-driven one its future
+        assert not (labelled and ep["expert"][t])
+        kinds.add(by_expert)
+    assert kinds == {True, False}
+    model = chain["root"] / "recover" / "model.pt"
+    stamp = model.stat().st_mtime_ns
+    again = train_recover(SMOKE, chain["data"], chain["root"] / "recover", init=chain["root"] / "priv" / "model.pt",
+                          workers=0, progress=False)
+    assert again["history"] == hist and model.stat().st_mtime_ns == stamp  # finished: resumes to nothing
+
+
+def test_recover_draw_weights_give_the_share():
+    w = draw_weights(300, 100, 0.5)
+    assert abs(w[300:].sum() / w.sum() - 0.5) < 1e-12 and len(w) == 400
+    assert (draw_weights(5, 0, 0.5) == 1).all()
 
 
 def test_rerun_resumes_instead_of_restarting(chain):

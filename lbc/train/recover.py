@@ -1,0 +1,290 @@
+"""Stage 1b, ``lbc train recover``: on-policy recovery iterations for the privileged agent (our addition).
+
+Each iteration: the current privileged agent drives random routes; every few seconds (``agent_s``) SUMO's
+autopilot takes the wheel for ``takeover_s`` from wherever the agent brought the car (off the lane centre,
+stopped at a green light, too close behind a car, ...). Two kinds of labels come out of it:
+
+- frames whose next 2.5 s the autopilot drove: its trajectory (the way back, speed included);
+- frames the agent drove, while it is near its route: the route's centre line at the distances of the agent's
+  own waypoints (``route_label``: the path corrected, e.g. the turn the command asked for, the speed kept).
+
+The teacher is then fine-tuned on the expert data plus all recovery frames so far (``recover_share`` of the
+draws). Resumable per iteration.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import shutil
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from lbc.agents.control import N_WAYPOINTS
+from lbc.agents.learned import PrivilegedAgent
+from lbc.data.collect import episode_seed
+from lbc.data.dataset import FUTURE_FRAMES, DrivingFrames, full_expert_future, load_episodes, split_by_episode
+from lbc.data.episodes import EpisodeWriter
+from lbc.errors import LbcError
+from lbc.geometry import CONTROL_DT_S, world_to_ego, wrap_angle
+from lbc.profiles import Profile
+from lbc.sensors.weather import TRAIN_WEATHERS
+from lbc.train.common import (build_net, fit, load_checkpoint, model_payload, pick_device, prepare_out,
+                              save_checkpoint, seed_everything, tensorboard)
+from lbc.train.dagger import bound_buffer
+from lbc.train.privileged import mean_loss, privileged_loss
+
+ROUTE_LABEL_MAX_OFFSET_M = 1.5  # agent-driven frames get a route label when this close to the route ...
+ROUTE_LABEL_MAX_HEADING_RAD = math.radians(30.0)  # ... and heading this close to it
+LABEL_GRID_M = 0.2
+OFF_ROUTE_M = 4.0  # further than this from the route: the agent took a wrong way, the episode ends
+NO_PROGRESS_S = 30.0  # an episode that gains no route length for this long ends
+DROP_BEFORE_COLLISION = 5
+
+
+def route_label(route, s_hint_m: float, pose: tuple[float, float, float], predicted_ego: np.ndarray,
+                length_m: float) -> np.ndarray | None:
+    """Where the expert's body centre would be along the route (the lane centre line SUMO drives) after the
+    distances the agent's own waypoints cover: the agent keeps its speed, the path is corrected. ``None`` when
+    the car is too far off the route (or turned away from it) for the route to say where it should go.
+    ``s_hint_m``: the car's route position at the last step (the search starts there)."""
+    s_arr, off = route.project_points(np.asarray(pose[:2])[None], s_hint_m - 5.0, s_hint_m + 10.0)
+    s_m = float(s_arr[0])
+    if not off[0] <= ROUTE_LABEL_MAX_OFFSET_M or \
+            abs(wrap_angle(pose[2] - route.point_at(s_m)[2])) > ROUTE_LABEL_MAX_HEADING_RAD:
+        return None
+    distance = np.cumsum(np.linalg.norm(np.diff(np.vstack([[0.0, 0.0], predicted_ego]), axis=0), axis=1))
+    # the SUMO-driven expert's front bumper is on the centre line, its body centre midway to the rear on the line
+    # (inside the curve in bends): walk the distances along the path of that centre
+    grid = s_m + np.arange(0.0, float(distance[-1]) + 5.0, LABEL_GRID_M)
+    centres = 0.5 * (route.points_at(grid + 0.5 * length_m) + route.points_at(grid - 0.5 * length_m))
+    along = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(centres, axis=0), axis=1))])
+    at = np.stack([np.interp(distance, along, centres[:, 0]), np.interp(distance, along, centres[:, 1])], axis=1)
+    return world_to_ego(at, pose).astype(np.float32)
+
+
+@dataclass(frozen=True)
+class RecoveryJob:
+    """Everything one worker needs to drive one recovery episode."""
+
+    episodes_dir: str
+    name: str
+    seed: int
+    weather: str
+    town: str
+    checkpoint: str  # the privileged model that drives (the current iteration's)
+    iteration: int
+
+
+_AGENTS: dict[tuple[str, float], PrivilegedAgent] = {}
+
+
+def _agent(checkpoint: str) -> PrivilegedAgent:
+    """The driving agent of ``checkpoint``, loaded once per process and model version."""
+    from lbc.agents.learned import load_learned_agent
+
+    key = (checkpoint, Path(checkpoint).stat().st_mtime)
+    if key not in _AGENTS:
+        _AGENTS.clear()
+        _AGENTS[key] = load_learned_agent("privileged", Path(checkpoint))
+    return _AGENTS[key]
+
+
+def record_recovery_episode(job: RecoveryJob) -> dict:
+    """Drive one random route, the agent and the autopilot taking turns; write it if any frame is labelled."""
+    from lbc.env.urban import EnvConfig, UrbanDriveEnv
+    from lbc.sim.routes import random_route
+    from lbc.sim.traffic import TrafficConfig
+    from lbc.sim.world import WorldConfig
+
+    torch.set_num_threads(1)  # one core per worker
+    agent = _agent(job.checkpoint)
+    profile, cfg = agent.profile, agent.profile.recover
+    env = UrbanDriveEnv(EnvConfig(world=WorldConfig(town=job.town, traffic=TrafficConfig(cfg.traffic)),
+                                  sensors=("bev", "rgb"), camera=profile.camera))
+    world, rng = env.world, np.random.default_rng(job.seed)
+    takeover_steps = int(round(cfg.takeover_s / CONTROL_DT_S))
+    writer = None
+    try:
+        route = random_route(world.roadmap, rng, profile.collect.min_route_m, profile.collect.max_route_m)
+        obs, info = env.reset(seed=job.seed, options={"route": route, "weather": job.weather})
+        agent.reset()
+        writer = EpisodeWriter(Path(job.episodes_dir), job.name,
+                               {"kind": "recover", "iteration": job.iteration, "seed": job.seed, "weather": job.weather,
+                                "town": info["town"], "route_edges": list(route.edges)})
+        expert_steps: list[bool] = []
+        countdown = int(rng.uniform(*cfg.agent_s) / CONTROL_DT_S)
+        best_s, best_step, end, takeovers = 0.0, 0, "max_frames", 0
+        has_label: list[bool] = []  # agent-driven frames with a route label
+        while True:
+            if countdown <= 0:
+                if world.ego_driver == "agent":
+                    world.set_ego_driver("autopilot")
+                    countdown, takeovers = takeover_steps, takeovers + 1
+                else:
+                    world.set_ego_driver("agent")
+                    agent.reset()  # the PID windows saw the autopilot's states, not its own commands
+                    countdown = int(rng.uniform(*cfg.agent_s) / CONTROL_DT_S)
+            countdown -= 1
+            by_expert = world.ego_driver == "autopilot"
+            action = agent.act(obs)
+            label = None if by_expert else route_label(world.route, world.tracker.s_m, tuple(obs["pose"]),
+                                                       agent.waypoints_ego, world.cfg.vehicle.length_m)
+            pending = obs
+            obs, _, terminated, truncated, info = env.step(action)
+            writer.add(pose=pending["pose"], speed_mps=float(pending["speed_mps"][0]), command=pending["command"],
+                       control=info["applied_control"], time_s=info["time_s"] - CONTROL_DT_S, bev=pending["bev"],
+                       rgb=pending["rgb"], expert=by_expert,
+                       labels=label if label is not None else np.full((N_WAYPOINTS, 2), np.nan, np.float32))
+            has_label.append(label is not None)
+            expert_steps.append(by_expert)
+            n_steps = len(expert_steps)
+            s_m = world.tracker.s_m
+            if s_m > best_s + 1.0:
+                best_s, best_step = s_m, n_steps
+            _, off = world.route.project_points(np.asarray(obs["pose"][:2])[None], s_m - 10.0, s_m + 20.0)
+            if info["collisions"]:
+                writer.drop_last(DROP_BEFORE_COLLISION)
+                del expert_steps[-DROP_BEFORE_COLLISION:], has_label[-DROP_BEFORE_COLLISION:]
+                end = "collision"
+            elif info["ego_lost"]:
+                end = "ego_lost"
+            elif terminated and info["arrived"]:
+                end = "arrived"
+            elif float(off[0]) > OFF_ROUTE_M:
+                end = "off_route"
+            elif (n_steps - best_step) * CONTROL_DT_S > NO_PROGRESS_S:
+                end = "no_progress"
+            elif not (truncated or n_steps >= profile.collect.max_frames):
+                continue
+            break
+        e = np.asarray(expert_steps, bool)
+        n_expert = int(full_expert_future(e, np.arange(max(len(e) - FUTURE_FRAMES, 0))).sum())
+        route_labels = int(np.sum(has_label[:max(len(e) - FUTURE_FRAMES, 0)]))  # the dataset's frame range
+        n = n_expert + route_labels
+        if n:
+            writer.finish({"end": end, "labelled_frames": n, "expert_labelled": n_expert, "route_labelled": route_labels,
+                           "route_completion": info["route_completion"]})
+        else:
+            writer.abort()
+        return {"labelled_frames": n, "end": end, "takeovers": takeovers}
+    except BaseException:
+        if writer is not None:
+            writer.abort()
+        raise
+    finally:
+        env.close()
+
+
+def rollout(checkpoint: Path, profile: Profile, buffer: Path, iteration: int, town: str, seed: int, workers: int,
+            progress: bool) -> dict:
+    """Recovery episodes of the model in ``checkpoint`` until ``labelled_frames_per_iteration`` frames are
+    labelled (``workers`` processes, one SUMO each)."""
+    import multiprocessing as mp
+
+    from tqdm import tqdm
+
+    from lbc.data.collect import _take_while
+
+    cfg = profile.recover
+    ep_dir = buffer / "episodes"
+    ep_dir.mkdir(parents=True, exist_ok=True)
+    stats = {"iteration": iteration, "labelled_frames": 0, "episodes": 0, "takeovers": 0, "ends": {}}
+    jobs = (RecoveryJob(str(ep_dir), f"ep_{iteration:03d}_{k:04d}", episode_seed(seed + 104_729 * (iteration + 1), k),
+                        TRAIN_WEATHERS[k % len(TRAIN_WEATHERS)], town, str(checkpoint), iteration)
+            for k in range(1_000_000))
+    more = lambda: stats["labelled_frames"] < cfg.labelled_frames_per_iteration  # noqa: E731
+    bar = tqdm(total=cfg.labelled_frames_per_iteration, disable=not progress,
+               desc=f"recover rollout {iteration + 1}/{cfg.iterations}")
+    pool = mp.get_context("spawn").Pool(workers, maxtasksperchild=50) if workers > 1 else None
+    results = (pool.imap_unordered(record_recovery_episode, _take_while(jobs, more)) if pool is not None
+               else (record_recovery_episode(j) for j in _take_while(jobs, more)))
+    try:
+        for r in results:
+            stats["labelled_frames"] += r["labelled_frames"]
+            stats["episodes"] += 1
+            stats["takeovers"] += r["takeovers"]
+            stats["ends"][r["end"]] = stats["ends"].get(r["end"], 0) + 1
+            bar.update(r["labelled_frames"])
+            if not more():
+                break
+    finally:
+        bar.close()
+        if pool is not None:
+            pool.terminate()
+            pool.join()
+        for stale in ep_dir.glob(".tmp-*"):  # episodes cut short by the pool's end
+            shutil.rmtree(stale, ignore_errors=True)
+    return stats
+
+
+def draw_weights(n_expert: int, n_recover: int, recover_share: float) -> np.ndarray:
+    """Per-frame draw weights: the recovery frames get ``recover_share`` of the total."""
+    if n_recover == 0:
+        return np.ones(n_expert)
+    share = min(max(recover_share, 0.0), 1.0)
+    return np.concatenate([np.full(n_expert, (1.0 - share) / max(n_expert, 1)), np.full(n_recover, share / n_recover)])
+
+
+def train_recover(profile: Profile, data: Path, out: Path, *, init: Path, town: str | None = None, seed: int = 0,
+                  workers: int = 1, rollout_workers: int = 1, progress: bool = True) -> dict:
+    """Run (or resume) the recovery iterations from the privileged model ``init``; writes ``out/model.pt``
+    (a privileged checkpoint: the teacher of the camera stages) after each."""
+    cfg = profile.recover
+    town = town or profile.collect.town
+    config = {"stage": "recover", "profile": profile.to_dict(), "data": str(data), "init": str(init), "town": town,
+              "seed": seed}
+    out = Path(out)
+    resume = prepare_out(out, config)
+    if cfg.iterations < 1:
+        raise LbcError(f"profile {profile.name!r} has no recovery iterations to run (recover.iterations = 0)")
+    seed_everything(seed)
+    net = build_net("privileged", profile).to(pick_device())
+    train_cfg = dataclasses.replace(profile.privileged, lr=cfg.lr, lr_schedule="constant", epochs=1,
+                                    max_iters=cfg.train_steps_per_iteration)
+    opt = torch.optim.Adam(net.parameters(), lr=train_cfg.lr)
+    start_it, history = 0, []
+    if resume is not None:
+        net.load_state_dict(resume["model"])
+        opt.load_state_dict(resume["optimizer"])
+        start_it, history = resume["iteration"], resume["history"]
+    else:
+        net.load_state_dict(load_checkpoint(init, "privileged")["model"])
+    expert, expert_val = split_by_episode(load_episodes(data, profile), profile.privileged.val_fraction, seed)
+    val_ds = DrivingFrames(expert_val, profile, bev=True, rgb=False, need_future=True)
+    buffer = out / "buffer"
+    driving = out / "driving.pt"  # the model the rollout workers load
+    log = tensorboard(out)
+    for it in range(start_it, cfg.iterations):
+        for stale in list((buffer / "episodes").glob(f"ep_{it:03d}_*")) + list((buffer / "episodes").glob(".tmp-*")):
+            shutil.rmtree(stale, ignore_errors=True)  # a killed rollout of this iteration is redone whole
+        save_checkpoint(driving, model_payload("privileged", profile, net, "recover", {"iteration": it}))
+        stats = rollout(driving, profile, buffer, it, town, seed, rollout_workers, progress)
+        stats["buffer_frames"] = bound_buffer(buffer, cfg.buffer_frames)
+        net.train()
+        recovered = load_episodes(buffer, profile)
+        ds = DrivingFrames(expert + recovered, profile, bev=True, rgb=False, need_future=True, augment_bev=True,
+                           seed=seed)
+        n_recover = int((ds.index.pairs[:, 0] >= len(expert)).sum())
+        result = fit(net, opt, ds, train_cfg, seed=seed, workers=workers, progress=progress,
+                     desc=f"recover train {it + 1}/{cfg.iterations}", epoch_offset=1000 * (it + 1),
+                     weights=draw_weights(len(ds) - n_recover, n_recover, cfg.recover_share),
+                     sample_loss=lambda batch, step: privileged_loss(net, batch),
+                     validate=lambda: mean_loss(net, lambda b: privileged_loss(net, b), val_ds, train_cfg.batch_size),
+                     publish=lambda v, s: None, log=log, state_path=None,
+                     log_tag=lambda step, it=it: f"recover/train_loss_{it}")
+        stats.update(recover_frames=n_recover, val_loss=result["val_loss"], samples_per_s=result["samples_per_s"])
+        history.append(stats)
+        log.add_scalar("recover/val_loss", result["val_loss"], it)
+        save_checkpoint(out / "model.pt", model_payload("privileged", profile, net, "recover",
+                                                        {"iteration": it + 1, "history": history,
+                                                         "val_loss": result["val_loss"]}))
+        save_checkpoint(out / "last.pt", {"model": net.state_dict(), "optimizer": opt.state_dict(),
+                                          "iteration": it + 1, "history": history})
+    log.close()
+    if not history and not (out / "model.pt").exists():
+        raise LbcError(f"{out} has no recovery iterations to run")
+    return {"stage": "recover", "iterations": len(history), "history": history, "checkpoint": str(out / "model.pt")}
