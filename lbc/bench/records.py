@@ -49,6 +49,8 @@ class EpisodeRecord:
     collisions: list[dict[str, Any]] = field(default_factory=list)
     red_lights: list[dict[str, Any]] = field(default_factory=list)
     error: str | None = None
+    # distance of the ego from its route when the episode ended: a "stuck" episode far from it took a wrong turn
+    end_off_route_m: float | None = None
 
     @property
     def key(self) -> tuple:

@@ -17,6 +17,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import shutil
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -262,7 +263,9 @@ def train_recover(profile: Profile, data: Path, out: Path, *, init: Path, town: 
         for stale in list((buffer / "episodes").glob(f"ep_{it:03d}_*")) + list((buffer / "episodes").glob(".tmp-*")):
             shutil.rmtree(stale, ignore_errors=True)  # a killed rollout of this iteration is redone whole
         save_checkpoint(driving, model_payload("privileged", profile, net, "recover", {"iteration": it}))
+        started = time.perf_counter()
         stats = rollout(driving, profile, buffer, it, town, seed, rollout_workers, progress)
+        stats["rollout_s"] = round(time.perf_counter() - started, 1)
         stats["buffer_frames"] = bound_buffer(buffer, cfg.buffer_frames)
         net.train()
         recovered = load_episodes(buffer, profile)
@@ -276,7 +279,8 @@ def train_recover(profile: Profile, data: Path, out: Path, *, init: Path, town: 
                      validate=lambda: mean_loss(net, lambda b: privileged_loss(net, b), val_ds, train_cfg.batch_size),
                      publish=lambda v, s: None, log=log, state_path=None,
                      log_tag=lambda step, it=it: f"recover/train_loss_{it}")
-        stats.update(recover_frames=n_recover, val_loss=result["val_loss"], samples_per_s=result["samples_per_s"])
+        stats.update(recover_frames=n_recover, val_loss=result["val_loss"], samples_per_s=result["samples_per_s"],
+                     train_s=result["wall_s"])
         history.append(stats)
         log.add_scalar("recover/val_loss", result["val_loss"], it)
         save_checkpoint(out / "model.pt", model_payload("privileged", profile, net, "recover",

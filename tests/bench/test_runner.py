@@ -1,5 +1,6 @@
 """The runner on real SUMO: success rules on scripted episodes, resume after a kill, determinism."""
 
+import dataclasses
 import json
 import signal
 import subprocess
@@ -71,6 +72,15 @@ def test_collision_fails_nocrash_but_not_corl2017():
 def test_autopilot_arrives():
     record = _run("corl2017", "straight", None)
     assert record.success and record.failure is None and record.route_completion > 0.9
+    assert record.end_off_route_m < 0.5
+
+
+def test_a_car_that_leaves_its_route_ends_far_from_it():
+    """Steering left from the start drives the car off its straight route: the record says how far."""
+    cfg, spec = _spec("corl2017", "straight")
+    runner = EpisodeRunner(dataclasses.replace(cfg, max_steps=80), agent=Scripted([0.15, 0.5, 0.0]))
+    record = runner.run(spec)
+    assert not record.success and record.end_off_route_m > 3.0
 
 
 def test_same_seed_same_results(tmp_path):
