@@ -182,11 +182,11 @@ def collect(out: Path, profile: Profile, *, town: str | None = None, weathers: s
     bar = tqdm(total=target, initial=min(kept, target), disable=not progress, unit="ep", desc="collect")
     dropped = 0
     if workers == 1:
-        results = (record_expert_episode(j) for j in _take_while(jobs, lambda: kept < target))
+        results = (record_expert_episode(j) for j in take_while(jobs, lambda: kept < target))
         pool = None
     else:
         pool = mp.get_context("spawn").Pool(workers, maxtasksperchild=20)
-        results = pool.imap_unordered(record_expert_episode, _take_while(jobs, lambda: kept < target + workers))
+        results = pool.imap_unordered(record_expert_episode, take_while(jobs, lambda: kept < target + workers))
     try:
         for r in results:
             if r["kept"]:
@@ -211,7 +211,8 @@ def collect(out: Path, profile: Profile, *, town: str | None = None, weathers: s
     return stats
 
 
-def _take_while(it, cond):
+def take_while(it, cond):
+    """Items of ``it`` while ``cond()`` holds (checked before each, so a pool stops being fed in time)."""
     for x in it:
         if not cond():
             return

@@ -188,7 +188,7 @@ def rollout(checkpoint: Path, profile: Profile, buffer: Path, iteration: int, to
 
     from tqdm import tqdm
 
-    from lbc.data.collect import _take_while
+    from lbc.data.collect import take_while
 
     cfg = profile.recover
     ep_dir = buffer / "episodes"
@@ -201,8 +201,8 @@ def rollout(checkpoint: Path, profile: Profile, buffer: Path, iteration: int, to
     bar = tqdm(total=cfg.labelled_frames_per_iteration, disable=not progress,
                desc=f"recover rollout {iteration + 1}/{cfg.iterations}")
     pool = mp.get_context("spawn").Pool(workers, maxtasksperchild=50) if workers > 1 else None
-    results = (pool.imap_unordered(record_recovery_episode, _take_while(jobs, more)) if pool is not None
-               else (record_recovery_episode(j) for j in _take_while(jobs, more)))
+    results = (pool.imap_unordered(record_recovery_episode, take_while(jobs, more)) if pool is not None
+               else (record_recovery_episode(j) for j in take_while(jobs, more)))
     try:
         for r in results:
             stats["labelled_frames"] += r["labelled_frames"]
