@@ -11,6 +11,16 @@ from pathlib import Path
 from lbc.errors import LbcError
 
 
+class _DefaultsHelp(argparse.ArgumentDefaultsHelpFormatter):
+    """Adds "(default: ...)" to a flag's help unless the help already says its default or it has none."""
+
+    def _get_help_string(self, action: argparse.Action) -> str:
+        text = action.help or ""
+        if "(default" in text or action.default is None or action.default is argparse.SUPPRESS:
+            return text
+        return super()._get_help_string(action)
+
+
 def _add_world_args(p: argparse.ArgumentParser) -> None:
     from lbc.sim.traffic import TRAFFIC_LEVELS
 
@@ -172,7 +182,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True)
 
     p = sub.add_parser("drive", help="drive one episode with an agent; optional video and metrics",
-                       formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+                       formatter_class=_DefaultsHelp)
     p.add_argument("--agent", default="autopilot", help=f"agent: {', '.join(AGENT_NAMES)}")
     p.add_argument("--checkpoint", type=Path, default=None, help="checkpoint of a learned agent")
     _add_world_args(p)
@@ -187,7 +197,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_drive)
 
     c = sub.add_parser("collect", help="record expert (autopilot) episodes for training; resumable",
-                       formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+                       formatter_class=_DefaultsHelp)
     c.add_argument("--profile", default="cpu", help="run profile: paper, cpu, smoke (sets camera size and defaults)")
     c.add_argument("--town", default=None, help="town (default: the profile's, town01)")
     c.add_argument("--weathers", default=None, help="weather split (train, all) or comma list (default: train)")
@@ -200,7 +210,7 @@ def build_parser() -> argparse.ArgumentParser:
     c.set_defaults(func=cmd_collect)
 
     t = sub.add_parser("train", help="train a stage: privileged, recover, distill, dagger, direct; resumable",
-                       formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+                       formatter_class=_DefaultsHelp)
     t.add_argument("stage", choices=["privileged", "recover", "distill", "dagger", "direct"],
                    help="privileged: BEV behaviour cloning; recover: on-policy recovery iterations for the "
                         "privileged agent (the autopilot takes over from where it drove; our addition); distill: "
@@ -214,7 +224,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="model.pt to start from (dagger: the distilled camera model; recover: the privileged one)")
     t.add_argument("--branches", default="all", help="distill: supervise all command branches or only the taken one")
     t.add_argument("--town", default="town01", help="dagger, recover: town the agent drives in")
-    t.add_argument("--seed", type=int, default=0)
+    t.add_argument("--seed", type=int, default=0, help="seed of the data order, augmentation and rollouts")
     t.add_argument("--workers", type=int, default=1, help="data-loader worker processes (0 = in the main process)")
     t.add_argument("--rollout-workers", type=int, default=1,
                    help="recover: driving processes (one SUMO each) for the on-policy episodes")
@@ -222,7 +232,7 @@ def build_parser() -> argparse.ArgumentParser:
     t.set_defaults(func=cmd_train)
 
     k = sub.add_parser("benchmark", help="run an agent on CoRL2017 or NoCrash; one JSON line per episode; resumable",
-                       formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+                       formatter_class=_DefaultsHelp)
     k.add_argument("--agent", default="autopilot", help=f"agent: {', '.join(AGENT_NAMES)}")
     k.add_argument("--checkpoint", type=Path, default=None, help="model.pt of a learned agent")
     k.add_argument("--label", default=None, help="name in the report (default: LBC, PV, AT or direct by agent)")
@@ -242,7 +252,7 @@ def build_parser() -> argparse.ArgumentParser:
     k.set_defaults(func=cmd_benchmark)
 
     q = sub.add_parser("reproduce", help="the whole chain: data, all trainings, every benchmark, the report",
-                       formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+                       formatter_class=_DefaultsHelp)
     q.add_argument("--profile", default="cpu", help="paper (GPU), cpu (2 cores, ~2 h) or smoke (a minute)")
     q.add_argument("--out", type=Path, required=True, help="output folder (rerun the same command to resume)")
     q.add_argument("--quick", action="store_true", help="one seed, test town + test weather only")
@@ -258,17 +268,17 @@ def build_parser() -> argparse.ArgumentParser:
     b = sub.add_parser("bench", help="speed benchmarks (JSON)")
     bsub = b.add_subparsers(dest="bench", required=True)
     w = bsub.add_parser("world", help="steps/s for traffic x sensors, beside the raw libsumo step",
-                        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+                        formatter_class=_DefaultsHelp)
     w.add_argument("--town", default="town01", help="town name or .net.xml path")
     w.add_argument("--steps", type=int, default=300, help="timed steps per configuration")
-    w.add_argument("--seed", type=int, default=0)
+    w.add_argument("--seed", type=int, default=0, help="seed of routes and traffic")
     w.add_argument("--traffic", nargs="+", default=["empty", "regular", "dense"], help="traffic levels")
     w.add_argument("--sensors", nargs="+", default=["none", "bev", "camera", "both"], help="sensor sets")
     w.add_argument("--camera", default="384x160", help="camera resolution WIDTHxHEIGHT")
     w.add_argument("--json", action="store_true", help="print only the JSON list (one line)")
     w.set_defaults(func=cmd_bench)
     tr = bsub.add_parser("train", help="training samples/s per stage and loader frames/s (JSON)",
-                         formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+                         formatter_class=_DefaultsHelp)
     tr.add_argument("--profile", default="cpu", help="run profile whose nets and inputs are timed")
     tr.add_argument("--data", type=Path, required=True, help="a dataset collected with that profile")
     tr.add_argument("--batches", type=int, default=20, help="timed batches per stage")
@@ -277,7 +287,7 @@ def build_parser() -> argparse.ArgumentParser:
     tr.set_defaults(func=cmd_bench)
     ct = bsub.add_parser("controller", help="score lateral gains: the car follows ideal waypoints on random routes "
                          "of an empty training town (lateral error, off-road contacts; JSON)",
-                         formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+                         formatter_class=_DefaultsHelp)
     ct.add_argument("--controller", choices=("privileged", "camera"), default="privileged",
                     help="whose defaults (waypoint choice, integral gains, speed PID) are varied")
     ct.add_argument("--town", default="town01", help="town name or .net.xml path")

@@ -30,6 +30,10 @@ class NetConfig:
     # inertia of behaviour cloning; on the cpu privileged net it traded stuck episodes for off-road ones
     # (docs/RESULTS.md), so the profiles keep the paper's speed input
     speed_input: bool = True
+    # output channels of the 3 up-sampling stages; () = the paper's ratios of the fused width (640 -> 256, 128,
+    # 64). The cpu nets widen them: with the ratios their heads read 16 channels, too few to keep the
+    # commands' branches apart where a turn begins (docs/RESULTS.md)
+    up_channels: tuple[int, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -54,6 +58,9 @@ class TrainConfig:
     lr_schedule: str = "constant"  # or "cosine": decay to final_lr_fraction * lr over the stage
     final_lr_fraction: float = 0.02
     max_iters: int | None = None  # cap on optimisation steps (smoke)
+    # privileged stage: junction passages (a junction's command while moving) are drawn this many times as
+    # often as other frames (1 = the paper's uniform draws)
+    junction_weight: float = 1.0
     log_every: int = 50
 
 
@@ -115,10 +122,10 @@ PROFILES: dict[str, Profile] = {
     ),
     "cpu": Profile(
         name="cpu", bev_crop_px=96, camera=CameraConfig(width_px=192, height_px=96),
-        privileged_net=NetConfig("resnet18", 16, 7, 32, upsample="resize"),
+        privileged_net=NetConfig("resnet18", 16, 7, 32, upsample="resize", up_channels=(64, 64, 32)),
         camera_net=NetConfig("resnet18", 16, 3, 32, upsample="resize"),
         collect=CollectConfig(episodes=80, max_frames=800, min_frames=100),
-        privileged=TrainConfig(epochs=3, batch_size=32, lr=1e-3, lr_schedule="cosine"),
+        privileged=TrainConfig(epochs=3, batch_size=32, lr=1e-3, lr_schedule="cosine", junction_weight=2.0),
         distill=TrainConfig(epochs=2, batch_size=32, lr=5e-4, warmup_iters=300, lr_schedule="cosine"),
         dagger=DaggerConfig(iterations=2, frames_per_iteration=2000, epochs_per_iteration=1, buffer_frames=20_000),
         recover=RecoverConfig(iterations=2, labelled_frames_per_iteration=15000, train_steps_per_iteration=2000,

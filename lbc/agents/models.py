@@ -83,7 +83,10 @@ class WaypointNet(nn.Module):
         self.cfg = cfg
         self.backbone = ResNetBackbone(cfg.backbone, cfg.width, cfg.in_channels)
         c = self.backbone.out_channels + cfg.speed_channels
-        widths = [c, c * 2 // 5, c // 5, c // 10]  # 640 -> 256 -> 128 -> 64 at the paper's size
+        ups_out = tuple(cfg.up_channels) or (c * 2 // 5, c // 5, c // 10)  # 640 -> 256 -> 128 -> 64 at the paper's size
+        if len(ups_out) != 3:
+            raise LbcError(f"up_channels needs 3 widths (one per up-sampling stage), got {tuple(cfg.up_channels)}")
+        widths = [c, *ups_out]
         ups: list[nn.Module] = []
         for a, b in zip(widths[:-1], widths[1:]):
             ups += [nn.BatchNorm2d(a), *_upsample_x2(cfg.upsample, a, b), nn.ReLU(inplace=True)]

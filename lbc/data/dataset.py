@@ -17,6 +17,7 @@ from lbc.errors import LbcError
 from lbc.geometry import CONTROL_DT_S, world_to_ego
 from lbc.profiles import Profile
 from lbc.sensors.bev import CROP_COLS, CROP_ROWS, crop
+from lbc.sim.routes import Command
 
 GAP_FRAMES = int(round(WAYPOINT_GAP_S / CONTROL_DT_S))  # 5
 FUTURE_FRAMES = GAP_FRAMES * N_WAYPOINTS  # a frame needs this many frames after it
@@ -132,14 +133,17 @@ class FrameIndex:
     """(episode, frame) pairs; with ``need_future`` only frames followed by a full future of the expert's,
     and long waits (at red lights, in queues: about a third of the expert's frames) thinned to every
     ``STANDSTILL_KEEP_EVERY``-th frame, so training time goes to driving; the moments the expert sets off are
-    all kept."""
+    all kept. ``thin_waits`` (default: ``need_future``) thins without needing targets (distillation: the
+    teacher labels every frame, the expert's poses still tell its waits)."""
 
-    def __init__(self, episodes: list[Episode], need_future: bool):
+    def __init__(self, episodes: list[Episode], need_future: bool, thin_waits: bool | None = None):
+        thin_waits = need_future if thin_waits is None else thin_waits
         pairs = []
         for e, ep in enumerate(episodes):
-            frames = np.arange(max(len(ep) - (FUTURE_FRAMES if need_future else 0), 0))
+            frames = np.arange(max(len(ep) - (FUTURE_FRAMES if need_future or thin_waits else 0), 0))
             if need_future and len(frames):
                 frames = frames[expert_future(ep, frames) | has_label(ep, frames)]
+            if thin_waits and len(frames):
                 still = standing_still(ep, frames)
                 frames = frames[~still | (frames % STANDSTILL_KEEP_EVERY == 0)]
             pairs += [(e, int(t)) for t in frames]
@@ -154,11 +158,11 @@ class DrivingFrames(Dataset):
     ``need_future``, ``target_ego`` (K, 2) metres. Randomness is a function of (seed, epoch, index)."""
 
     def __init__(self, episodes: list[Episode], profile: Profile, *, bev: bool, rgb: bool, need_future: bool,
-                 augment_bev: bool = False, augment_rgb: bool = False, seed: int = 0):
+                 augment_bev: bool = False, augment_rgb: bool = False, seed: int = 0, thin_waits: bool | None = None):
         self.episodes, self.profile = episodes, profile
         self.use_bev, self.use_rgb, self.need_future = bev, rgb, need_future
         self.augment_bev, self.augment_rgb = augment_bev, augment_rgb
-        self.index = FrameIndex(episodes, need_future)
+        self.index = FrameIndex(episodes, need_future, thin_waits)
         self.seed = seed
         self.epoch = 0
 
@@ -193,6 +197,22 @@ class DrivingFrames(Dataset):
         if target is not None:
             out["target_ego"] = torch.from_numpy(target)
         return out
+
+
+MOVING_MPS = 0.5
+
+
+def junction_frames(ds: "DrivingFrames") -> np.ndarray:
+    """Which samples of ``ds`` are junction passages: a junction's command (left, right, straight) while the
+    car moves (a quarter of the cpu data's training frames); where a turn begins they are all the net has
+    to tell its commands apart."""
+    pairs = ds.index.pairs
+    out = np.zeros(len(pairs), bool)
+    for e, ep in enumerate(ds.episodes):
+        rows = np.flatnonzero(pairs[:, 0] == e)
+        t = pairs[rows, 1]
+        out[rows] = (ep["command"][t] != int(Command.FOLLOW)) & (ep["speed_mps"][t] > MOVING_MPS)
+    return out
 
 
 def split_by_episode(episodes: list[Episode], val_fraction: float, seed: int = 0) -> tuple[list, list]:

@@ -4,6 +4,7 @@ import pytest
 import torch
 
 from lbc.agents.models import CameraNet, PrivilegedNet, select_branch, spatial_softargmax
+from lbc.errors import LbcError
 from lbc.profiles import PROFILES
 
 
@@ -84,3 +85,12 @@ def test_speed_free_net_ignores_speed():
     assert torch.equal(net(bev, torch.tensor([0.0, 0.0])), net(bev, torch.tensor([3.0, 9.0])))
     with_speed = PrivilegedNet(PROFILES["smoke"].privileged_net).eval()
     assert not torch.equal(with_speed(bev, torch.tensor([0.0, 0.0])), with_speed(bev, torch.tensor([3.0, 9.0])))
+
+
+def test_up_channels_set_the_head_width():
+    cfg = dataclasses.replace(PROFILES["smoke"].privileged_net, up_channels=(24, 16, 12))
+    net = PrivilegedNet(cfg)
+    assert net.heads[0][1].in_channels == 12
+    assert net(torch.rand(2, 7, 48, 48), torch.zeros(2)).shape == (2, 4, 5, 2)
+    with pytest.raises(LbcError, match="3 widths"):
+        PrivilegedNet(dataclasses.replace(cfg, up_channels=(16, 8)))

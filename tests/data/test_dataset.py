@@ -1,15 +1,15 @@
 import numpy as np
 
-from lbc.data.dataset import FUTURE_FRAMES, STANDSTILL_KEEP_EVERY, FrameIndex
+from lbc.data.dataset import FUTURE_FRAMES, STANDSTILL_KEEP_EVERY, DrivingFrames, FrameIndex, junction_frames
 from lbc.data.episodes import Episode, EpisodeWriter
 
 
-def _episode(tmp_path, speeds_mps):
-    """An episode driving along x with the given speed profile (0.1 s steps)."""
+def _episode(tmp_path, speeds_mps, commands=None):
+    """An episode driving along x with the given speed profile (0.1 s steps) and commands (default FOLLOW)."""
     w = EpisodeWriter(tmp_path, "ep_00000", {"kind": "expert", "rgb_shape": [8, 8, 3]})
     x = 0.0
     for t, v in enumerate(speeds_mps):
-        w.add(pose=(x, 0.0, 0.0), speed_mps=v, command=4, control=(0.0, 0.0, 0.0), time_s=t * 0.1,
+        w.add(pose=(x, 0.0, 0.0), speed_mps=v, command=4 if commands is None else commands[t], control=(0.0, 0.0, 0.0), time_s=t * 0.1,
               bev=np.zeros((7, 320, 320), np.uint8), rgb=np.zeros((8, 8, 3), np.uint8))
         x += v * 0.1
     return Episode(w.finish({"end": "timeout"}))
@@ -26,3 +26,19 @@ def test_long_waits_are_thinned_and_departures_kept(tmp_path):
     assert {t for t in waiting if t in kept} == {t for t in waiting if t % STANDSTILL_KEEP_EVERY == 0}
     assert set(range(160 - FUTURE_FRAMES + 1, 160)) <= kept  # about to set off: every frame
     assert max(kept) == len(speeds) - FUTURE_FRAMES - 1
+    # distillation: no targets needed, the waits thinned alike
+    assert FrameIndex([ep], need_future=False, thin_waits=True).pairs[:, 1].tolist() == sorted(kept)
+
+
+def test_junction_frames_are_moving_frames_with_a_junction_command(tmp_path):
+    from lbc.profiles import PROFILES
+
+    speeds = [5.0] * 40 + [0.0] * 40 + [4.0] * 60  # approach, wait at the line, turn
+    commands = [4] * 30 + [1] * 90 + [4] * 20  # LEFT from 3 s before the wait to 2 s before the end
+    ep = _episode(tmp_path, speeds, commands)
+    ds = DrivingFrames([ep], PROFILES["smoke"], bev=False, rgb=False, need_future=True)
+    flags = junction_frames(ds)
+    frames = ds.index.pairs[:, 1]
+    expect = np.array([commands[t] != 4 and speeds[t] > 0.5 for t in frames])
+    assert np.array_equal(flags, expect)
+    assert flags.any() and not flags.all()
