@@ -123,7 +123,7 @@ PROFILES: dict[str, Profile] = {
     "cpu": Profile(
         name="cpu", bev_crop_px=96, camera=CameraConfig(width_px=192, height_px=96),
         privileged_net=NetConfig("resnet18", 16, 7, 32, upsample="resize", up_channels=(64, 64, 32)),
-        camera_net=NetConfig("resnet18", 16, 3, 32, upsample="resize"),
+        camera_net=NetConfig("resnet18", 16, 3, 32, upsample="resize", up_channels=(64, 64, 32)),
         collect=CollectConfig(episodes=80, max_frames=800, min_frames=100),
         privileged=TrainConfig(epochs=3, batch_size=32, lr=1e-3, lr_schedule="cosine", junction_weight=2.0),
         distill=TrainConfig(epochs=2, batch_size=32, lr=5e-4, warmup_iters=300, lr_schedule="cosine"),

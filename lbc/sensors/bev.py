@@ -31,7 +31,9 @@ CROP_ROWS: tuple[int, int] = (78, 270)
 CROP_COLS: tuple[int, int] = (64, 256)
 
 STATIC_MARGIN_M = 20.0  # free border around the town in the pre-rendered static image
-MIN_PEDESTRIAN_PX = 2.0  # a pedestrian box is at least this many pixels on each side
+# a pedestrian is drawn at least this wide and long: at the cpu profile's 0.4 m per pixel a true-size
+# pedestrian (0.5 m) was one faint pixel of the pooled map, and the net drove into them (docs/RESULTS.md)
+MIN_PEDESTRIAN_M = 1.0
 DEFAULT_LIGHT_RADIUS_M = 1.75  # light disc radius when the net has no stop lines
 _SHIFT = 4  # fixed-point bits for sub-pixel polygon/circle drawing
 _ONE = 1 << _SHIFT
@@ -183,7 +185,7 @@ class BevRenderer:
         if ka:
             boxes = actors[idx[:ka]]
             if ka > kv:  # pedestrians never vanish
-                np.maximum(boxes[kv:, 3:5], MIN_PEDESTRIAN_PX / cfg.px_per_m, out=boxes[kv:, 3:5])
+                np.maximum(boxes[kv:, 3:5], MIN_PEDESTRIAN_M, out=boxes[kv:, 3:5])
             quads = self._quads_fixed_point(px[idx[:ka]], boxes, snapshot.ego.yaw_rad)
             vehicle, pedestrian = out[VEHICLE], out[PEDESTRIAN]
             for quad in quads[:kv]:  # one call per box: a multi-polygon fillPoly XORs overlaps

@@ -9,7 +9,7 @@ import pytest
 
 from lbc.geometry import ego_to_world, world_to_ego
 from lbc.sensors.bev import (
-    BEV_CHANNELS, CROP_COLS, CROP_ROWS, BevConfig, BevRenderer, bev_pixel_to_ego, bev_pixel_to_world,
+    BEV_CHANNELS, CROP_COLS, MIN_PEDESTRIAN_M, CROP_ROWS, BevConfig, BevRenderer, bev_pixel_to_ego, bev_pixel_to_world,
     bev_to_rgb, crop, crop_pixel_to_ego, ego_to_bev_pixel, ego_to_crop_pixel, render_bev, world_to_bev_matrix,
     world_to_bev_pixel)
 from lbc.sim.roadmap import load_roadmap
@@ -208,7 +208,8 @@ def test_tiny_pedestrian_never_vanishes(renderer):
         ex, ey = rng.uniform(-5, 30), rng.uniform(-20, 20)
         ped = vehicle_at(pose, (ex, ey), rng.uniform(-3, 3), length=0.05, width=0.05)
         layer = renderer.render(snapshot(pose, pedestrians=[ped]))[CH["pedestrian"]]
-        assert layer.sum() >= 4
+        side_px = MIN_PEDESTRIAN_M * renderer.cfg.px_per_m
+        assert 0.7 * side_px ** 2 <= layer.sum() <= 1.5 * (side_px + 1) ** 2
         col, row = centroid(layer)
         c, r = ego_to_bev_pixel(np.array([[ex, ey]]))[0]
         assert abs(col - c) <= 1.0 and abs(row - r) <= 1.0
