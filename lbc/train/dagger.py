@@ -154,7 +154,7 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
     else:
         student_net.load_state_dict(load_checkpoint(init, "camera")["model"])
     expert, expert_val = split_by_episode(load_episodes(data, profile, need_future=False), train_cfg.val_fraction, seed)
-    val_ds = DrivingFrames(expert_val, profile, bev=True, rgb=True, need_future=False)
+    val_ds = DrivingFrames(expert_val, profile, bev=True, rgb=True, need_future=False, thin_waits=True)
     buffer = out / "buffer"
     teacher = PrivilegedAgent(teacher_net, profile)
     student = CameraAgent(student_net, profile)
@@ -168,7 +168,8 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
         stats["buffer_frames"] = bound_buffer(buffer, cfg.buffer_frames)
         student_net.train()
         episodes = expert + load_episodes(buffer, profile, need_future=False)
-        ds = DrivingFrames(episodes, profile, bev=True, rgb=True, need_future=False, augment_rgb=True, seed=seed)
+        ds = DrivingFrames(episodes, profile, bev=True, rgb=True, need_future=False, augment_rgb=True, seed=seed,
+                           thin_waits=True)  # long standstills (the expert's and the student's) thinned
         pairs = ds.index.pairs
         result = fit(student_net, opt, ds, train_cfg, seed=seed, workers=workers, progress=progress,
                      desc=f"dagger train {it + 1}/{cfg.iterations}", epochs=cfg.epochs_per_iteration,
