@@ -26,8 +26,9 @@ from lbc.sensors.camera_light import FaceLight, GroundShading, shade_faces
 from lbc.sensors.camera_meshes import Faces
 from lbc.sensors.camera_rain import add_rain, rain_layer
 from lbc.sensors.camera_raster import fill_polys, project_quads
-from lbc.sensors.camera_scene import (HEAD_DEPTH_M, LAMP_Z_M, StaticFaces, View, actor_faces, building_faces,
-                                      lit_signal_faces, signal_faces, signal_poles)
+from lbc.sensors.camera_scene import (FAR_SIDE_DEFAULT_M, FAR_SIDE_MAX_M, HEAD_DEPTH_M, LAMP_Z_M, POLE_BEYOND_KERB_M,
+                                      StaticFaces, View, actor_faces, building_faces, far_side_m, lit_signal_faces,
+                                      signal_faces, signal_poles)
 from lbc.sensors.camera_sky import SkyMap, render_sky, sky_map, sky_panorama
 from lbc.sensors.camera_texture import GroundTexture, ground_texture
 from lbc.sensors.weather import Weather, weather_params
@@ -120,17 +121,22 @@ class CameraRenderer:
         self.horizon_row = self._ground.horizon_row  # rows above it show sky
         self._sky_map: SkyMap = sky_map(self.horizon_row, cfg.width_px, self.f_px, self.cx, self.cy, self._axes)
         self._buildings = building_faces(roadmap.buildings)
-        self._kerbs = {(round(s.x_m, 1), round(s.y_m, 1)): self._kerb_offset(s) for s in roadmap.stop_lines}
+        self._kerbs = {(round(s.x_m, 1), round(s.y_m, 1)): self._kerb_and_far_side(s) for s in roadmap.stop_lines}
         self._signal_cache: tuple[np.ndarray, np.ndarray, StaticFaces] | None = None
         self._assets: dict[str, _WeatherAssets] = {}
 
     # ---- static preparation -------------------------------------------------------------------
-    def _kerb_offset(self, stop) -> float:
+    def _kerb_and_far_side(self, stop) -> tuple[float, float]:
+        """(right kerb offset, far-side pole distance past the line) of a stop line, probed on the road map."""
         right = np.array([math.sin(stop.yaw_rad), -math.cos(stop.yaw_rad)])
+        forward = np.array([math.cos(stop.yaw_rad), math.sin(stop.yaw_rad)])
+        at = np.array([stop.x_m, stop.y_m])
         offsets = np.arange(0.25, 12.0, 0.25)
-        drivable = self.roadmap.is_drivable(np.array([stop.x_m, stop.y_m]) + offsets[:, None] * right)
-        off = np.flatnonzero(~drivable)
-        return float(offsets[off[0]]) if len(off) else stop.width_m / 2
+        off = np.flatnonzero(~self.roadmap.is_drivable(at + offsets[:, None] * right))
+        kerb = float(offsets[off[0]]) if len(off) else stop.width_m / 2
+        s_m = np.arange(0.5, FAR_SIDE_MAX_M, 0.25)
+        line = at + (kerb + POLE_BEYOND_KERB_M) * right + s_m[:, None] * forward
+        return kerb, far_side_m(self.roadmap.is_drivable(line), s_m)
 
     def _weather_assets(self, name: str) -> _WeatherAssets:
         assets = self._assets.get(name)
@@ -147,9 +153,10 @@ class CameraRenderer:
         cached = self._signal_cache
         if cached is not None and cached[0].shape == signals[:, :3].shape and np.array_equal(cached[0], signals[:, :3]):
             return cached[1], cached[2]
-        offsets = np.array([self._kerbs.get((round(x, 1), round(y, 1)), DEFAULT_KERB_OFFSET_M)
-                            for x, y in signals[:, :2]]).reshape(-1)
-        self._signal_cache = (signals[:, :3].copy(), signal_poles(signals, offsets), signal_faces(signals, offsets))
+        placed = np.array([self._kerbs.get((round(x, 1), round(y, 1)), (DEFAULT_KERB_OFFSET_M, FAR_SIDE_DEFAULT_M))
+                           for x, y in signals[:, :2]], dtype=np.float64).reshape(-1, 2)
+        poles = signal_poles(signals, placed[:, 0], placed[:, 1])
+        self._signal_cache = (signals[:, :3].copy(), poles, signal_faces(poles, signals))
         return self._signal_cache[1], self._signal_cache[2]
 
     def signal_head_xyz(self, signals: np.ndarray) -> np.ndarray:

@@ -39,8 +39,14 @@ STREAK_ROAD_RGB = np.array([40.0, 40.0, 42.0])  # wet asphalt that lamp reflecti
 CAR_HEIGHT_M = 1.5
 PEDESTRIAN_HEIGHT_M = 1.8
 MIN_PEDESTRIAN_WIDTH_M = 0.4
-POLE_PAST_STOP_M = 2.0  # the signal pole stands this far past the stop line ...
-POLE_BEYOND_KERB_M = 0.6  # ... and this far outside the kerb on the right of the approach
+# The signal pole stands on the far side of the junction (far-side signals), 0.6 m outside the line of the
+# approach's right kerb, just past the drivable area that line crosses (the crossing road), or
+# FAR_SIDE_DEFAULT_M past the stop line where it crosses none. A pole 2 m past the line (the near-side corner)
+# left the head outside the 90-degree camera's view whenever the car stood at the line, so the camera agent
+# could not see its own light turn green (docs/RESULTS.md).
+POLE_BEYOND_KERB_M = 0.6
+FAR_SIDE_DEFAULT_M = 8.0
+FAR_SIDE_MAX_M = 30.0
 HEAD_BOTTOM_M, HEAD_TOP_M = 3.0, 4.8
 HEAD_WIDTH_M, HEAD_DEPTH_M = 0.8, 0.4
 LAMP_HALF_M = 0.22  # lamps are at least this big ...
@@ -159,16 +165,25 @@ def building_faces(rows: np.ndarray) -> StaticFaces:
                              BUILDING_VIEW_M)
 
 
-def signal_poles(signals: np.ndarray, kerb_offset_m: np.ndarray) -> np.ndarray:
-    """World (x, y) of the pole of each signal row: past the stop line, outside the right kerb."""
+def signal_poles(signals: np.ndarray, kerb_offset_m: np.ndarray, past_stop_m: np.ndarray) -> np.ndarray:
+    """World (x, y) of the pole of each signal row: ``past_stop_m`` beyond the stop line, outside the right kerb."""
     c, s = np.cos(signals[:, 2]), np.sin(signals[:, 2])
     off = kerb_offset_m + POLE_BEYOND_KERB_M
-    return signals[:, :2] + np.column_stack([POLE_PAST_STOP_M * c + off * s, POLE_PAST_STOP_M * s - off * c])
+    return signals[:, :2] + np.column_stack([past_stop_m * c + off * s, past_stop_m * s - off * c])
 
 
-def signal_faces(signals: np.ndarray, kerb_offset_m: np.ndarray) -> StaticFaces:
-    """Poles, heads and (unlit) lamps of signal rows (x, y, yaw, state), facing their approach."""
-    poles = signal_poles(signals, kerb_offset_m)
+def far_side_m(drivable_along_pole_line: np.ndarray, s_m: np.ndarray) -> float:
+    """Distance past the stop line of the far-side pole, from drivability sampled at ``s_m`` along the pole's
+    line (0.6 m outside the right kerb): just past the first drivable stretch, else the default."""
+    hit = np.flatnonzero(drivable_along_pole_line)
+    if len(hit) == 0:
+        return FAR_SIDE_DEFAULT_M
+    after = np.flatnonzero(~drivable_along_pole_line[hit[0]:])
+    return float(s_m[hit[0] + after[0]]) + 0.5 if len(after) else FAR_SIDE_DEFAULT_M
+
+
+def signal_faces(poles: np.ndarray, signals: np.ndarray) -> StaticFaces:
+    """Poles, heads and (unlit) lamps of signal rows (x, y, yaw, state) at ``poles``, facing their approach."""
     n = len(signals)
     return StaticFaces.build(SIGNAL, np.column_stack([poles, signals[:, 2]]), np.ones((n, 3)), np.zeros((n, 3)),
                              np.full(n, 0.6), ACTOR_VIEW_M)

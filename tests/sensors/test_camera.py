@@ -9,6 +9,7 @@ import pytest
 
 from lbc.errors import LbcError
 from lbc.geometry import ego_to_world, world_to_ego
+from lbc.sensors.camera_scene import FAR_SIDE_DEFAULT_M, FAR_SIDE_MAX_M, far_side_m
 from lbc.sensors.camera import (PIXEL_CENTRE_OFFSET, CameraConfig, CameraRenderer, camera_intrinsics, ego_to_pixel,
                                 pixel_to_ground, render_camera)
 from lbc.sensors.camera_demo import demo_snapshot, pose_before_stop_line
@@ -135,19 +136,43 @@ def lamp_pixels(img: np.ndarray, uv: np.ndarray, colour: str) -> int:
     return int(mask.sum())
 
 
-@pytest.mark.parametrize("weather", ["ClearNoon", "HardRainNoon", "ClearSunset"])
-def test_signal_state_is_readable_at_30_m(town01_map, renderer, weather):
-    pose = pose_before_stop_line(town01_map, 0, 30.0)
-    red = empty_scene(town01_map, pose, signal_states=SIGNAL_RED, weather=weather)
-    green = empty_scene(town01_map, pose, signal_states=SIGNAL_GREEN, weather=weather)
-    head = renderer.signal_head_xyz(red.signals)[0]
+def assert_own_signal_readable(rm, renderer, index: int, ego_before_line_m: float, weather: str) -> float:
+    """The signal of stop line ``index`` seen from ``ego_before_line_m`` before it: in view, red and green
+    told apart; returns its distance from the camera."""
+    pose = pose_before_stop_line(rm, index, ego_before_line_m)
+    red = empty_scene(rm, pose, signal_states=SIGNAL_RED, weather=weather)
+    green = empty_scene(rm, pose, signal_states=SIGNAL_GREEN, weather=weather)
+    stop = rm.stop_lines[index]
+    own = int(np.argmin(np.hypot(red.signals[:, 0] - stop.x_m, red.signals[:, 1] - stop.y_m)))
+    head = renderer.signal_head_xyz(red.signals)[own]
     head_ego = np.append(world_to_ego(head[None, :2], pose)[0], head[2])
-    assert 29.0 < math.hypot(*(head_ego[:2] - [CFG.mount_x_m, CFG.mount_y_m])) < 33.0
     uv = ego_to_pixel(head_ego[None])[0]
     assert 0 < uv[0] < CFG.width_px and 0 < uv[1] < CFG.height_px
     img_red, img_green = renderer.render(red), renderer.render(green)
     assert lamp_pixels(img_red, uv, "red") >= 3 and lamp_pixels(img_red, uv, "green") == 0
     assert lamp_pixels(img_green, uv, "green") >= 3 and lamp_pixels(img_green, uv, "red") == 0
+    return math.hypot(*(head_ego[:2] - [CFG.mount_x_m, CFG.mount_y_m]))
+
+
+@pytest.mark.parametrize("weather", ["ClearNoon", "HardRainNoon", "ClearSunset"])
+def test_signal_state_is_readable_at_30_m(town01_map, renderer, weather):
+    assert 30.0 < assert_own_signal_readable(town01_map, renderer, 0, 30.0, weather) < 30.0 + FAR_SIDE_MAX_M
+
+
+def test_own_signal_is_in_view_while_standing_at_the_line(town01_map, renderer):
+    """Far-side signals: a car whose front bumper is at the stop line still sees its own light (a pole at the
+    near corner was outside the 90-degree view there)."""
+    ego_half_length_m = 2.3
+    for index in range(0, len(town01_map.stop_lines), 5):
+        distance = assert_own_signal_readable(town01_map, renderer, index, ego_half_length_m, "ClearNoon")
+        assert distance > FAR_SIDE_DEFAULT_M - 1.0
+
+
+def test_far_side_pole_is_past_the_crossing_road():
+    s_m = np.arange(0.5, 30.0, 0.25)
+    crossing = (s_m > 4.0) & (s_m < 15.0)  # sidewalk, then the crossing road, then the far sidewalk
+    assert far_side_m(crossing, s_m) == pytest.approx(15.5, abs=0.3)
+    assert far_side_m(np.zeros_like(crossing), s_m) == FAR_SIDE_DEFAULT_M  # no road on the right
 
 
 def test_weathers_look_different(town01_map, renderer):
