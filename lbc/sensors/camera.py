@@ -121,7 +121,8 @@ class CameraRenderer:
         self.horizon_row = self._ground.horizon_row  # rows above it show sky
         self._sky_map: SkyMap = sky_map(self.horizon_row, cfg.width_px, self.f_px, self.cx, self.cy, self._axes)
         self._buildings = building_faces(roadmap.buildings)
-        self._kerbs = {(round(s.x_m, 1), round(s.y_m, 1)): self._kerb_and_far_side(s) for s in roadmap.stop_lines}
+        self._pole_placement = {(round(s.x_m, 1), round(s.y_m, 1)): self._kerb_and_far_side(s)
+                                for s in roadmap.stop_lines}  # (kerb offset, far side) per stop line
         self._signal_cache: tuple[np.ndarray, np.ndarray, StaticFaces] | None = None
         self._assets: dict[str, _WeatherAssets] = {}
 
@@ -153,7 +154,8 @@ class CameraRenderer:
         cached = self._signal_cache
         if cached is not None and cached[0].shape == signals[:, :3].shape and np.array_equal(cached[0], signals[:, :3]):
             return cached[1], cached[2]
-        placed = np.array([self._kerbs.get((round(x, 1), round(y, 1)), (DEFAULT_KERB_OFFSET_M, FAR_SIDE_DEFAULT_M))
+        default = (DEFAULT_KERB_OFFSET_M, FAR_SIDE_DEFAULT_M)
+        placed = np.array([self._pole_placement.get((round(x, 1), round(y, 1)), default)
                            for x, y in signals[:, :2]], dtype=np.float64).reshape(-1, 2)
         poles = signal_poles(signals, placed[:, 0], placed[:, 1])
         self._signal_cache = (signals[:, :3].copy(), poles, signal_faces(poles, signals))

@@ -174,7 +174,7 @@ def signal_poles(signals: np.ndarray, kerb_offset_m: np.ndarray, past_stop_m: np
 
 def far_side_m(drivable_along_pole_line: np.ndarray, s_m: np.ndarray) -> float:
     """Distance past the stop line of the far-side pole, from drivability sampled at ``s_m`` along the pole's
-    line (0.6 m outside the right kerb): just past the first drivable stretch, else the default."""
+    line (``POLE_BEYOND_KERB_M`` outside the right kerb): just past the first drivable stretch, else the default."""
     hit = np.flatnonzero(drivable_along_pole_line)
     if len(hit) == 0:
         return FAR_SIDE_DEFAULT_M
