@@ -46,6 +46,9 @@ class CollectConfig:
     weathers: str = "train"  # a weather split name or a comma-separated list
     min_route_m: float = 300.0
     max_route_m: float = 1000.0
+    # also render each frame's camera from beside the expert (lbc/data/side_views.py): our autopilot drives
+    # the lane centre exactly, so without them the camera stages never see a car off centre
+    side_views: bool = True
 
 
 @dataclass(frozen=True)
@@ -61,6 +64,8 @@ class TrainConfig:
     # privileged stage: junction passages (a junction's command while moving) are drawn this many times as
     # often as other frames (1 = the paper's uniform draws)
     junction_weight: float = 1.0
+    # camera stages: share of the draws that take a frame's side view (if it has one) instead of its own image
+    side_view_share: float = 0.0
     log_every: int = 50
 
 
@@ -117,7 +122,7 @@ PROFILES: dict[str, Profile] = {
         privileged_net=NetConfig("resnet18", 64, 7, 128), camera_net=NetConfig("resnet34", 64, 3, 128),
         collect=CollectConfig(episodes=100, max_frames=2000),
         privileged=TrainConfig(epochs=5, batch_size=128, lr=1e-4),
-        distill=TrainConfig(epochs=5, batch_size=96, lr=1e-4, warmup_iters=1000),
+        distill=TrainConfig(epochs=5, batch_size=96, lr=1e-4, warmup_iters=1000, side_view_share=0.5),
         dagger=DaggerConfig(),
     ),
     "cpu": Profile(
@@ -126,7 +131,8 @@ PROFILES: dict[str, Profile] = {
         camera_net=NetConfig("resnet18", 16, 3, 32, upsample="resize", up_channels=(64, 64, 32)),
         collect=CollectConfig(episodes=80, max_frames=800, min_frames=100),
         privileged=TrainConfig(epochs=3, batch_size=32, lr=1e-3, lr_schedule="cosine", junction_weight=2.0),
-        distill=TrainConfig(epochs=2, batch_size=32, lr=5e-4, warmup_iters=300, lr_schedule="cosine"),
+        distill=TrainConfig(epochs=2, batch_size=32, lr=5e-4, warmup_iters=300, lr_schedule="cosine",
+                            side_view_share=0.5),
         dagger=DaggerConfig(iterations=2, frames_per_iteration=2000, epochs_per_iteration=1, buffer_frames=20_000),
         recover=RecoverConfig(iterations=2, labelled_frames_per_iteration=15000, train_steps_per_iteration=2000,
                               lr=3e-4, buffer_frames=100_000),
@@ -137,7 +143,8 @@ PROFILES: dict[str, Profile] = {
         collect=CollectConfig(episodes=2, max_frames=60, min_frames=40, traffic="regular", town="town02",
                               min_route_m=80.0, max_route_m=400.0),
         privileged=TrainConfig(epochs=1, batch_size=8, lr=1e-3, max_iters=4, log_every=1),
-        distill=TrainConfig(epochs=1, batch_size=8, lr=1e-3, warmup_iters=2, max_iters=4, log_every=1),
+        distill=TrainConfig(epochs=1, batch_size=8, lr=1e-3, warmup_iters=2, max_iters=4, log_every=1,
+                            side_view_share=0.5),
         dagger=DaggerConfig(iterations=1, frames_per_iteration=30, epochs_per_iteration=1, buffer_frames=200,
                             traffic="regular"),
         recover=RecoverConfig(iterations=1, labelled_frames_per_iteration=10, agent_s=(1.0, 2.0), takeover_s=3.0,

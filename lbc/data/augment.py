@@ -47,11 +47,16 @@ def transform_bev(bev: np.ndarray, ego_m: np.ndarray, cfg: BevConfig = BevConfig
     return np.stack([(warped >> k) & 1 for k in range(bev.shape[0])])
 
 
-def random_bev_transform(rng: np.random.Generator, cfg: BevConfig = BevConfig()) -> np.ndarray:
-    """Uniform rotation in +-5 deg and lateral shift in +-5 px, as an ego-frame affine."""
+def random_rotation_shift(rng: np.random.Generator, cfg: BevConfig = BevConfig()) -> tuple[float, float]:
+    """(rotation rad, lateral shift m): uniform in +-5 deg and +-5 px of the BEV."""
     rot = math.radians(rng.uniform(-MAX_ROTATION_DEG, MAX_ROTATION_DEG))
     shift = rng.uniform(-MAX_SHIFT_PX, MAX_SHIFT_PX) / cfg.px_per_m
-    return ego_transform(rot, shift)
+    return rot, shift
+
+
+def random_bev_transform(rng: np.random.Generator, cfg: BevConfig = BevConfig()) -> np.ndarray:
+    """Uniform rotation in +-5 deg and lateral shift in +-5 px, as an ego-frame affine."""
+    return ego_transform(*random_rotation_shift(rng, cfg))
 
 
 def jitter_rgb(rgb: np.ndarray, rng: np.random.Generator) -> np.ndarray:

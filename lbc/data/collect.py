@@ -17,7 +17,9 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
+from lbc.data.augment import random_rotation_shift
 from lbc.data.episodes import FORMAT_VERSION, EpisodeWriter
+from lbc.data.side_views import view_snapshot
 from lbc.errors import LbcError, choose
 from lbc.fileio import write_json_atomic
 from lbc.profiles import Profile
@@ -25,6 +27,7 @@ from lbc.sensors.camera import CameraConfig
 from lbc.sensors.weather import TRAIN_WEATHERS, WEATHERS
 
 DROP_BEFORE_COLLISION = 5  # frames kept out of the data before a collision
+SIDE_VIEW_STREAM = 7  # the side views' random stream of an episode: (episode seed, this)
 WEATHER_SPLITS: dict[str, tuple[str, ...]] = {"train": TRAIN_WEATHERS, "all": WEATHERS}
 
 
@@ -54,6 +57,7 @@ class EpisodeJob:
     min_frames: int
     min_route_m: float
     max_route_m: float
+    side_views: bool = False
 
 
 def record_expert_episode(job: EpisodeJob) -> dict:
@@ -77,12 +81,16 @@ def record_expert_episode(job: EpisodeJob) -> dict:
                 "camera": dataclasses.asdict(job.camera)}
         writer = EpisodeWriter(Path(job.episodes_dir), name, meta)
         reason, collisions, red_lights = "timeout", [], []
+        side_rng = np.random.default_rng((job.seed, SIDE_VIEW_STREAM))
         while True:
-            pending = obs
+            pending, side = obs, {}
+            if job.side_views:
+                view = random_rotation_shift(side_rng)
+                side = {"side_rgb": env.render_rgb(view_snapshot(env.snapshot, view)), "side_view": view}
             obs, _, terminated, truncated, info = env.step(np.zeros(3, np.float32))
             writer.add(pose=pending["pose"], speed_mps=float(pending["speed_mps"][0]), command=pending["command"],
                        control=info["applied_control"], time_s=info["time_s"] - 0.1, bev=pending["bev"],
-                       rgb=pending["rgb"])
+                       rgb=pending["rgb"], **side)
             red_lights += info["red_lights"]
             if info["collisions"]:
                 collisions += info["collisions"]
@@ -121,7 +129,7 @@ def record_expert_episode(job: EpisodeJob) -> dict:
 def _dataset_manifest(profile: Profile, town: str, weathers: tuple[str, ...], traffic: str, seed: int) -> dict:
     return {"format_version": FORMAT_VERSION, "kind": "expert", "profile": profile.name,
             "camera": dataclasses.asdict(profile.camera), "town": town, "weathers": list(weathers),
-            "traffic": traffic, "seed": seed}
+            "traffic": traffic, "seed": seed, "side_views": profile.collect.side_views}
 
 
 def check_manifest(out: Path, manifest: dict) -> None:
@@ -175,7 +183,7 @@ def collect(out: Path, profile: Profile, *, town: str | None = None, weathers: s
     kept = sum(1 for p in ep_dir.glob("ep_*") if p.is_dir())
     max_index = 3 * target + 10  # stop trying after this many indices (too many dropped)
     jobs = (EpisodeJob(str(ep_dir), i, episode_seed(seed, i), town, weather_list[i % len(weather_list)], traffic,
-                       profile.camera, c.max_frames, c.min_frames, c.min_route_m, c.max_route_m)
+                       profile.camera, c.max_frames, c.min_frames, c.min_route_m, c.max_route_m, c.side_views)
             for i in range(max_index) if done(i) is None)
     frames = 0
     start = time.perf_counter()

@@ -11,7 +11,7 @@ import torch
 from torch.utils.data import Dataset
 
 from lbc.agents.control import N_WAYPOINTS, WAYPOINT_GAP_S
-from lbc.data.augment import apply_affine, jitter_rgb, random_bev_transform, transform_bev
+from lbc.data.augment import apply_affine, ego_transform, jitter_rgb, random_bev_transform, transform_bev
 from lbc.data.episodes import Episode
 from lbc.errors import LbcError
 from lbc.geometry import CONTROL_DT_S, world_to_ego
@@ -155,13 +155,21 @@ class FrameIndex:
 
 class DrivingFrames(Dataset):
     """Samples with the inputs a stage needs: ``bev``, ``rgb``, ``speed``, ``command`` and, with
-    ``need_future``, ``target_ego`` (K, 2) metres. Randomness is a function of (seed, epoch, index)."""
+    ``need_future``, ``target_ego`` (K, 2) metres. Randomness is a function of (seed, epoch, index).
+    ``side_view_share``: that share of the draws of frames with a side view (``lbc.data.side_views``) take
+    the side view's image, with the BEV and the targets moved to the view's ego frame alike."""
 
     def __init__(self, episodes: list[Episode], profile: Profile, *, bev: bool, rgb: bool, need_future: bool,
-                 augment_bev: bool = False, augment_rgb: bool = False, seed: int = 0, thin_waits: bool | None = None):
+                 augment_bev: bool = False, augment_rgb: bool = False, seed: int = 0, thin_waits: bool | None = None,
+                 side_view_share: float = 0.0):
+        if not 0.0 <= side_view_share <= 1.0:
+            raise LbcError(f"side_view_share must be within [0, 1], got {side_view_share}")
+        if side_view_share and (augment_bev or not rgb):
+            raise LbcError("side views are for the camera stages (images, no BEV augmentation)")
         self.episodes, self.profile = episodes, profile
         self.use_bev, self.use_rgb, self.need_future = bev, rgb, need_future
         self.augment_bev, self.augment_rgb = augment_bev, augment_rgb
+        self.side_view_share = side_view_share
         self.index = FrameIndex(episodes, need_future, thin_waits)
         self.seed = seed
         self.epoch = 0
@@ -179,18 +187,18 @@ class DrivingFrames(Dataset):
             "index": torch.tensor(int(i)),
         }
         target = target_waypoints(ep, t) if self.need_future else None
+        side = self.side_view_share > 0 and ep.has_side_views and rng.random() < self.side_view_share
+        # the ego-frame affine of this sample: a random one (BEV augmentation), the side view's, or none
+        m = (random_bev_transform(rng) if self.augment_bev else
+             ego_transform(*ep["side_view"][t].astype(np.float64)) if side else None)
+        if m is not None and target is not None:  # the map (or view) and its targets alike
+            target = apply_affine(m, target).astype(np.float32)
         if self.use_bev:
             bev = ep.bev(t)
-            if self.augment_bev:  # rotation/shift: the map and its targets alike
-                m = random_bev_transform(rng)
-                cropped = transform_bev(bev, m, window=(*CROP_ROWS, *CROP_COLS))
-                if target is not None:
-                    target = apply_affine(m, target).astype(np.float32)
-            else:
-                cropped = crop(bev)
+            cropped = transform_bev(bev, m, window=(*CROP_ROWS, *CROP_COLS)) if m is not None else crop(bev)
             out["bev"] = torch.from_numpy(downsample(cropped, self.profile.bev_crop_px))
         if self.use_rgb:
-            img = ep.rgb(t)
+            img = ep.side_rgb(t) if side else ep.rgb(t)
             if self.augment_rgb:
                 img = jitter_rgb(img, rng)
             out["rgb"] = torch.from_numpy(rgb_input(img))

@@ -7,6 +7,8 @@ An episode is a folder::
                  optional teacher labels
     bev.bin      per frame: zlib(packbits(7 x 320 x 320 binary channels))
     rgb.bin      per frame: JPEG bytes
+    rgb_side.bin optional, per frame: JPEG of the side view (``lbc.data.side_views``), whose
+                 (rotation, shift) is the ``side_view`` array of frames.npz
 
 It is written into a hidden temp folder and renamed into place by :meth:`EpisodeWriter.finish`,
 so a killed writer leaves no half episode behind.
@@ -66,6 +68,9 @@ class EpisodeWriter:
         self.tmp.mkdir(parents=True)
         self._bev = open(self.tmp / "bev.bin", "wb")
         self._rgb = open(self.tmp / "rgb.bin", "wb")
+        self._side = None  # rgb_side.bin, opened by the first frame with a side view
+        self._side_off: list[int] = [0]
+        self._side_view: list[tuple[float, float]] = []
         self._cols: dict[str, list] = {k: [] for k in _ARRAYS}
         self._labels: list[np.ndarray] = []
         self._expert: list[bool] = []
@@ -77,9 +82,11 @@ class EpisodeWriter:
         return len(self._cols["pose"])
 
     def add(self, *, pose, speed_mps, command, control, time_s, bev: np.ndarray, rgb: np.ndarray,
-            labels: np.ndarray | None = None, expert: bool | None = None) -> None:
+            labels: np.ndarray | None = None, expert: bool | None = None, side_rgb: np.ndarray | None = None,
+            side_view: tuple[float, float] | None = None) -> None:
         """One frame. ``expert`` (recovery episodes): whether the expert drove the step from this frame
-        to the next (frames are then labelled only where the expert drove their whole future)."""
+        to the next (frames are then labelled only where the expert drove their whole future).
+        ``side_rgb``: the camera image of the side view ``side_view`` (every frame or none)."""
         for key, value in zip(_ARRAYS, (pose, speed_mps, command, control, time_s)):
             self._cols[key].append(value)
         self.bev_shape, self.rgb_shape = bev.shape, rgb.shape
@@ -92,6 +99,13 @@ class EpisodeWriter:
             self._labels.append(np.asarray(labels, np.float32))
         if expert is not None:
             self._expert.append(bool(expert))
+        if side_rgb is not None:
+            if self._side is None:
+                self._side = open(self.tmp / "rgb_side.bin", "wb")
+            blob = encode_rgb(side_rgb)
+            self._side.write(blob)
+            self._side_off.append(self._side_off[-1] + len(blob))
+            self._side_view.append((float(side_view[0]), float(side_view[1])))
 
     def drop_last(self, n: int) -> None:
         """Forget the last ``n`` frames (e.g. just before a collision)."""
@@ -109,10 +123,13 @@ class EpisodeWriter:
         self._rgb.truncate(self._rgb_off[-1])
         self._bev.seek(self._bev_off[-1])
         self._rgb.seek(self._rgb_off[-1])
+        if self._side is not None:
+            del self._side_off[-n:], self._side_view[-n:]
+            self._side.truncate(self._side_off[-1])
+            self._side.seek(self._side_off[-1])
 
     def finish(self, extra_meta: dict[str, Any] | None = None) -> Path:
-        self._bev.close()
-        self._rgb.close()
+        self._close()
         arrays = {
             "pose": np.asarray(self._cols["pose"], np.float64).reshape(-1, 3),
             "speed_mps": np.asarray(self._cols["speed_mps"], np.float32),
@@ -126,6 +143,11 @@ class EpisodeWriter:
             arrays["labels"] = np.stack(self._labels)
         if self._expert:
             arrays["expert"] = np.asarray(self._expert, bool)
+        if self._side is not None:
+            if len(self._side_view) != len(self):
+                raise ValueError("side views must be given for every frame of an episode or for none")
+            arrays["side_view"] = np.asarray(self._side_view, np.float32).reshape(-1, 2)
+            arrays["rgb_side_offsets"] = np.asarray(self._side_off, np.int64)
         np.savez(self.tmp / "frames.npz", **arrays)
         meta = {**self.meta, **(extra_meta or {}), "format_version": FORMAT_VERSION, "n_frames": len(self),
                 "bev_shape": list(self.bev_shape or ()), "rgb_shape": list(self.rgb_shape or ())}
@@ -135,10 +157,13 @@ class EpisodeWriter:
         os.replace(self.tmp, final)
         return final
 
-    def abort(self) -> None:
-        for f in (self._bev, self._rgb):
-            if not f.closed:
+    def _close(self) -> None:
+        for f in (self._bev, self._rgb, self._side):
+            if f is not None and not f.closed:
                 f.close()
+
+    def abort(self) -> None:
+        self._close()
         shutil.rmtree(self.tmp, ignore_errors=True)
 
 
@@ -153,13 +178,17 @@ class Episode:
                 self.arrays = {k: z[k] for k in z.files}
             self._bev = np.fromfile(self.path / "bev.bin", dtype=np.uint8)
             self._rgb = np.fromfile(self.path / "rgb.bin", dtype=np.uint8)
+            side = self.path / "rgb_side.bin"
+            self._side = np.fromfile(side, dtype=np.uint8) if "side_view" in self.arrays else None
         except (OSError, ValueError, KeyError, json.JSONDecodeError) as exc:
             raise LbcError(f"corrupt episode {str(self.path)!r} ({type(exc).__name__}: {exc}); "
                            "delete it and rerun the collection to redo it") from None
         n = self.meta.get("n_frames", -1)
         ok = (self.meta.get("format_version") == FORMAT_VERSION and len(self.arrays.get("pose", ())) == n
               and self.arrays["bev_offsets"][-1] == len(self._bev) and self.arrays["rgb_offsets"][-1] == len(self._rgb)
-              and len(self.meta.get("bev_shape", ())) == 3 and self.meta["bev_shape"][0] == len(BEV_CHANNELS))
+              and len(self.meta.get("bev_shape", ())) == 3 and self.meta["bev_shape"][0] == len(BEV_CHANNELS)
+              and (self._side is None or (len(self.arrays["side_view"]) == n
+                                          and self.arrays["rgb_side_offsets"][-1] == len(self._side))))
         if not ok:
             raise LbcError(f"corrupt episode {str(self.path)!r} (sizes do not match meta.json); "
                            "delete it and rerun the collection to redo it")
@@ -175,6 +204,15 @@ class Episode:
     def rgb(self, i: int) -> np.ndarray:
         o = self.arrays["rgb_offsets"]
         return decode_rgb(self._rgb[o[i]:o[i + 1]])
+
+    @property
+    def has_side_views(self) -> bool:
+        return self._side is not None
+
+    def side_rgb(self, i: int) -> np.ndarray:
+        """The camera image of frame i's side view (``self["side_view"][i]``)."""
+        o = self.arrays["rgb_side_offsets"]
+        return decode_rgb(self._side[o[i]:o[i + 1]])
 
     def __getitem__(self, key: str) -> np.ndarray:
         return self.arrays[key]

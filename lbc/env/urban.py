@@ -183,6 +183,12 @@ class UrbanDriveEnv(gym.Env):
         """The world snapshot the last observation was rendered from."""
         return self._snapshot
 
+    def render_rgb(self, snapshot) -> np.ndarray:
+        """The camera image of any snapshot (e.g. one with the ego moved: ``lbc.data.side_views``)."""
+        if self._camera is None:
+            raise LbcError("this env has no camera; add 'rgb' to its sensors")
+        return self._camera.render(snapshot)
+
     def render(self):
         """Camera | colour BEV side by side (the sensors that are enabled)."""
         if self.render_mode != "rgb_array" or self._snapshot is None:

@@ -169,7 +169,8 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
         student_net.train()
         episodes = expert + load_episodes(buffer, profile, need_future=False)
         ds = DrivingFrames(episodes, profile, bev=True, rgb=True, need_future=False, augment_rgb=True, seed=seed,
-                           thin_waits=True)  # long standstills (the expert's and the student's) thinned
+                           thin_waits=True,  # long standstills (the expert's and the student's) thinned
+                           side_view_share=train_cfg.side_view_share)
         pairs = ds.index.pairs
         result = fit(student_net, opt, ds, train_cfg, seed=seed, workers=workers, progress=progress,
                      desc=f"dagger train {it + 1}/{cfg.iterations}", epochs=cfg.epochs_per_iteration,

@@ -76,7 +76,8 @@ def train_camera(profile: Profile, data: Path, out: Path, *, teacher_path: Path 
     episodes = load_episodes(data, profile)
     train_eps, val_eps = split_by_episode(episodes, cfg.val_fraction, seed)
     kw = dict(bev=not expert, rgb=True, need_future=expert, thin_waits=True)  # long waits thinned as for the teacher
-    train_ds = DrivingFrames(train_eps, profile, augment_rgb=True, seed=seed, **kw)
+    train_ds = DrivingFrames(train_eps, profile, augment_rgb=True, seed=seed, side_view_share=cfg.side_view_share,
+                             **kw)
     val_ds = DrivingFrames(val_eps, profile, **kw)
     student = build_net("camera", profile).to(device)
     if init is not None:

@@ -1,11 +1,13 @@
 """Expert collection on real SUMO (smoke profile): validity, resume after a kill, settings guard."""
 
 import json
+import math
 import signal
 import subprocess
 import sys
 import time
 
+import numpy as np
 import pytest
 
 from lbc.data.collect import collect
@@ -24,6 +26,9 @@ def test_collect_writes_valid_episodes(tmp_path):
         assert ep.bev(0).shape == (7, 320, 320) and ep.rgb(0).shape == (64, 96, 3)
         assert ep.meta["kind"] == "expert" and ep.meta["route_edges"]
         assert set(ep["command"]) <= {1, 2, 3, 4}
+        assert ep.has_side_views and ep.side_rgb(0).shape == (64, 96, 3)  # lbc.data.side_views
+        assert np.abs(ep["side_view"]).max(axis=0).tolist() <= [math.radians(5.0), 1.0]
+        assert not np.array_equal(ep.side_rgb(10), ep.rgb(10))
     again = collect(tmp_path, SMOKE, episodes=2, progress=False)  # nothing left to do
     assert again["new_frames"] == 0 and again["episodes"] == 2
 
