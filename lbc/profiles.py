@@ -66,6 +66,9 @@ class TrainConfig:
     junction_weight: float = 1.0
     # camera stages: share of the draws that take a frame's side view (if it has one) instead of its own image
     side_view_share: float = 0.0
+    # camera stages: share of the training draws whose speed input is replaced by 0 (standstill) while the teacher
+    # keeps the true speed; a standing student then has to look at the image to tell a wait from a departure
+    speed_dropout: float = 0.0
     log_every: int = 50
 
 
@@ -132,7 +135,7 @@ PROFILES: dict[str, Profile] = {
         collect=CollectConfig(episodes=80, max_frames=800, min_frames=100),
         privileged=TrainConfig(epochs=3, batch_size=32, lr=1e-3, lr_schedule="cosine", junction_weight=2.0),
         distill=TrainConfig(epochs=2, batch_size=32, lr=5e-4, warmup_iters=300, lr_schedule="cosine",
-                            side_view_share=0.5),
+                            side_view_share=0.5, speed_dropout=0.25),
         dagger=DaggerConfig(iterations=2, frames_per_iteration=2000, epochs_per_iteration=1, buffer_frames=20_000),
         recover=RecoverConfig(iterations=2, labelled_frames_per_iteration=15000, train_steps_per_iteration=2000,
                               lr=3e-4, buffer_frames=100_000),
@@ -144,7 +147,7 @@ PROFILES: dict[str, Profile] = {
                               min_route_m=80.0, max_route_m=400.0),
         privileged=TrainConfig(epochs=1, batch_size=8, lr=1e-3, max_iters=4, log_every=1),
         distill=TrainConfig(epochs=1, batch_size=8, lr=1e-3, warmup_iters=2, max_iters=4, log_every=1,
-                            side_view_share=0.5),
+                            side_view_share=0.5, speed_dropout=0.25),
         dagger=DaggerConfig(iterations=1, frames_per_iteration=30, epochs_per_iteration=1, buffer_frames=200,
                             traffic="regular"),
         recover=RecoverConfig(iterations=1, labelled_frames_per_iteration=10, agent_s=(1.0, 2.0), takeover_s=3.0,

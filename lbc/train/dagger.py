@@ -158,7 +158,7 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
     buffer = out / "buffer"
     teacher = PrivilegedAgent(teacher_net, profile)
     student = CameraAgent(student_net, profile)
-    loss_fn = CameraLoss(profile, teacher_net, "all")
+    loss_fn = CameraLoss(profile, teacher_net, "all", train_cfg.speed_dropout)
     log = tensorboard(out)
     for it in range(start_it, cfg.iterations):
         for stale in list((buffer / "episodes").glob(f"ep_{it:03d}_*")) + list((buffer / "episodes").glob(".tmp-*")):
@@ -176,7 +176,7 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
                      desc=f"dagger train {it + 1}/{cfg.iterations}", epochs=cfg.epochs_per_iteration,
                      epoch_offset=1000 * (it + 1), weights=losses.weights(episodes, pairs),
                      record_losses=lambda idx, l: losses.record(episodes, pairs, idx, l),
-                     sample_loss=lambda batch, step: loss_fn(student_net, batch, image_space=False),
+                     sample_loss=lambda batch, step: loss_fn(student_net, batch, image_space=False, train=True),
                      validate=lambda: mean_loss(student_net, lambda b: loss_fn(student_net, b, image_space=False),
                                                 val_ds, train_cfg.batch_size),
                      publish=lambda v, s: None, log=log, state_path=None)

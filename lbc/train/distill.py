@@ -36,10 +36,13 @@ def load_teacher(path: Path, profile: Profile, device: torch.device) -> torch.nn
 class CameraLoss:
     """Loss of the camera net for a batch, against teacher branches or expert waypoints."""
 
-    def __init__(self, profile: Profile, teacher: torch.nn.Module | None, branches: str):
+    def __init__(self, profile: Profile, teacher: torch.nn.Module | None, branches: str, speed_dropout: float = 0.0):
+        if not 0.0 <= speed_dropout < 1.0:
+            raise LbcError(f"speed_dropout must be within [0, 1), got {speed_dropout}")
         self.proj = GroundProjection(profile.camera)
         self.teacher = teacher
         self.branches = branches
+        self.speed_dropout = speed_dropout
 
     def targets_crop(self, batch) -> torch.Tensor:
         """(B, C, K, 2) teacher branches, or (B, K, 2) expert waypoints, in the crop frame."""
@@ -48,8 +51,14 @@ class CameraLoss:
                 return self.teacher(batch["bev"], batch["speed"])
         return ego_to_crop_norm(batch["target_ego"])
 
-    def __call__(self, student: torch.nn.Module, batch, image_space: bool) -> torch.Tensor:
-        pred = student(batch["rgb"], batch["speed"])  # (B, C, K, 2) image frame
+    def student_speed(self, speed: torch.Tensor, train: bool) -> torch.Tensor:
+        """The speed the student is given: in training, 0 for a ``speed_dropout`` share of the samples."""
+        if not train or self.speed_dropout == 0.0:
+            return speed
+        return torch.where(torch.rand(speed.shape, device=speed.device) < self.speed_dropout, 0.0, speed)
+
+    def __call__(self, student: torch.nn.Module, batch, image_space: bool, train: bool = False) -> torch.Tensor:
+        pred = student(batch["rgb"], self.student_speed(batch["speed"], train))  # (B, C, K, 2) image frame
         target = self.targets_crop(batch)
         if self.teacher is None or self.branches == "taken":
             pred = select_branch(pred, batch["command"])
@@ -83,7 +92,7 @@ def train_camera(profile: Profile, data: Path, out: Path, *, teacher_path: Path 
     if init is not None:
         student.load_state_dict(load_checkpoint(init, "camera")["model"])
     opt = torch.optim.Adam(student.parameters(), lr=cfg.lr)
-    loss_fn = CameraLoss(profile, teacher, branches)
+    loss_fn = CameraLoss(profile, teacher, branches, cfg.speed_dropout)
     warmup = 0 if init is not None else cfg.warmup_iters
     log = tensorboard(out)
 
@@ -93,7 +102,7 @@ def train_camera(profile: Profile, data: Path, out: Path, *, teacher_path: Path 
                                                                 "branches": config["branches"]}))
 
     result = fit(student, opt, train_ds, cfg, seed=seed, workers=workers, progress=progress, desc=stage,
-                 sample_loss=lambda batch, step: loss_fn(student, batch, image_space=step < warmup),
+                 sample_loss=lambda batch, step: loss_fn(student, batch, image_space=step < warmup, train=True),
                  validate=lambda: mean_loss(student, lambda b: loss_fn(student, b, image_space=False), val_ds,
                                             cfg.batch_size),
                  publish=publish, log=log, state_path=Path(out) / "last.pt", resume=resume,
