@@ -57,7 +57,7 @@ class EpisodeJob:
     min_frames: int
     min_route_m: float
     max_route_m: float
-    side_views: bool = False
+    side_views: bool  # also render a side view per frame (lbc/data/side_views.py)
 
 
 def record_expert_episode(job: EpisodeJob) -> dict:
