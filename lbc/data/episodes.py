@@ -58,6 +58,27 @@ def decode_rgb(blob: bytes | np.ndarray) -> np.ndarray:
     return cv2.cvtColor(img, cv2.COLOR_BGR2RGB)
 
 
+class _BlobFile:
+    """One append-only blob file of an episode being written, with the byte offset of every blob."""
+
+    def __init__(self, path: Path):
+        self._file = open(path, "wb")
+        self.offsets = [0]
+
+    def write(self, blob: bytes) -> None:
+        self._file.write(blob)
+        self.offsets.append(self.offsets[-1] + len(blob))
+
+    def drop_last(self, n: int) -> None:
+        del self.offsets[-n:]
+        self._file.truncate(self.offsets[-1])
+        self._file.seek(self.offsets[-1])
+
+    def close(self) -> None:
+        if not self._file.closed:
+            self._file.close()
+
+
 class EpisodeWriter:
     """Accumulates frames of one episode; ``finish`` publishes it atomically."""
 
@@ -66,15 +87,13 @@ class EpisodeWriter:
         self.tmp = self.root / f".tmp-{name}-{os.getpid()}"
         shutil.rmtree(self.tmp, ignore_errors=True)
         self.tmp.mkdir(parents=True)
-        self._bev = open(self.tmp / "bev.bin", "wb")
-        self._rgb = open(self.tmp / "rgb.bin", "wb")
-        self._side = None  # rgb_side.bin, opened by the first frame with a side view
-        self._side_off: list[int] = [0]
+        self._bev = _BlobFile(self.tmp / "bev.bin")
+        self._rgb = _BlobFile(self.tmp / "rgb.bin")
+        self._side: _BlobFile | None = None  # rgb_side.bin, opened by the first frame with a side view
         self._side_view: list[tuple[float, float]] = []
         self._cols: dict[str, list] = {k: [] for k in _ARRAYS}
         self._labels: list[np.ndarray] = []
         self._expert: list[bool] = []
-        self._bev_off, self._rgb_off = [0], [0]
         self.bev_shape: tuple[int, ...] | None = None
         self.rgb_shape: tuple[int, ...] | None = None
 
@@ -90,21 +109,16 @@ class EpisodeWriter:
         for key, value in zip(_ARRAYS, (pose, speed_mps, command, control, time_s)):
             self._cols[key].append(value)
         self.bev_shape, self.rgb_shape = bev.shape, rgb.shape
-        b, r = pack_bev(bev), encode_rgb(rgb)
-        self._bev.write(b)
-        self._rgb.write(r)
-        self._bev_off.append(self._bev_off[-1] + len(b))
-        self._rgb_off.append(self._rgb_off[-1] + len(r))
+        self._bev.write(pack_bev(bev))
+        self._rgb.write(encode_rgb(rgb))
         if labels is not None:
             self._labels.append(np.asarray(labels, np.float32))
         if expert is not None:
             self._expert.append(bool(expert))
         if side_rgb is not None:
             if self._side is None:
-                self._side = open(self.tmp / "rgb_side.bin", "wb")
-            blob = encode_rgb(side_rgb)
-            self._side.write(blob)
-            self._side_off.append(self._side_off[-1] + len(blob))
+                self._side = _BlobFile(self.tmp / "rgb_side.bin")
+            self._side.write(encode_rgb(side_rgb))
             self._side_view.append((float(side_view[0]), float(side_view[1])))
 
     def drop_last(self, n: int) -> None:
@@ -114,19 +128,15 @@ class EpisodeWriter:
             return
         for key in _ARRAYS:
             del self._cols[key][-n:]
-        del self._bev_off[-n:], self._rgb_off[-n:]
         if self._labels:
             del self._labels[-n:]
         if self._expert:
             del self._expert[-n:]
-        self._bev.truncate(self._bev_off[-1])
-        self._rgb.truncate(self._rgb_off[-1])
-        self._bev.seek(self._bev_off[-1])
-        self._rgb.seek(self._rgb_off[-1])
+        self._bev.drop_last(n)
+        self._rgb.drop_last(n)
         if self._side is not None:
-            del self._side_off[-n:], self._side_view[-n:]
-            self._side.truncate(self._side_off[-1])
-            self._side.seek(self._side_off[-1])
+            self._side.drop_last(n)
+            del self._side_view[-n:]
 
     def finish(self, extra_meta: dict[str, Any] | None = None) -> Path:
         self._close()
@@ -136,8 +146,8 @@ class EpisodeWriter:
             "command": np.asarray(self._cols["command"], np.uint8),
             "control": np.asarray(self._cols["control"], np.float32).reshape(-1, 3),
             "time_s": np.asarray(self._cols["time_s"], np.float32),
-            "bev_offsets": np.asarray(self._bev_off, np.int64),
-            "rgb_offsets": np.asarray(self._rgb_off, np.int64),
+            "bev_offsets": np.asarray(self._bev.offsets, np.int64),
+            "rgb_offsets": np.asarray(self._rgb.offsets, np.int64),
         }
         if self._labels:
             arrays["labels"] = np.stack(self._labels)
@@ -147,7 +157,7 @@ class EpisodeWriter:
             if len(self._side_view) != len(self):
                 raise ValueError("side views must be given for every frame of an episode or for none")
             arrays["side_view"] = np.asarray(self._side_view, np.float32).reshape(-1, 2)
-            arrays["rgb_side_offsets"] = np.asarray(self._side_off, np.int64)
+            arrays["rgb_side_offsets"] = np.asarray(self._side.offsets, np.int64)
         np.savez(self.tmp / "frames.npz", **arrays)
         meta = {**self.meta, **(extra_meta or {}), "format_version": FORMAT_VERSION, "n_frames": len(self),
                 "bev_shape": list(self.bev_shape or ()), "rgb_shape": list(self.rgb_shape or ())}
@@ -159,7 +169,7 @@ class EpisodeWriter:
 
     def _close(self) -> None:
         for f in (self._bev, self._rgb, self._side):
-            if f is not None and not f.closed:
+            if f is not None:
                 f.close()
 
     def abort(self) -> None:
