@@ -136,9 +136,12 @@ PROFILES: dict[str, Profile] = {
         privileged=TrainConfig(epochs=3, batch_size=32, lr=1e-3, lr_schedule="cosine", junction_weight=2.0),
         distill=TrainConfig(epochs=2, batch_size=32, lr=5e-4, warmup_iters=300, lr_schedule="cosine",
                             side_view_share=0.5, speed_dropout=0.25),
-        dagger=DaggerConfig(iterations=2, frames_per_iteration=2000, epochs_per_iteration=1, buffer_frames=20_000),
-        recover=RecoverConfig(iterations=2, labelled_frames_per_iteration=15000, train_steps_per_iteration=2000,
-                              lr=3e-4, buffer_frames=100_000),
+        # one DAgger iteration: a second one (session 5: 15 / 50 routes against 17 / 50 after the first) did not
+        # pay its ~20 min here
+        dagger=DaggerConfig(iterations=1, frames_per_iteration=2000, epochs_per_iteration=1, buffer_frames=20_000),
+        # no recovery stage: the teacher of sessions 4-5 (19 / 25 routes) was trained without it, and its ~23 min
+        # were never measured to help that teacher (docs/RESULTS.md, session 6); the privileged net teaches
+        recover=RecoverConfig(iterations=0),
     ),
     "smoke": Profile(
         name="smoke", bev_crop_px=48, camera=CameraConfig(width_px=96, height_px=64),

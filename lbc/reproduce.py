@@ -80,32 +80,31 @@ def reproduce(profile_name: str, out: Path, quick: bool = False, workers: int = 
         raise LbcError(f"--workers must be >= 1, got {workers}")
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    settings = {"profile": profile.name, "quick": quick}
+    # training is the same in both plans, and a benchmark folder extends to more seeds and weathers, so a full
+    # run after --quick (or the reverse) reuses what is done; only the profile has to match
     settings_path = out / "reproduce.json"
-    if settings_path.exists() and json.loads(settings_path.read_text()) != settings:
-        raise LbcError(f"{out} holds a reproduction with other settings ({settings_path.read_text().strip()}); "
+    if settings_path.exists() and json.loads(settings_path.read_text()).get("profile") != profile.name:
+        raise LbcError(f"{out} holds a reproduction of another profile ({settings_path.read_text().strip()}); "
                        "use another --out")
-    write_json_atomic(settings_path, settings)
+    write_json_atomic(settings_path, {"profile": profile.name})
     st = Stages(out, progress)
-    data, teacher = out / "data", out / "recover" / "model.pt"
+    data = out / "data"
+    # the recovery stage is optional (recover.iterations = 0: the privileged net is the teacher)
+    teacher = out / ("recover" if profile.recover.iterations > 0 else "privileged") / "model.pt"
     loader_workers = 0 if profile.name == "smoke" else 1
     train = dict(workers=loader_workers, progress=progress)
     town_arg = profile.collect.town
     st.run("collect", lambda: collect(data, profile, workers=workers, progress=progress))
     st.run("train privileged", lambda: train_privileged(profile, data, out / "privileged", **train))
-    st.run("train recover", lambda: train_recover(profile, data, out / "recover",
-                                                  init=out / "privileged" / "model.pt", town=town_arg,
-                                                  rollout_workers=workers, **train))
+    if profile.recover.iterations > 0:
+        st.run("train recover", lambda: train_recover(profile, data, out / "recover",
+                                                      init=out / "privileged" / "model.pt", town=town_arg,
+                                                      rollout_workers=workers, **train))
     st.run("train distill (all branches)", lambda: train_camera(profile, data, out / "distill", teacher_path=teacher,
                                                                  **train))
     st.run("train dagger", lambda: train_dagger(profile, data, out / "dagger", teacher_path=teacher,
                                                 init=out / "distill" / "model.pt", town=town_arg, **train))
     st.run("train direct", lambda: train_camera(profile, data, out / "direct", teacher_path=None, **train))
-    st.run("ablation: distill (taken branch)", lambda: train_camera(
-        profile, data, out / "ablation" / "distill_taken", teacher_path=teacher, branches="taken", **train))
-    st.run("ablation: dagger (taken branch)", lambda: train_dagger(
-        profile, data, out / "ablation" / "dagger_taken", teacher_path=teacher,
-        init=out / "ablation" / "distill_taken" / "model.pt", town=town_arg, **train))
 
     plan = bench_plan(profile, quick)
     agents = [("AT", "autopilot", None), ("PV", "privileged", teacher), ("LBC", "camera", out / "dagger" / "model.pt"),
@@ -118,19 +117,26 @@ def reproduce(profile_name: str, out: Path, quick: bool = False, workers: int = 
                               label=label, tasks=tasks, weathers=split, seeds=plan.seeds, routes=plan.routes,
                               weather_mode=plan.weather_mode, max_steps=plan.max_steps)
         dirs.append(folder)
-        st.run(f"benchmark {suite} {town}/{split} {label}", lambda: run_benchmark(cfg, folder, workers=workers,
-                                                                                   progress=progress))
+        seeds = f"{plan.seeds} seed{'s' if plan.seeds > 1 else ''}"
+        st.run(f"benchmark {suite} {town}/{split} {label} ({seeds})",
+               lambda: run_benchmark(cfg, folder, workers=workers, progress=progress))
 
+    # the main agents first: their tables are complete before the ablation's extra trainings begin
     for label, agent, ckpt in agents:
         for suite in SUITES:
             for town, split in plan.columns:
                 bench(label, agent, ckpt, suite, town, split, None)
+    st.run("ablation: distill (taken branch)", lambda: train_camera(
+        profile, data, out / "ablation" / "distill_taken", teacher_path=teacher, branches="taken", **train))
+    st.run("ablation: dagger (taken branch)", lambda: train_dagger(
+        profile, data, out / "ablation" / "dagger_taken", teacher_path=teacher,
+        init=out / "ablation" / "distill_taken" / "model.pt", town=town_arg, **train))
     ablation = [("two-stage", out / "ablation" / "distill_taken" / "model.pt"),
                 ("+on-policy", out / "ablation" / "dagger_taken" / "model.pt"),
                 ("+white-box", out / "distill" / "model.pt"), ("+both", out / "dagger" / "model.pt")]
     for label, ckpt in ablation:
         bench(label, "camera", ckpt, "corl2017", TEST_TOWN, "test", "navigation")
-    st.run("report", lambda: {"report": str(write_report(dirs, out / "report"))})
+    st.run("report (quick)" if quick else "report", lambda: {"report": str(write_report(dirs, out / "report"))})
     total = round(sum(v["wall_s"] for v in st.done.values()), 1)
     summary = {"out": str(out), "profile": profile.name, "quick": quick, "stages": len(st.done),
                "total_wall_s": total, "report": str(out / "report" / "report.md")}

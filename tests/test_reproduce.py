@@ -22,7 +22,7 @@ def test_every_stage_runs_and_the_report_is_written(run):
     summary = json.loads(first.stdout.strip().splitlines()[-1])
     stages = json.loads((out / "stages.json").read_text())
     for name in ("collect", "train privileged", "train recover", "train distill (all branches)", "train dagger",
-                 "train direct", "ablation: distill (taken branch)", "ablation: dagger (taken branch)", "report"):
+                 "train direct", "ablation: distill (taken branch)", "ablation: dagger (taken branch)", "report (quick)"):
         assert name in stages
     assert summary["stages"] == len(stages)
     report = (out / "report" / "report.md").read_text()
@@ -38,8 +38,20 @@ def test_rerun_resumes_without_redoing_work(run):
     assert "[run ]" not in again.stdout and "[skip] train dagger" in again.stdout
 
 
-def test_other_settings_are_refused(run):
+def test_a_full_run_after_quick_reuses_the_training(run):
+    out, cmd, _ = run
+    full = [c for c in cmd if c != "--quick"]
+    r = subprocess.run(full, capture_output=True, text=True, timeout=1200)
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert "[run ] train" not in r.stdout and "[skip] train dagger" in r.stdout
+    assert "[run ] benchmark nocrash town01/train AT" in r.stdout and "[run ] report ..." in r.stdout
+    # the quick run's test-town episodes are kept, not run again
+    config = json.loads((out / "bench" / "nocrash_town02_test_AT" / "config.json").read_text())
+    assert config["seeds"] == 1  # the smoke plan has one seed in both
+
+
+def test_another_profile_is_refused(run):
     out, _, _ = run
-    r = subprocess.run([sys.executable, "-m", "lbc.cli", "reproduce", "--profile", "smoke", "--out", str(out)],
+    r = subprocess.run([sys.executable, "-m", "lbc.cli", "reproduce", "--profile", "cpu", "--out", str(out)],
                        capture_output=True, text=True, timeout=120)
-    assert r.returncode == 2 and "holds a reproduction with other settings" in r.stderr
+    assert r.returncode == 2 and "holds a reproduction of another profile" in r.stderr
