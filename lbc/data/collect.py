@@ -142,8 +142,9 @@ def check_manifest(out: Path, manifest: dict) -> None:
             raise LbcError(f"{path} is corrupt; delete it (the episodes are kept) or use another --out") from None
         diff = sorted(k for k in manifest if old.get(k) != manifest[k])
         if diff:
-            raise LbcError(f"{out} holds a dataset collected with other settings ({', '.join(diff)} differ: "
-                           f"{', '.join(f'{k}={old.get(k)!r}' for k in diff)}); use another --out")
+            there = ", ".join(f"{k}: {old[k]!r} there, {manifest[k]!r} now" if k in old else
+                              f"{k}: not recorded there (an older lbc), {manifest[k]!r} now" for k in diff)
+            raise LbcError(f"{out} holds a dataset collected with other settings ({there}); use another --out")
     write_json_atomic(path, manifest)
 
 
