@@ -45,9 +45,8 @@ def test_a_full_run_after_quick_reuses_the_training(run):
     assert r.returncode == 0, r.stderr[-2000:]
     assert "[run ] train" not in r.stdout and "[skip] train dagger" in r.stdout
     assert "[run ] benchmark nocrash town01/train AT" in r.stdout and "[run ] report ..." in r.stdout
-    # the quick run's test-town episodes are kept, not run again
-    config = json.loads((out / "bench" / "nocrash_town02_test_AT" / "config.json").read_text())
-    assert config["seeds"] == 1  # the smoke plan has one seed in both
+    # the quick run's test-town benchmarks are kept, not run again (the smoke plan has one seed in both)
+    assert "[skip] benchmark nocrash town02/test AT (1 seed)" in r.stdout
 
 
 def test_another_profile_is_refused(run):
