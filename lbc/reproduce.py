@@ -83,9 +83,14 @@ def reproduce(profile_name: str, out: Path, quick: bool = False, workers: int = 
     # training is the same in both plans, and a benchmark folder extends to more seeds and weathers, so a full
     # run after --quick (or the reverse) reuses what is done; only the profile has to match
     settings_path = out / "reproduce.json"
-    if settings_path.exists() and json.loads(settings_path.read_text()).get("profile") != profile.name:
-        raise LbcError(f"{out} holds a reproduction of another profile ({settings_path.read_text().strip()}); "
-                       "use another --out")
+    try:
+        old_profile = json.loads(settings_path.read_text()).get("profile") if settings_path.exists() else profile.name
+    except (json.JSONDecodeError, AttributeError):
+        raise LbcError(f"{settings_path} is corrupt; delete it (it only records the profile) or use another "
+                       "--out") from None
+    if old_profile != profile.name:
+        raise LbcError(f"{out} holds a reproduction of another profile ({old_profile!r} there, {profile.name!r} "
+                       "now); use another --out")
     write_json_atomic(settings_path, {"profile": profile.name})
     st = Stages(out, progress)
     data = out / "data"
