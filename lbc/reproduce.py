@@ -45,7 +45,11 @@ class Stages:
     def __init__(self, out: Path, progress: bool):
         self.path = out / "stages.json"
         self.progress = progress
-        self.done: dict[str, dict] = json.loads(self.path.read_text()) if self.path.exists() else {}
+        try:
+            self.done: dict[str, dict] = json.loads(self.path.read_text()) if self.path.exists() else {}
+        except json.JSONDecodeError:
+            raise LbcError(f"{self.path} is corrupt; delete it and rerun (every stage resumes from its own files; "
+                           "only the recorded wall times are lost)") from None
 
     def run(self, name: str, fn: Callable[[], dict]) -> dict:
         if name in self.done:
