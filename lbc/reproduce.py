@@ -49,7 +49,7 @@ class Stages:
             self.done: dict[str, dict] = json.loads(self.path.read_text()) if self.path.exists() else {}
         except json.JSONDecodeError:
             raise LbcError(f"{self.path} is corrupt; delete it and rerun (every stage resumes from its own files; "
-                           "only the recorded wall times are lost)") from None
+                           "only this log of wall times and stage summaries is lost)") from None
 
     def run(self, name: str, fn: Callable[[], dict]) -> dict:
         if name in self.done:
