@@ -253,7 +253,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     q = sub.add_parser("reproduce", help="the whole chain: data, all trainings, every benchmark, the report",
                        formatter_class=_DefaultsHelp)
-    q.add_argument("--profile", default="cpu", help="paper (GPU), cpu (2 cores: 2 h 14 min measured with --quick) or smoke (a minute)")
+    q.add_argument("--profile", default="cpu", help="paper (GPU), cpu (2 cores, measured: 2 h 14 min with --quick, "
+                   "4 h 19 min without) or smoke (a minute)")
     q.add_argument("--out", type=Path, required=True, help="output folder (rerun the same command to resume)")
     q.add_argument("--quick", action="store_true", help="one seed, test town + test weather only")
     q.add_argument("--workers", type=int, default=2, help="parallel SUMO processes for collection and benchmarks")

@@ -1,4 +1,4 @@
-"""Atomic file writes: a reader (or a resumed job) never sees a half-written file."""
+"""JSON files: atomic writes (a reader or a resumed job never sees a half-written file) and checked reads."""
 
 from __future__ import annotations
 
@@ -6,6 +6,8 @@ import json
 import os
 from pathlib import Path
 from typing import Any
+
+from lbc.errors import LbcError
 
 
 def write_json_atomic(path: Path, data: Any) -> None:
@@ -15,3 +17,18 @@ def write_json_atomic(path: Path, data: Any) -> None:
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     tmp.write_text(json.dumps(data, indent=2) + "\n")
     os.replace(tmp, path)
+
+
+def read_json(path: Path, if_corrupt: str, default: Any = None) -> Any:
+    """The JSON object in ``path`` (``default`` where the file does not exist); a file that does not parse, or
+    holds no object, is one LbcError: "PATH is corrupt; " + ``if_corrupt`` (what the user should do)."""
+    path = Path(path)
+    if not path.exists():
+        return default
+    try:
+        data = json.loads(path.read_text())
+    except json.JSONDecodeError:
+        data = None
+    if not isinstance(data, dict):
+        raise LbcError(f"{path} is corrupt; {if_corrupt}")
+    return data

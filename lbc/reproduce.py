@@ -3,14 +3,13 @@ the direct baseline and the ablation variants, every benchmark for every agent, 
 
 from __future__ import annotations
 
-import json
 import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
 from lbc.errors import LbcError
-from lbc.fileio import write_json_atomic
+from lbc.fileio import read_json, write_json_atomic
 from lbc.profiles import Profile, get_profile
 
 TRAIN_TOWN, TEST_TOWN = "town01", "town02"
@@ -45,11 +44,8 @@ class Stages:
     def __init__(self, out: Path, progress: bool):
         self.path = out / "stages.json"
         self.progress = progress
-        try:
-            self.done: dict[str, dict] = json.loads(self.path.read_text()) if self.path.exists() else {}
-        except json.JSONDecodeError:
-            raise LbcError(f"{self.path} is corrupt; delete it and rerun (every stage resumes from its own files; "
-                           "only this log of wall times and stage summaries is lost)") from None
+        self.done: dict[str, dict] = read_json(self.path, "delete it and rerun (every stage resumes from its own "
+                                               "files; only this log of wall times and stage summaries is lost)", {})
 
     def run(self, name: str, fn: Callable[[], dict]) -> dict:
         if name in self.done:
@@ -87,11 +83,8 @@ def reproduce(profile_name: str, out: Path, quick: bool = False, workers: int = 
     # training is the same in both plans, and a benchmark folder extends to more seeds and weathers, so a full
     # run after --quick (or the reverse) reuses what is done; only the profile has to match
     settings_path = out / "reproduce.json"
-    try:
-        old_profile = json.loads(settings_path.read_text()).get("profile") if settings_path.exists() else profile.name
-    except (json.JSONDecodeError, AttributeError):
-        raise LbcError(f"{settings_path} is corrupt; delete it (it only records the profile) or use another "
-                       "--out") from None
+    old_profile = read_json(settings_path, "delete it (it only records the profile) or use another --out",
+                            {"profile": profile.name}).get("profile")
     if old_profile != profile.name:
         raise LbcError(f"{out} holds a reproduction of another profile ({old_profile!r} there, {profile.name!r} "
                        "now); use another --out")

@@ -21,7 +21,7 @@ from lbc.data.augment import random_rotation_shift
 from lbc.data.episodes import FORMAT_VERSION, EpisodeWriter
 from lbc.data.side_views import view_snapshot
 from lbc.errors import LbcError, choose
-from lbc.fileio import write_json_atomic
+from lbc.fileio import read_json, write_json_atomic
 from lbc.profiles import Profile
 from lbc.sensors.camera import CameraConfig
 from lbc.sensors.weather import TRAIN_WEATHERS, WEATHERS
@@ -135,11 +135,8 @@ def _dataset_manifest(profile: Profile, town: str, weathers: tuple[str, ...], tr
 def check_manifest(out: Path, manifest: dict) -> None:
     """Refuse to mix data collected with other settings into one folder."""
     path = out / "dataset.json"
-    if path.exists():
-        try:
-            old = json.loads(path.read_text())
-        except json.JSONDecodeError:
-            raise LbcError(f"{path} is corrupt; delete it (the episodes are kept) or use another --out") from None
+    old = read_json(path, "delete it (the episodes are kept) or use another --out")
+    if old is not None:
         diff = sorted(k for k in manifest if old.get(k) != manifest[k])
         if diff:
             there = ", ".join(f"{k}: {old[k]!r} there, {manifest[k]!r} now" if k in old else

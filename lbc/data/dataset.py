@@ -3,7 +3,6 @@ expert's future waypoints (ego frame, metres) for the frames that have a full fu
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
@@ -14,6 +13,7 @@ from lbc.agents.control import N_WAYPOINTS, WAYPOINT_GAP_S
 from lbc.data.augment import apply_affine, ego_transform, jitter_rgb, random_bev_transform, transform_bev
 from lbc.data.episodes import Episode
 from lbc.errors import LbcError
+from lbc.fileio import read_json
 from lbc.geometry import CONTROL_DT_S, world_to_ego
 from lbc.profiles import Profile
 from lbc.sensors.bev import CROP_COLS, CROP_ROWS, crop
@@ -39,15 +39,11 @@ def load_episodes(data_dir: Path, profile: Profile, need_future: bool = True) ->
     if not dirs:
         raise LbcError(f"dataset folder {str(root)!r} holds no episodes; run `lbc collect --out {root}` first")
     manifest_path = root / "dataset.json"
-    if manifest_path.exists():
-        try:
-            manifest = json.loads(manifest_path.read_text())
-        except json.JSONDecodeError:
-            raise LbcError(f"{manifest_path} is corrupt; recollect the dataset") from None
-        if manifest.get("profile") != profile.name:
-            raise LbcError(f"{str(root)!r} was collected with profile {manifest.get('profile')!r}, not "
-                           f"{profile.name!r}; collect with --profile {profile.name} or train with "
-                           f"--profile {manifest.get('profile')}")
+    manifest = read_json(manifest_path, "recollect the dataset")
+    if manifest is not None and manifest.get("profile") != profile.name:
+        raise LbcError(f"{str(root)!r} was collected with profile {manifest.get('profile')!r}, not "
+                       f"{profile.name!r}; collect with --profile {profile.name} or train with "
+                       f"--profile {manifest.get('profile')}")
     episodes = [Episode(d) for d in dirs]
     cam = (profile.camera.height_px, profile.camera.width_px, 3)
     for ep in episodes:
