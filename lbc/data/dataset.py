@@ -210,13 +210,35 @@ def junction_frames(ds: "DrivingFrames") -> np.ndarray:
     """Which samples of ``ds`` are junction passages: a junction's command (left, right, straight) while the
     car moves (a quarter of the cpu data's training frames); where a turn begins they are all the net has
     to tell its commands apart."""
+    return _flag_samples(ds, lambda ep, t: (ep["command"][t] != int(Command.FOLLOW))
+                         & (ep["speed_mps"][t] > MOVING_MPS))
+
+
+def _flag_samples(ds: "DrivingFrames", flag) -> np.ndarray:
+    """``flag(episode, frames) -> bool array`` evaluated for every sample of ``ds``, in sample order."""
     pairs = ds.index.pairs
     out = np.zeros(len(pairs), bool)
     for e, ep in enumerate(ds.episodes):
         rows = np.flatnonzero(pairs[:, 0] == e)
-        t = pairs[rows, 1]
-        out[rows] = (ep["command"][t] != int(Command.FOLLOW)) & (ep["speed_mps"][t] > MOVING_MPS)
+        out[rows] = flag(ep, pairs[rows, 1])
     return out
+
+
+SLOWING_RATIO = 0.5  # a slowing frame: the expert's speed 2.5 s later is below this share of its speed now
+SLOWING_FROM_MPS = 1.0  # ... and it moves at least this fast now
+
+
+def slowing_frames(ds: "DrivingFrames") -> np.ndarray:
+    """Which samples of ``ds`` are the expert slowing down: moving, and 2.5 s later at less than half the
+    speed (for a pedestrian, a car ahead, a red light; 12 % of the cpu data's training frames). Drawn twice as
+    often, they cut the teacher's red lights to a fifth but not its failures (docs/RESULTS.md, session 8)."""
+
+    def slowing(ep: Episode, t: np.ndarray) -> np.ndarray:
+        speed = ep["speed_mps"]
+        later = speed[np.minimum(t + FUTURE_FRAMES, len(speed) - 1)]
+        return (speed[t] > SLOWING_FROM_MPS) & (later < SLOWING_RATIO * speed[t])
+
+    return _flag_samples(ds, slowing)
 
 
 def split_by_episode(episodes: list[Episode], val_fraction: float, seed: int = 0) -> tuple[list, list]:

@@ -1,6 +1,7 @@
 import numpy as np
 
-from lbc.data.dataset import FUTURE_FRAMES, STANDSTILL_KEEP_EVERY, DrivingFrames, FrameIndex, junction_frames
+from lbc.data.dataset import (FUTURE_FRAMES, STANDSTILL_KEEP_EVERY, DrivingFrames, FrameIndex, junction_frames,
+                              slowing_frames)
 from lbc.data.episodes import Episode, EpisodeWriter
 
 
@@ -42,3 +43,17 @@ def test_junction_frames_are_moving_frames_with_a_junction_command(tmp_path):
     expect = np.array([commands[t] != 4 and speeds[t] > 0.5 for t in frames])
     assert np.array_equal(flags, expect)
     assert flags.any() and not flags.all()
+
+
+def test_slowing_frames_are_the_expert_braking_from_speed(tmp_path):
+    from lbc.profiles import PROFILES
+
+    speeds = [6.0] * 50 + list(np.linspace(6.0, 0.0, 30)) + [0.0] * 40 + [3.0] * 60  # brake to a stop, set off
+    ep = _episode(tmp_path, speeds)
+    ds = DrivingFrames([ep], PROFILES["smoke"], bev=False, rgb=False, need_future=True)
+    flags = slowing_frames(ds)
+    frames = ds.index.pairs[:, 1]
+    expect = np.array([speeds[t] > 1.0 and speeds[t + FUTURE_FRAMES] < 0.5 * speeds[t] for t in frames])
+    assert np.array_equal(flags, expect)
+    assert flags[frames < 50].any()  # cruising, with the stop within 2.5 s
+    assert not flags[frames < 20].any() and not flags[frames >= 120].any()  # cruising far from it; setting off

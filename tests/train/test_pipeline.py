@@ -94,6 +94,17 @@ def test_rerun_resumes_instead_of_restarting(chain):
     assert again["steps"] == chain["privileged"]["steps"]  # already finished: no new steps
 
 
+def test_privileged_stage_draws_junction_and_slowing_frames_by_their_weights(chain, tmp_path):
+    import dataclasses
+
+    profile = dataclasses.replace(SMOKE, privileged=dataclasses.replace(SMOKE.privileged, junction_weight=2.0,
+                                                                        slowing_weight=3.0))
+    result = train_privileged(profile, chain["data"], tmp_path / "weighted", workers=0, progress=False)
+    assert result["steps"] > 0 and (tmp_path / "weighted" / "model.pt").exists()
+    config = json.loads((tmp_path / "weighted" / "config.json").read_text())
+    assert config["profile"]["privileged"]["slowing_weight"] == 3.0
+
+
 def test_learned_agents_drive(chain):
     root = chain["root"]
     for agent, ckpt in (("privileged", root / "priv" / "model.pt"), ("camera", root / "dagger" / "model.pt")):
