@@ -231,7 +231,7 @@ SLOWING_FROM_MPS = 1.0  # ... and it moves at least this fast now
 def slowing_frames(ds: "DrivingFrames") -> np.ndarray:
     """Which samples of ``ds`` are the expert slowing down: moving, and 2.5 s later at less than half the
     speed (for a pedestrian, a car ahead, a red light; 12 % of the cpu data's training frames). Drawn twice as
-    often, they cut the teacher's red lights to a fifth but not its failures (docs/RESULTS.md, session 8)."""
+    often, they cut the teacher's red lights six-fold but not its failures (docs/RESULTS.md, session 8)."""
 
     def slowing(ep: Episode, t: np.ndarray) -> np.ndarray:
         speed = ep["speed_mps"]

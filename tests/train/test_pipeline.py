@@ -94,7 +94,7 @@ def test_rerun_resumes_instead_of_restarting(chain):
     assert again["steps"] == chain["privileged"]["steps"]  # already finished: no new steps
 
 
-def test_privileged_stage_draws_junction_and_slowing_frames_by_their_weights(chain, tmp_path):
+def test_privileged_stage_trains_with_junction_and_slowing_weights(chain, tmp_path):
     import dataclasses
 
     profile = dataclasses.replace(SMOKE, privileged=dataclasses.replace(SMOKE.privileged, junction_weight=2.0,
