@@ -70,3 +70,15 @@ def boxes_overlap(a: np.ndarray, b: np.ndarray) -> bool:
         if np.any(pa.max(0) < pb.min(0)) or np.any(pb.max(0) < pa.min(0)):
             return False
     return True
+
+
+def extend_polyline_ends(points_xy: np.ndarray, d_m: float) -> np.ndarray:
+    """A polyline (N >= 2, 2) with its first and last points moved ``d_m`` outward along the end segments
+    (inward where ``d_m`` < 0)."""
+    p = np.array(points_xy, dtype=np.float64)
+    for end, inner in ((0, 1), (-1, -2)):
+        v = p[end] - p[inner]
+        n = float(np.hypot(*v))
+        if n > 1e-9:
+            p[end] = p[end] + v / n * d_m
+    return p

@@ -14,6 +14,8 @@ import numpy as np
 import sumolib
 
 from lbc.errors import LbcError
+from lbc.geometry import extend_polyline_ends
+from lbc.sim.town_defs import CROSSING_SETBACK_M
 
 CAR_CLASS = "passenger"
 MASK_PX_PER_M = 4.0  # resolution of the drivable/occupancy masks
@@ -88,8 +90,8 @@ class RoadMap:
                 if len(shape) < 2:
                     continue
                 width = lane.getWidth()
-                if fn == "crossing":
-                    self.crossings.extend(polyline_quads(shape, width))
+                if fn == "crossing":  # the painted crossing ends at the kerb, where the prepared net's walk begins
+                    self.crossings.extend(polyline_quads(extend_polyline_ends(shape, -CROSSING_SETBACK_M), width))
                 elif fn == "walkingarea":
                     self.walking_areas.append(shape)
                 elif lane.allows(CAR_CLASS):

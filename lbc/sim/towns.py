@@ -15,10 +15,12 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
 import sumo
 
 from lbc.errors import LbcError
-from lbc.sim.town_defs import LANE_WIDTH_M, ROAD_SPEED_MPS, SIDEWALK_WIDTH_M, TOWN_DEFS
+from lbc.geometry import extend_polyline_ends
+from lbc.sim.town_defs import CROSSING_SETBACK_M, LANE_WIDTH_M, ROAD_SPEED_MPS, SIDEWALK_WIDTH_M, TOWN_DEFS
 
 BUILTIN_TOWNS: tuple[str, ...] = tuple(TOWN_DEFS)
 TRAIN_TOWN = "town01"
@@ -66,6 +68,37 @@ def _netconvert(args: list[str], out_path: Path) -> None:
     os.replace(tmp, out_path)
 
 
+def _set_crossings_back(root: ET.Element, setback_m: float = CROSSING_SETBACK_M) -> int:
+    """Lengthen every crossing lane of a net by ``setback_m`` at both ends (in place); the count changed."""
+    changed = 0
+    for edge in root.iter("edge"):
+        if edge.get("function") != "crossing":
+            continue
+        for lane in edge.findall("lane"):
+            shape = [tuple(map(float, p.split(",")[:2])) for p in lane.get("shape", "").split()]
+            if len(shape) < 2:
+                continue
+            pts = extend_polyline_ends(np.asarray(shape), setback_m)
+            lane.set("shape", " ".join(f"{x:.2f},{y:.2f}" for x, y in pts))
+            lane.set("length", f"{np.hypot(*np.diff(pts, axis=0).T).sum():.2f}")
+            changed += 1
+    return changed
+
+
+def _unfinished(out_path: Path) -> Path:
+    """Where a net is built before :func:`_finish_net` moves it to ``out_path``."""
+    return out_path.with_name(out_path.name + f".{os.getpid()}.unfinished.net.xml")
+
+
+def _finish_net(built: Path, out_path: Path) -> None:
+    """The last step of preparing any net: its crossings set back from the kerb (:data:`CROSSING_SETBACK_M`),
+    then ``built`` moved to ``out_path`` (atomically: a cached net is always a finished one)."""
+    root = ET.parse(built).getroot()
+    _set_crossings_back(root)
+    ET.ElementTree(root).write(built, encoding="utf-8", xml_declaration=True)
+    os.replace(built, out_path)
+
+
 def _hash(*parts: bytes | str) -> str:
     h = hashlib.sha256()
     for part in parts:
@@ -80,7 +113,8 @@ def _build_builtin(name: str) -> Path:
     for a, b in spec["roads"]:
         legs[a] += 1
         legs[b] += 1
-    key = _hash(json.dumps(spec, sort_keys=True), repr(NETCONVERT_BUILTIN_OPTIONS), repr(ROAD_SPEED_MPS))
+    key = _hash(json.dumps(spec, sort_keys=True), repr(NETCONVERT_BUILTIN_OPTIONS), repr(ROAD_SPEED_MPS),
+                repr(CROSSING_SETBACK_M))
     out = cache_dir() / f"{name}-{key}.net.xml"
     if out.exists():
         return out
@@ -97,7 +131,8 @@ def _build_builtin(name: str) -> Path:
                 ET.SubElement(edges, "edge", id=f"{u}{v}", attrib={"from": u, "to": v},
                               numLanes="1", speed=str(ROAD_SPEED_MPS))
         ET.ElementTree(edges).write(edg)
-        _netconvert(["-n", str(nod), "-e", str(edg), *NETCONVERT_BUILTIN_OPTIONS], out)
+        _netconvert(["-n", str(nod), "-e", str(edg), *NETCONVERT_BUILTIN_OPTIONS], _unfinished(out))
+    _finish_net(_unfinished(out), out)
     return out
 
 
@@ -144,21 +179,24 @@ def _prepare_external(path: Path, add_signals: bool) -> Path:
     if not any(_lane_allows_cars(l) for e in root.iter("edge") if not e.get("function") for l in e.findall("lane")):
         raise LbcError(f"{str(path)!r} has no drivable lanes (no lane allows passenger cars)")
     needs_signals = add_signals and root.find("tlLogic") is None
-    key = _hash(raw, repr(add_signals), repr(NETCONVERT_SIGNAL_OPTIONS), "v1")
+    has_crossings = any(e.get("function") == "crossing" for e in root.iter("edge"))
+    key = _hash(raw, repr(add_signals), repr(NETCONVERT_SIGNAL_OPTIONS), repr(CROSSING_SETBACK_M), "v1")
     out = cache_dir() / f"{path.name.removesuffix('.net.xml').removesuffix('.xml')}-{key}.net.xml"
     if out.exists():
         return out
-    if not changed and not needs_signals:
+    if not changed and not needs_signals and not has_crossings:
         return path
+    if not needs_signals:
+        ET.ElementTree(root).write(_unfinished(out), encoding="utf-8", xml_declaration=True)
+        _finish_net(_unfinished(out), out)
+        return out
     with tempfile.TemporaryDirectory() as tmp:
         fixed = Path(tmp, "in.net.xml")
         ET.ElementTree(root).write(fixed, encoding="utf-8", xml_declaration=True)
-        args = ["-s", str(fixed)]
-        if needs_signals:
-            junctions = _junctions_needing_signals(root)
-            if junctions:
-                args += ["--tls.set", ",".join(junctions), *NETCONVERT_SIGNAL_OPTIONS]
-        _netconvert(args + ["--no-warnings"] if "--no-warnings" not in args else args, out)
+        junctions = _junctions_needing_signals(root)
+        signals = ["--tls.set", ",".join(junctions), *NETCONVERT_SIGNAL_OPTIONS] if junctions else ["--no-warnings"]
+        _netconvert(["-s", str(fixed), *signals], _unfinished(out))
+    _finish_net(_unfinished(out), out)
     return out
 
 
