@@ -68,8 +68,9 @@ def _netconvert(args: list[str], out_path: Path) -> None:
     os.replace(tmp, out_path)
 
 
-def _set_crossings_back(root: ET.Element, setback_m: float = CROSSING_SETBACK_M) -> int:
-    """Lengthen every crossing lane of a net by ``setback_m`` at both ends (in place); the count changed."""
+def _set_crossings_back(root: ET.Element) -> int:
+    """Lengthen every crossing lane of a net by :data:`CROSSING_SETBACK_M` at both ends (in place); the count
+    changed."""
     changed = 0
     for edge in root.iter("edge"):
         if edge.get("function") != "crossing":
@@ -78,7 +79,7 @@ def _set_crossings_back(root: ET.Element, setback_m: float = CROSSING_SETBACK_M)
             shape = [tuple(map(float, p.split(",")[:2])) for p in lane.get("shape", "").split()]
             if len(shape) < 2:
                 continue
-            pts = extend_polyline_ends(np.asarray(shape), setback_m)
+            pts = extend_polyline_ends(np.asarray(shape), CROSSING_SETBACK_M)
             lane.set("shape", " ".join(f"{x:.2f},{y:.2f}" for x, y in pts))
             lane.set("length", f"{np.hypot(*np.diff(pts, axis=0).T).sum():.2f}")
             changed += 1

@@ -1,7 +1,9 @@
+import numpy as np
 import pytest
 
 from lbc.errors import LbcError
-from lbc.sim.roadmap import load_roadmap
+from lbc.sim.roadmap import CAR_CLASS, load_roadmap
+from lbc.sim.town_defs import CROSSING_SETBACK_M
 from lbc.sim.routes import junction_legs
 from lbc.sim.towns import resolve_town
 from tests.conftest import carla_net
@@ -17,6 +19,17 @@ def test_builtin_towns_have_signals_sidewalks_crossings(name, min_junctions):
     assert set(legs) == tls  # every 3+-leg junction is signalised, bends are not
     assert rm.has_sidewalks and rm.crossings
     assert len(rm.buildings) > 50
+
+
+def test_crossings_start_behind_the_kerb_and_are_painted_up_to_it():
+    rm = load_roadmap(resolve_town("town02").net_path)
+    crossings = [e for e in rm.net.getEdges() if e.getFunction() == "crossing"]
+    assert len(crossings) == len(rm.crossings) > 5
+    for edge, painted in zip(crossings, rm.crossings):
+        road_m = sum(lane.getWidth() for e in edge.getCrossingEdges() for lane in e.getLanes() if lane.allows(CAR_CLASS))
+        # SUMO's pedestrians wait for their signal at the walk's ends: the setback behind each kerb
+        assert edge.getLanes()[0].getLength() == pytest.approx(road_m + 2 * CROSSING_SETBACK_M, abs=0.02)
+        assert np.hypot(*(painted[1] - painted[0])) == pytest.approx(road_m, abs=0.02)  # the zebra: kerb to kerb
 
 
 def test_build_is_cached():

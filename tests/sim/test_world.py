@@ -3,10 +3,12 @@
 import libsumo
 import numpy as np
 import pytest
+import sumolib
 
 from lbc.sim.ego import Control
+from lbc.sim.roadmap import CAR_CLASS
 from lbc.sim.routes import shortest_route
-from lbc.sim.traffic import TrafficConfig
+from lbc.sim.traffic import PEDESTRIAN_WIDTH_M, TrafficConfig
 from lbc.sim.world import World, WorldConfig
 from tests.conftest import carla_net
 from tests.sim.follow import follow
@@ -70,6 +72,27 @@ def test_crash_into_pedestrian_detected():
     events = _run(world, 250)
     hits = [c for e in events for c in e.collisions if c.kind == "pedestrian"]
     assert hits and hits[0].other == "standing"
+
+
+def test_pedestrians_wait_for_their_signal_on_the_kerb():
+    """Clearance between a waiting pedestrian and a car on the centre of the nearest car lane (junction lanes
+    included). Measured on this run: median 0.89 m, 3 of 45 below 0.5 m; without the crossing setback
+    (lbc/sim/town_defs.py: CROSSING_SETBACK_M) 0.40 m and 25 of 46."""
+    world = World(WorldConfig(town="town02", traffic=TrafficConfig("dense")))
+    world.reset(seed=3)
+    lanes = [lane.getShape() for e in world.roadmap.net.getEdges() for lane in e.getLanes() if lane.allows(CAR_CLASS)]
+    half_car_m = world.cfg.vehicle.width_m / 2
+    clearance_m: dict[str, float] = {}
+    for step in range(600):
+        world.step()
+        for pid in libsumo.person.getIDList() if step % 10 == 0 else ():
+            if libsumo.person.getSpeed(pid) < 0.05 and "_w" in libsumo.person.getRoadID(pid) and pid not in clearance_m:
+                xy = libsumo.person.getPosition(pid)
+                clearance_m[pid] = (min(sumolib.geomhelper.distancePointToPolygon(xy, shape) for shape in lanes)
+                                    - half_car_m - PEDESTRIAN_WIDTH_M / 2)
+    gaps = np.array(list(clearance_m.values()))
+    assert len(gaps) >= 20
+    assert np.median(gaps) > 0.7 and (gaps < 0.5).mean() < 0.15
 
 
 def _wait_then_go(world, want_red: bool):
