@@ -226,7 +226,12 @@ class World:
         if road_id in self._sumo_route and not road_id.startswith(":"):
             rest = list(self._sumo_route[self._sumo_route.index(road_id):])
             if tuple(libsumo.vehicle.getRoute(EGO_ID)[-len(rest):]) != tuple(rest):
-                libsumo.vehicle.setRoute(EGO_ID, rest)
+                try:
+                    libsumo.vehicle.setRoute(EGO_ID, rest)
+                except libsumo.TraCIException:
+                    # mapped onto the opposite direction's edge (the car crossed the centre line): SUMO's route
+                    # then starts there and cannot take ours until the car is back in its own lane
+                    pass
 
     # ----------------------------------------------------------------- step
     def step(self, control: Control | None = None) -> StepEvents:

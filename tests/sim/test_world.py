@@ -221,3 +221,23 @@ def test_autopilot_takes_over_and_hands_back():
     assert world.ego_driver == "agent" and 0.0 < speed - world.speed_mps < 0.3  # coasting from SUMO's speed
     assert 0.5 * speed * 0.1 < np.hypot(world._pose[0] - xy[0], world._pose[1] - xy[1]) < 1.5 * speed * 0.1
     world.close()
+
+
+def test_agent_ego_remapped_off_its_route_keeps_driving():
+    """Regression: following ideal waypoints through a town01 junction, SUMO's moveToXY once mapped the ego
+    onto another road's route (('d1d0', 'd0c0')) while its road was still on ours; putting our route back
+    raised TraCIException ("current edge not found in new route") and ended the run with a traceback."""
+    from lbc.agents.control import PRIVILEGED_CONTROLLER, WaypointController
+    from lbc.bench.controller_tuning import ideal_waypoints, scaled
+    from lbc.sim.routes import random_route
+
+    world = World(WorldConfig(town="town01", traffic=TrafficConfig("empty")))
+    rng = np.random.default_rng(0)
+    route = [random_route(world.roadmap, rng, 300.0, 800.0) for _ in range(6)][5]
+    world.reset(seed=5, route=route)
+    controller = WaypointController(scaled(PRIVILEGED_CONTROLLER, 1.5, 1.8))
+    for _ in range(700):  # the remap happened at step 653
+        snap = world.snapshot()
+        wp = ideal_waypoints(route, world.tracker.s_m, snap.ego.pose, world.cfg.autopilot_max_speed_mps)
+        ev = world.step(controller.step(wp, snap.command, snap.ego.speed_mps))
+        assert not ev.ego_lost
