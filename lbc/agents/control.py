@@ -54,6 +54,10 @@ class ControllerConfig:
     # the bare angle under-steers in town corners at 25 km/h (the wheel angle needed grows as the lookahead
     # shrinks). "angle" keeps the official behaviour.
     steer_input: str = "pure_pursuit"
+    # where pure pursuit looks from, metres along the car's axis from its centre (the waypoints' origin).
+    # 0 = the centre; -wheelbase/2 = the rear axle, the textbook choice: it moves along the heading, while our
+    # centre moves at the slip angle to it, so pursuit from the centre over-steers in turns (docs/RESULTS.md)
+    pursuit_origin_m: float = 0.0
     wheelbase_m: float = VehicleModel().wheelbase_m
     max_steer_rad: float = VehicleModel().max_steer_rad
 
@@ -171,9 +175,10 @@ class WaypointController:
         """What the lateral PID acts on: the angle to the steering point, or (``pure_pursuit``) the wheel
         angle that puts our car's arc through it, as a share of the steering lock."""
         target = self.steer_target(waypoints, command)  # one arc fit per step
-        alpha = _angle_to(target)
         if self.cfg.steer_input == "angle":
-            return alpha
+            return _angle_to(target)
+        target = target - np.array([self.cfg.pursuit_origin_m, 0.0])
+        alpha = _angle_to(target)
         lookahead = max(float(np.hypot(*target)), 1.0)
         return math.atan(2.0 * self.cfg.wheelbase_m * math.sin(alpha) / lookahead) / self.cfg.max_steer_rad
 
