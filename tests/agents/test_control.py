@@ -1,9 +1,14 @@
+import dataclasses
 import math
 
 import numpy as np
+import pytest
 
-from lbc.agents.control import (CAMERA_CONTROLLER, PRIVILEGED_CONTROLLER, WaypointController, controller_from_dict,
-                                controller_to_dict, fit_circle_through_origin, target_speed_mps)
+from lbc.agents.control import (CAMERA_CONTROLLER, PRIVILEGED_CONTROLLER, WAYPOINT_GAP_S, PIDGains,
+                                WaypointController, controller_from_dict, controller_to_dict,
+                                fit_circle_through_origin, target_speed_mps)
+from lbc.geometry import world_to_ego
+from lbc.sim.ego import Control, VehicleModel, step_bicycle
 from lbc.sim.routes import Command
 
 
@@ -53,3 +58,27 @@ def test_controller_config_round_trips_through_json():
 
     d = json.loads(json.dumps(controller_to_dict(CAMERA_CONTROLLER)))
     assert controller_from_dict(d) == CAMERA_CONTROLLER
+
+
+def _circle_offset_m(pursuit_origin_m: float, radius_m: float, speed_mps: float = 4.0) -> float:
+    """Steady-state distance of our car's centre from a circle (+ outside) whose waypoints it follows exactly,
+    steered by proportional pursuit alone (kp 1)."""
+    lateral = {c: PIDGains(1.0, 0.0, 0.0) for c in Command}
+    ctl = WaypointController(dataclasses.replace(PRIVILEGED_CONTROLLER, lateral=lateral,
+                                                 pursuit_origin_m=pursuit_origin_m))
+    pose, offsets = (radius_m, 0.0, math.pi / 2), []  # counter-clockwise about the origin: a left turn
+    for _ in range(200):
+        ahead = math.atan2(pose[1], pose[0]) + np.arange(1, 6) * speed_mps * WAYPOINT_GAP_S / radius_m
+        wp = world_to_ego(np.stack([radius_m * np.cos(ahead), radius_m * np.sin(ahead)], 1), pose)
+        c = ctl.step(wp, Command.LEFT, speed_mps)
+        pose, _ = step_bicycle(pose, speed_mps, Control(c.steer, 0.0, 0.0), VehicleModel(), 0.1)
+        offsets.append(math.hypot(pose[0], pose[1]) - radius_m)
+    return float(np.mean(offsets[100:]))
+
+
+@pytest.mark.parametrize("radius_m", [6.0, 12.0])
+def test_pursuit_from_the_rear_axle_holds_a_circle_that_pursuit_from_the_centre_cuts(radius_m):
+    """Our car's centre moves at the slip angle to its heading: pursuing from the centre steers too much and runs
+    inside the turn (0.89 m at 6 m, 0.54 m at 12 m when measured); from the rear axle it stays within 0.15 m."""
+    assert _circle_offset_m(0.0, radius_m) < -0.4
+    assert abs(_circle_offset_m(-0.5 * VehicleModel().wheelbase_m, radius_m)) < 0.15
