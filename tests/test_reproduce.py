@@ -6,6 +6,8 @@ import sys
 
 import pytest
 
+from lbc.agents.control import CAMERA_CONTROLLER, PRIVILEGED_CONTROLLER, controller_to_dict
+
 
 @pytest.fixture(scope="module")
 def run(tmp_path_factory):
@@ -29,6 +31,11 @@ def test_every_stage_runs_and_the_report_is_written(run):
     assert "NoCrash" in report and "CoRL2017" in report and "Ablation" in report
     for label in ("AT", "PV", "LBC", "direct"):
         assert (out / "bench" / f"nocrash_town02_test_{label}" / "episodes.jsonl").exists()
+    # a learned agent's benchmark folder records the controller it drove with
+    pv = json.loads((out / "bench" / "nocrash_town02_test_PV" / "config.json").read_text())
+    assert pv["controller"] == controller_to_dict(PRIVILEGED_CONTROLLER)
+    lbc = json.loads((out / "bench" / "nocrash_town02_test_LBC" / "config.json").read_text())
+    assert lbc["controller"] == controller_to_dict(CAMERA_CONTROLLER)
 
 
 def test_rerun_resumes_without_redoing_work(run):

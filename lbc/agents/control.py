@@ -65,16 +65,23 @@ class ControllerConfig:
         object.__setattr__(self, "steer_input", choose("controller steer input", self.steer_input, STEER_INPUTS))
 
 
-# Lateral gains raised from the official (1.0 turns, 0.8 lanes) on our car: on the 25 town01 NoCrash-regular
-# routes (the training town) the cpu privileged agent completed 1 / 1 / 4 / 5 of 25 with turn/lane kp
-# 0.7/0.6, 1.0/0.8, 1.5/1.3, 2.0/1.8 (docs/results/cpu-session2/privileged_gain_sweep.json).
-PRIVILEGED_CONTROLLER = ControllerConfig(lateral={
-    1: PIDGains(2.0, 0.1, 0.0), 2: PIDGains(2.0, 0.1, 0.0), 3: PIDGains(1.8, 0.1, 0.0), 4: PIDGains(1.8, 0.1, 0.0)})
+# The privileged agent pursues from the rear axle, with the official turn gain and a raised lane gain (the teacher's
+# waypoints bend late in town01's sharp FOLLOW bends). On the 25 town01 NoCrash-regular routes × 3 seeds (the
+# training town) the session-4 teacher completed 56 / 75 with session 2's 2.0 / 1.8 from the centre, 60 with
+# 1.5 / 1.3, 43 with the official 1.0 / 0.8, 63 with 1.0 / 1.8 from the rear axle (docs/results/cpu-session9/
+# sweep_*.json; session 2's one-seed sweep on an older teacher: docs/results/cpu-session2/privileged_gain_sweep.json).
+PRIVILEGED_CONTROLLER = ControllerConfig(
+    lateral={1: PIDGains(1.0, 0.1, 0.0), 2: PIDGains(1.0, 0.1, 0.0), 3: PIDGains(1.8, 0.1, 0.0),
+             4: PIDGains(1.8, 0.1, 0.0)},
+    pursuit_origin_m=-0.5 * VehicleModel().wheelbase_m)
 CAMERA_CONTROLLER = ControllerConfig(
     waypoint_index={1: 4, 2: 3, 3: 2, 4: 2},
     lateral={1: PIDGains(0.5, 0.2, 0.0), 2: PIDGains(0.7, 0.1, 0.0), 3: PIDGains(1.0, 0.1, 0.0),
              4: PIDGains(1.0, 0.5, 0.0)},
     speed=PIDGains(0.8, 0.08, 0.0),
+    # pursuit from the centre: from the rear axle these (official) gains under-steer; on the same routes the session-5
+    # student completed 16 / 50 from the centre, 0 / 50 from the rear axle (docs/results/cpu-session9)
+    pursuit_origin_m=0.0,
     # official code: 2 m/s (the paper's text: 2 km/h). With 2 m/s our standing student stayed braked where it
     # asked for 1-2 m/s to set off: on the 25 town01 NoCrash-regular routes the session-5 student completed
     # 5 / 25 (6 stuck) with 2.0, 6 / 25 (3 stuck) with 1.0 (docs/results/cpu-session5/camera_controller_sweep.*)

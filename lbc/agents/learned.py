@@ -82,13 +82,19 @@ class CameraAgent(_WaypointAgent):
         return self._control(self.projection.image_norm_to_ego(branch).numpy(), obs)
 
 
+def agent_controller(name: str, payload: dict[str, Any]) -> ControllerConfig:
+    """The controller a learned agent drives with: its checkpoint's, else its kind's default."""
+    if payload.get("controller"):
+        return controller_from_dict(payload["controller"])
+    return (PrivilegedAgent if name == "privileged" else CameraAgent).controller_config
+
+
 def load_learned_agent(name: str, checkpoint: Path) -> _WaypointAgent:
     """A privileged or camera agent from its checkpoint (the kind must match the name)."""
     from lbc.train.common import load_checkpoint, net_from_checkpoint
 
     payload = load_checkpoint(checkpoint, "privileged" if name == "privileged" else "camera")
     net, profile = net_from_checkpoint(payload)
-    cfg = controller_from_dict(payload["controller"]) if payload.get("controller") else None
-    agent = (PrivilegedAgent if name == "privileged" else CameraAgent)(net, profile, cfg)
+    agent = (PrivilegedAgent if name == "privileged" else CameraAgent)(net, profile, agent_controller(name, payload))
     agent.name = name
     return agent

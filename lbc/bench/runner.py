@@ -195,9 +195,13 @@ def prepare_folder(cfg: BenchmarkConfig, out: Path) -> tuple[dict, list[EpisodeR
               "net_path": str(town.net_path), "label": cfg.label or DEFAULT_LABELS.get(cfg.agent, cfg.agent),
               "weathers": [w for w, _ in get_weathers(cfg.suite, cfg.weathers)]}
     if cfg.checkpoint:
+        from lbc.agents.control import controller_to_dict
+        from lbc.agents.learned import agent_controller
         from lbc.train.common import load_checkpoint
 
-        config["profile"] = load_checkpoint(Path(cfg.checkpoint))["profile"]
+        payload = load_checkpoint(Path(cfg.checkpoint))
+        config["profile"] = payload["profile"]
+        config["controller"] = controller_to_dict(agent_controller(cfg.agent, payload))
     path = out / CONFIG_FILE
     if path.exists():
         old = json.loads(path.read_text())
