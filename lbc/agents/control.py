@@ -68,11 +68,12 @@ class ControllerConfig:
 # The privileged agent pursues from the rear axle, with the official turn gain and a raised lane gain (the teacher's
 # waypoints bend late in town01's sharp FOLLOW bends). On the 25 town01 NoCrash-regular routes × 3 seeds (the
 # training town) the session-4 teacher completed 56 / 75 with session 2's 2.0 / 1.8 from the centre, 60 with
-# 1.5 / 1.3, 43 with the official 1.0 / 0.8, 63 with 1.0 / 1.8 from the rear axle (docs/results/cpu-session9/
-# sweep_*.json; session 2's one-seed sweep on an older teacher: docs/results/cpu-session2/privileged_gain_sweep.json).
+# 1.5 / 1.3, 43 with the official 1.0 / 0.8; from the rear axle 51 with 1.5 / 1.3, 63 with 1.0 / 1.8, 66 with
+# 1.0 / 2.2 (docs/results/cpu-session9/sweep_*.json; session 2's one-seed sweep on an older teacher:
+# docs/results/cpu-session2/privileged_gain_sweep.json).
 PRIVILEGED_CONTROLLER = ControllerConfig(
-    lateral={1: PIDGains(1.0, 0.1, 0.0), 2: PIDGains(1.0, 0.1, 0.0), 3: PIDGains(1.8, 0.1, 0.0),
-             4: PIDGains(1.8, 0.1, 0.0)},
+    lateral={1: PIDGains(1.0, 0.1, 0.0), 2: PIDGains(1.0, 0.1, 0.0), 3: PIDGains(2.2, 0.1, 0.0),
+             4: PIDGains(2.2, 0.1, 0.0)},
     pursuit_origin_m=-0.5 * VehicleModel().wheelbase_m)
 CAMERA_CONTROLLER = ControllerConfig(
     waypoint_index={1: 4, 2: 3, 3: 2, 4: 2},
