@@ -1,12 +1,13 @@
 """Privileged controller variants on the 25 town01 NoCrash-regular routes (training weathers cycled), as
 ``lbc benchmark --agent privileged ... --weather-mode cycle --seeds N`` drives them, with the controller replaced.
 
-    python docs/results/cpu-session9/privileged_controller_sweep.py CHECKPOINT VARIANT SEEDS [WORKERS] > summary.json
+    python docs/results/cpu-session9/privileged_controller_sweep.py CHECKPOINT VARIANT SEEDS [WORKERS [AGENT]] > summary.json
 
 VARIANT: lateral gains (kp of the turn / lane commands): ``kp2.0`` (the privileged controller until session 9,
 2.0 / 1.8), ``kp1.5`` (1.5 / 1.3), ``kp1.0`` (the official 1.0 / 0.8), or ``tA-lB`` for turn kp A, lane kp B
 (e.g. ``t1.0-l1.8``); a suffix ``-rear`` pursues from the rear axle (``pursuit_origin_m`` = -wheelbase / 2).
-Episode records go to
+AGENT ``camera`` drives a camera checkpoint instead, with the camera controller (VARIANT ``official``, or
+``official-rear``). Episode records go to
 ``sweep_VARIANT_<checkpoint folder>.jsonl`` in the working directory.
 """
 
@@ -17,7 +18,7 @@ import sys
 from collections import Counter
 from pathlib import Path
 
-from lbc.agents.control import PRIVILEGED_CONTROLLER, PIDGains, WaypointController
+from lbc.agents.control import CAMERA_CONTROLLER, PRIVILEGED_CONTROLLER, PIDGains, WaypointController
 from lbc.bench.runner import BenchmarkConfig, EpisodeRunner, plan
 
 ROUTES = Path(__file__).resolve().parents[3] / "lbc" / "bench" / "routes" / "town01.json"
@@ -33,13 +34,16 @@ NAMED = {"kp2.0": (2.0, 1.8), "kp1.5": (1.5, 1.3), "kp1.0": (1.0, 0.8)}
 
 def variant(name: str):
     base, rear = name.removesuffix("-rear"), name.endswith("-rear")
-    turn, lane = NAMED[base] if base in NAMED else (float(v[1:]) for v in base.split("-"))
     origin = -0.5 * PRIVILEGED_CONTROLLER.wheelbase_m if rear else 0.0
+    if base == "official":
+        return dataclasses.replace(CAMERA_CONTROLLER, pursuit_origin_m=origin)
+    turn, lane = NAMED[base] if base in NAMED else (float(v[1:]) for v in base.split("-"))
     return dataclasses.replace(PRIVILEGED_CONTROLLER, lateral=lateral(turn, lane), pursuit_origin_m=origin)
 
 
 def bench_config(checkpoint: str, seeds: int) -> BenchmarkConfig:
-    return BenchmarkConfig(suite="nocrash", town="town01", agent="privileged", checkpoint=checkpoint, tasks="regular",
+    agent = sys.argv[5] if len(sys.argv) > 5 else "privileged"
+    return BenchmarkConfig(suite="nocrash", town="town01", agent=agent, checkpoint=checkpoint, tasks="regular",
                            weathers="train", seeds=seeds, weather_mode="cycle")
 
 
