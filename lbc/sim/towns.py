@@ -68,10 +68,8 @@ def _netconvert(args: list[str], out_path: Path) -> None:
     os.replace(tmp, out_path)
 
 
-def _set_crossings_back(root: ET.Element) -> int:
-    """Lengthen every crossing lane of a net by :data:`CROSSING_SETBACK_M` at both ends (in place); the count
-    changed."""
-    changed = 0
+def _set_crossings_back(root: ET.Element) -> None:
+    """Lengthen every crossing lane of a net by :data:`CROSSING_SETBACK_M` at both ends (in place)."""
     for edge in root.iter("edge"):
         if edge.get("function") != "crossing":
             continue
@@ -82,22 +80,15 @@ def _set_crossings_back(root: ET.Element) -> int:
             pts = extend_polyline_ends(np.asarray(shape), CROSSING_SETBACK_M)
             lane.set("shape", " ".join(f"{x:.2f},{y:.2f}" for x, y in pts))
             lane.set("length", f"{np.hypot(*np.diff(pts, axis=0).T).sum():.2f}")
-            changed += 1
-    return changed
 
 
-def _unfinished(out_path: Path) -> Path:
-    """Where a net is built before :func:`_finish_net` moves it to ``out_path``."""
-    return out_path.with_name(out_path.name + f".{os.getpid()}.unfinished.net.xml")
-
-
-def _finish_net(built: Path, out_path: Path) -> None:
+def _write_finished(root: ET.Element, out_path: Path) -> None:
     """The last step of preparing any net: its crossings set back from the kerb (:data:`CROSSING_SETBACK_M`),
-    then ``built`` moved to ``out_path`` (atomically: a cached net is always a finished one)."""
-    root = ET.parse(built).getroot()
+    then written to ``out_path`` atomically (a cached net is always a finished one)."""
     _set_crossings_back(root)
-    ET.ElementTree(root).write(built, encoding="utf-8", xml_declaration=True)
-    os.replace(built, out_path)
+    tmp = out_path.with_name(out_path.name + f".{os.getpid()}.tmp.net.xml")
+    ET.ElementTree(root).write(tmp, encoding="utf-8", xml_declaration=True)
+    os.replace(tmp, out_path)
 
 
 def _hash(*parts: bytes | str) -> str:
@@ -132,8 +123,9 @@ def _build_builtin(name: str) -> Path:
                 ET.SubElement(edges, "edge", id=f"{u}{v}", attrib={"from": u, "to": v},
                               numLanes="1", speed=str(ROAD_SPEED_MPS))
         ET.ElementTree(edges).write(edg)
-        _netconvert(["-n", str(nod), "-e", str(edg), *NETCONVERT_BUILTIN_OPTIONS], _unfinished(out))
-    _finish_net(_unfinished(out), out)
+        built = Path(tmp, "t.net.xml")
+        _netconvert(["-n", str(nod), "-e", str(edg), *NETCONVERT_BUILTIN_OPTIONS], built)
+        _write_finished(ET.parse(built).getroot(), out)
     return out
 
 
@@ -188,16 +180,15 @@ def _prepare_external(path: Path, add_signals: bool) -> Path:
     if not changed and not needs_signals and not has_crossings:
         return path
     if not needs_signals:
-        ET.ElementTree(root).write(_unfinished(out), encoding="utf-8", xml_declaration=True)
-        _finish_net(_unfinished(out), out)
+        _write_finished(root, out)
         return out
     with tempfile.TemporaryDirectory() as tmp:
-        fixed = Path(tmp, "in.net.xml")
+        fixed, signalised = Path(tmp, "in.net.xml"), Path(tmp, "out.net.xml")
         ET.ElementTree(root).write(fixed, encoding="utf-8", xml_declaration=True)
         junctions = _junctions_needing_signals(root)
         signals = ["--tls.set", ",".join(junctions), *NETCONVERT_SIGNAL_OPTIONS] if junctions else ["--no-warnings"]
-        _netconvert(["-s", str(fixed), *signals], _unfinished(out))
-    _finish_net(_unfinished(out), out)
+        _netconvert(["-s", str(fixed), *signals], signalised)
+        _write_finished(ET.parse(signalised).getroot(), out)
     return out
 
 

@@ -229,8 +229,8 @@ class World:
                 try:
                     libsumo.vehicle.setRoute(EGO_ID, rest)
                 except libsumo.TraCIException:
-                    # mapped onto the opposite direction's edge (the car crossed the centre line): SUMO's route
-                    # then starts there and cannot take ours until the car is back in its own lane
+                    # moveToXY mapped the car onto another road's route (seen in a town01 junction): ours
+                    # cannot be set from there; it is put back once SUMO has the car on one of our edges
                     pass
 
     # ----------------------------------------------------------------- step
