@@ -77,12 +77,13 @@ PRIVILEGED_CONTROLLER = ControllerConfig(
     pursuit_origin_m=-0.5 * VehicleModel().wheelbase_m)
 CAMERA_CONTROLLER = ControllerConfig(
     waypoint_index={1: 4, 2: 3, 3: 2, 4: 2},
-    lateral={1: PIDGains(0.5, 0.2, 0.0), 2: PIDGains(0.7, 0.1, 0.0), 3: PIDGains(1.0, 0.1, 0.0),
-             4: PIDGains(1.0, 0.5, 0.0)},
+    # twice the official proportional gains (0.5 / 0.7 / 1.0 / 1.0), pursuing from the rear axle: on the 25 town01
+    # NoCrash-regular routes × 2 seeds the session-5 student completed 16 / 50 with the official gains from the
+    # centre, 0 / 50 with them from the rear axle, 22 / 50 with these (docs/results/cpu-session9)
+    lateral={1: PIDGains(1.0, 0.2, 0.0), 2: PIDGains(1.4, 0.1, 0.0), 3: PIDGains(2.0, 0.1, 0.0),
+             4: PIDGains(2.0, 0.5, 0.0)},
+    pursuit_origin_m=-0.5 * VehicleModel().wheelbase_m,
     speed=PIDGains(0.8, 0.08, 0.0),
-    # pursuit from the centre: from the rear axle these (official) gains under-steer; on the same routes the session-5
-    # student completed 16 / 50 from the centre, 0 / 50 from the rear axle (docs/results/cpu-session9)
-    pursuit_origin_m=0.0,
     # official code: 2 m/s (the paper's text: 2 km/h). With 2 m/s our standing student stayed braked where it
     # asked for 1-2 m/s to set off: on the 25 town01 NoCrash-regular routes the session-5 student completed
     # 5 / 25 (6 stuck) with 2.0, 6 / 25 (3 stuck) with 1.0 (docs/results/cpu-session5/camera_controller_sweep.*)

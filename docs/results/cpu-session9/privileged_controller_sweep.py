@@ -7,7 +7,7 @@ VARIANT: lateral gains (kp of the turn / lane commands): ``kp2.0`` (the privileg
 2.0 / 1.8), ``kp1.5`` (1.5 / 1.3), ``kp1.0`` (the official 1.0 / 0.8), or ``tA-lB`` for turn kp A, lane kp B
 (e.g. ``t1.0-l1.8``); a suffix ``-rear`` pursues from the rear axle (``pursuit_origin_m`` = -wheelbase / 2).
 AGENT ``camera`` drives a camera checkpoint instead, with the camera controller (VARIANT ``official``, or
-``official-rear``). Episode records go to
+``official-rear``; ``officialxF`` scales its proportional lateral gains by F, e.g. ``officialx2-rear``). Episode records go to
 ``sweep_VARIANT_<checkpoint folder>.jsonl`` in the working directory.
 """
 
@@ -35,8 +35,10 @@ NAMED = {"kp2.0": (2.0, 1.8), "kp1.5": (1.5, 1.3), "kp1.0": (1.0, 0.8)}
 def variant(name: str):
     base, rear = name.removesuffix("-rear"), name.endswith("-rear")
     origin = -0.5 * PRIVILEGED_CONTROLLER.wheelbase_m if rear else 0.0
-    if base == "official":
-        return dataclasses.replace(CAMERA_CONTROLLER, pursuit_origin_m=origin)
+    if base.startswith("official"):
+        scale = float(base.removeprefix("officialx")) if base != "official" else 1.0
+        lat = {c: dataclasses.replace(g, kp=g.kp * scale) for c, g in CAMERA_CONTROLLER.lateral.items()}
+        return dataclasses.replace(CAMERA_CONTROLLER, lateral=lat, pursuit_origin_m=origin)
     turn, lane = NAMED[base] if base in NAMED else (float(v[1:]) for v in base.split("-"))
     return dataclasses.replace(PRIVILEGED_CONTROLLER, lateral=lateral(turn, lane), pursuit_origin_m=origin)
 
