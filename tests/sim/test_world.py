@@ -1,5 +1,7 @@
 """Real SUMO: determinism, scripted crashes and red-light runs, the autopilot completing routes."""
 
+import dataclasses
+
 import libsumo
 import numpy as np
 import pytest
@@ -235,7 +237,8 @@ def test_agent_ego_remapped_off_its_route_keeps_driving():
     rng = np.random.default_rng(0)
     route = [random_route(world.roadmap, rng, 300.0, 800.0) for _ in range(6)][5]
     world.reset(seed=5, route=route)
-    controller = WaypointController(scaled(PRIVILEGED_CONTROLLER, 1.5, 1.8))
+    # the controller it was seen with (pursuit from the centre, before session 9): independent of today's defaults
+    controller = WaypointController(dataclasses.replace(scaled(PRIVILEGED_CONTROLLER, 1.5, 1.8), pursuit_origin_m=0.0))
     for _ in range(700):  # the remap happened at step 653
         snap = world.snapshot()
         wp = ideal_waypoints(route, world.tracker.s_m, snap.ego.pose, world.cfg.autopilot_max_speed_mps)
