@@ -83,6 +83,14 @@ class DaggerConfig:
     buffer_frames: int = 200_000  # on-disk replay buffer bound
     drop_before_collision: int = 5
     traffic: str = "dense"
+    # Our additions (None = as the official code): a rollout episode ends after this many frames and the next one
+    # starts on a new route (more places per iteration than one long route) ...
+    max_episode_frames: int | None = None
+    # ... this share of the training draws comes from the on-policy buffer (else uniform over expert + buffer
+    # frames; each group's loss-weighted resampling kept) ...
+    buffer_share: float | None = None
+    # ... and an iteration trains on this many draws instead of ``epochs_per_iteration`` passes over all frames
+    samples_per_iteration: int | None = None
 
 
 @dataclass(frozen=True)

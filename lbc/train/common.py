@@ -104,6 +104,20 @@ def prepare_out(out: Path, config: dict[str, Any]) -> dict[str, Any] | None:
     return None
 
 
+def group_share_weights(weights: np.ndarray, second: np.ndarray, share: float) -> np.ndarray:
+    """``weights`` rescaled so the frames flagged ``second`` get ``share`` of the total draw probability; each
+    group keeps its own relative weights (a group that is empty gets nothing)."""
+    w = np.asarray(weights, np.float64)
+    second = np.asarray(second, bool)
+    share = min(max(float(share), 0.0), 1.0)
+    out = np.zeros_like(w)
+    for mask, part in ((~second, 1.0 - share), (second, share)):
+        total = w[mask].sum()
+        if total > 0:
+            out[mask] = w[mask] / total * part
+    return out if out.sum() > 0 else np.ones_like(w)
+
+
 def epoch_batches(n: int, batch_size: int, seed: int, epoch: int, start_batch: int = 0,
                   weights: np.ndarray | None = None) -> list[list[int]]:
     """The epoch's batches of dataset indices (a seeded permutation, or weighted resampling)."""

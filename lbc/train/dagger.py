@@ -4,11 +4,14 @@ Each iteration i: the student drives (its control is used with probability
 p = 0.5 + 0.5 (1 - 0.95^i), the teacher's otherwise), every reached frame is kept (the last
 frames before a collision dropped) in a bounded replay buffer on disk, and the student trains on
 expert + buffer frames, labelled by the frozen teacher on all branches, with loss-weighted
-resampling (hard frames more often). Resumable per iteration.
+resampling (hard frames more often). Resumable per iteration. Our additions (``DaggerConfig``):
+rollout episodes cut to ``max_episode_frames`` (more routes per iteration), a fixed ``buffer_share``
+of the draws from the on-policy frames, and ``samples_per_iteration`` draws per iteration.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import shutil
 from pathlib import Path
@@ -21,10 +24,10 @@ from lbc.data.collect import episode_seed
 from lbc.data.dataset import DrivingFrames, episode_dirs, load_episodes, split_by_episode
 from lbc.data.episodes import Episode, EpisodeWriter
 from lbc.errors import LbcError
-from lbc.profiles import Profile
+from lbc.profiles import DaggerConfig, Profile, TrainConfig
 from lbc.sensors.weather import TRAIN_WEATHERS
-from lbc.train.common import (build_net, fit, load_checkpoint, model_payload, pick_device, prepare_out,
-                              save_checkpoint, seed_everything, tensorboard)
+from lbc.train.common import (build_net, fit, group_share_weights, load_checkpoint, model_payload, pick_device,
+                              prepare_out, save_checkpoint, seed_everything, tensorboard)
 from lbc.train.distill import CameraLoss, load_teacher
 from lbc.train.privileged import mean_loss
 
@@ -78,7 +81,8 @@ def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, bu
                     collisions += 1
                     end = "collision"
                     break
-                if terminated or truncated or frames + len(writer) >= cfg.frames_per_iteration:
+                if (terminated or truncated or frames + len(writer) >= cfg.frames_per_iteration
+                        or (cfg.max_episode_frames is not None and len(writer) >= cfg.max_episode_frames)):
                     end = "arrived" if info["arrived"] else "timeout"
                     break
             n = len(writer)
@@ -132,6 +136,14 @@ class LossTable:
             self.table[name][t] = loss
 
 
+def iteration_train_config(train_cfg: TrainConfig, cfg: DaggerConfig) -> TrainConfig:
+    """The training config of one iteration: ``samples_per_iteration`` (when set) caps its steps."""
+    if not cfg.samples_per_iteration:
+        return train_cfg
+    steps = max(1, -(-cfg.samples_per_iteration // train_cfg.batch_size))
+    return dataclasses.replace(train_cfg, max_iters=min(steps, train_cfg.max_iters or steps))
+
+
 def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path, init: Path, town: str = "town01",
                  seed: int = 0, workers: int = 1, progress: bool = True) -> dict:
     """Run (or resume) all DAgger iterations; writes ``out/model.pt`` after each."""
@@ -172,15 +184,19 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
                            thin_waits=True,  # long standstills (the expert's and the student's) thinned
                            side_view_share=train_cfg.side_view_share)
         pairs = ds.index.pairs
-        result = fit(student_net, opt, ds, train_cfg, seed=seed, workers=workers, progress=progress,
-                     desc=f"dagger train {it + 1}/{cfg.iterations}", epochs=cfg.epochs_per_iteration,
-                     epoch_offset=1000 * (it + 1), weights=losses.weights(episodes, pairs),
+        weights = losses.weights(episodes, pairs)
+        if cfg.buffer_share is not None:
+            weights = group_share_weights(weights, pairs[:, 0] >= len(expert), cfg.buffer_share)
+        result = fit(student_net, opt, ds, iteration_train_config(train_cfg, cfg), seed=seed, workers=workers,
+                     progress=progress, desc=f"dagger train {it + 1}/{cfg.iterations}",
+                     epochs=1 if cfg.samples_per_iteration else cfg.epochs_per_iteration,
+                     epoch_offset=1000 * (it + 1), weights=weights,
                      record_losses=lambda idx, l: losses.record(episodes, pairs, idx, l),
                      sample_loss=lambda batch, step: loss_fn(student_net, batch, image_space=False, train=True),
                      validate=lambda: mean_loss(student_net, lambda b: loss_fn(student_net, b, image_space=False),
                                                 val_ds, train_cfg.batch_size),
                      publish=lambda v, s: None, log=log, state_path=None)
-        stats.update(val_loss=result["val_loss"], samples_per_s=result["samples_per_s"])
+        stats.update(train_steps=result["steps"], val_loss=result["val_loss"], samples_per_s=result["samples_per_s"])
         history.append(stats)
         log.add_scalar("dagger/collisions", stats["collisions"], it)
         save_checkpoint(out / "model.pt", model_payload("camera", profile, student_net, "dagger",

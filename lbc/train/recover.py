@@ -33,8 +33,8 @@ from lbc.errors import LbcError
 from lbc.geometry import CONTROL_DT_S, world_to_ego, wrap_angle
 from lbc.profiles import Profile
 from lbc.sensors.weather import TRAIN_WEATHERS
-from lbc.train.common import (build_net, fit, load_checkpoint, model_payload, pick_device, prepare_out,
-                              save_checkpoint, seed_everything, tensorboard)
+from lbc.train.common import (build_net, fit, group_share_weights, load_checkpoint, model_payload, pick_device,
+                              prepare_out, save_checkpoint, seed_everything, tensorboard)
 from lbc.train.dagger import bound_buffer
 from lbc.train.privileged import mean_loss, privileged_loss
 
@@ -226,8 +226,8 @@ def draw_weights(n_expert: int, n_recover: int, recover_share: float) -> np.ndar
     """Per-frame draw weights: the recovery frames get ``recover_share`` of the total."""
     if n_recover == 0:
         return np.ones(n_expert)
-    share = min(max(recover_share, 0.0), 1.0)
-    return np.concatenate([np.full(n_expert, (1.0 - share) / max(n_expert, 1)), np.full(n_recover, share / n_recover)])
+    return group_share_weights(np.ones(n_expert + n_recover), np.arange(n_expert + n_recover) >= n_expert,
+                               recover_share)
 
 
 def train_recover(profile: Profile, data: Path, out: Path, *, init: Path, town: str | None = None, seed: int = 0,

@@ -1,7 +1,8 @@
+import numpy as np
 import pytest
 
 from lbc.profiles import TrainConfig
-from lbc.train.common import lr_factor
+from lbc.train.common import group_share_weights, lr_factor
 
 
 def test_constant_schedule_keeps_the_base_rate():
@@ -17,3 +18,13 @@ def test_cosine_schedule_decays_from_one_to_the_floor():
     assert factors[-1] == pytest.approx(0.02)
     assert all(a >= b for a, b in zip(factors, factors[1:]))
     assert lr_factor(cfg, 500, 101) == pytest.approx(0.02)  # past the end (resumed longer run)
+
+
+def test_group_share_weights_give_the_second_group_its_share_and_keep_relative_weights():
+    w = np.array([1.0, 3.0, 2.0, 2.0, 4.0])
+    second = np.array([False, False, True, True, True])
+    out = group_share_weights(w, second, 0.25)
+    assert abs(out[second].sum() - 0.25) < 1e-12 and abs(out[~second].sum() - 0.75) < 1e-12
+    assert abs(out[1] / out[0] - 3.0) < 1e-12 and abs(out[4] / out[2] - 2.0) < 1e-12
+    alone = group_share_weights(w, np.zeros(5, bool), 0.5)  # no second group: the first keeps its weights
+    assert np.allclose(alone / alone.sum(), w / w.sum())

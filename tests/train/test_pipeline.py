@@ -139,3 +139,18 @@ def test_student_share_schedule():
     assert student_share(0) == 0.5
     assert abs(student_share(19) - (0.5 + 0.5 * (1 - 0.95 ** 19))) < 1e-12
     assert all(student_share(i) < student_share(i + 1) < 1.0 for i in range(20))
+
+
+def test_dagger_cuts_episodes_and_trains_the_set_draws_with_the_buffer_share(chain, tmp_path):
+    import dataclasses
+
+    dagger = dataclasses.replace(SMOKE.dagger, max_episode_frames=10, buffer_share=0.5, samples_per_iteration=16)
+    profile = dataclasses.replace(SMOKE, dagger=dagger)
+    result = train_dagger(profile, chain["data"], tmp_path / "dagger", teacher_path=chain["root"] / "priv" / "model.pt",
+                          init=chain["root"] / "distill" / "model.pt", town="town02", workers=0, progress=False)
+    hist = result["history"][0]
+    episodes = sorted((tmp_path / "dagger" / "buffer" / "episodes").glob("ep_000_*"))
+    sizes = [json.loads((e / "meta.json").read_text())["n_frames"] for e in episodes]
+    assert hist["frames"] == sum(sizes) == dagger.frames_per_iteration
+    assert len(sizes) >= 3 and max(sizes) <= 10  # 30 frames in episodes of at most 10
+    assert hist["train_steps"] == 16 // SMOKE.distill.batch_size
