@@ -22,6 +22,10 @@ class Command(IntEnum):
 
 
 COMMAND_LOOKAHEAD_M = 15.0  # a junction's command is given from this far before its stop line
+# ... and kept this far past the junction's end: a car leaving a turn is not yet aligned with its new lane, and a
+# FOLLOW branch asked there (mid-turn) steered the session-10 teacher into cars standing in the oncoming lane
+# (docs/RESULTS.md, session 10)
+COMMAND_HOLD_M = 8.0
 _DIRECTION_COMMANDS = {"s": Command.STRAIGHT, "l": Command.LEFT, "L": Command.LEFT, "t": Command.LEFT,
                        "r": Command.RIGHT, "R": Command.RIGHT}
 
@@ -58,10 +62,14 @@ class Route:
     def goal_xy(self) -> np.ndarray:
         return self.xy[-1]
 
-    def command_at(self, s_m: float) -> Command:
-        """The command at arc length ``s_m`` (the next junction's within the lookahead, else FOLLOW)."""
-        for j in self.junctions:
-            if s_m <= j.s_exit_m:
+    def command_at(self, s_m: float, hold_m: float = COMMAND_HOLD_M) -> Command:
+        """The command at arc length ``s_m``: a junction's from ``COMMAND_LOOKAHEAD_M`` before its stop line to
+        ``hold_m`` past its end (at most until the next junction's command begins), else FOLLOW."""
+        for j, after in zip(self.junctions, self.junctions[1:] + (None,)):
+            held_until = j.s_exit_m + hold_m
+            if after is not None:
+                held_until = max(j.s_exit_m, min(held_until, after.s_entry_m - COMMAND_LOOKAHEAD_M))
+            if s_m <= held_until:
                 return j.command if s_m >= j.s_entry_m - COMMAND_LOOKAHEAD_M else Command.FOLLOW
         return Command.FOLLOW
 

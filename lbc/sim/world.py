@@ -263,8 +263,8 @@ class World:
         return events
 
     def _limit_autopilot_speed(self, s_m: float) -> None:
-        """Cruise limit, lowered to the turn speed while the route's command is LEFT or RIGHT."""
-        turning = self.route.command_at(s_m) in (Command.LEFT, Command.RIGHT)
+        """Cruise limit, lowered to the turn speed from a turn's command to the junction's end."""
+        turning = self.route.command_at(s_m, hold_m=0.0) in (Command.LEFT, Command.RIGHT)
         limit = self.cfg.autopilot_turn_speed_mps if turning else self.cfg.autopilot_max_speed_mps
         if self._speed > limit:  # faster (the agent drove until now): brake at the vehicle type's rate, no jump
             limit = max(limit, self._speed - AUTOPILOT_DECEL_MPS2 * CONTROL_DT_S)

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from lbc.errors import LbcError
-from lbc.sim.routes import Command, RouteTracker, random_route, shortest_route
+from lbc.sim.routes import COMMAND_HOLD_M, Command, RouteTracker, random_route, shortest_route
 
 
 def test_commands_on_a_route_with_left_and_right_turns(town01_map):
@@ -14,6 +14,8 @@ def test_commands_on_a_route_with_left_and_right_turns(town01_map):
     assert route.command_at(first.s_entry_m - 40.0) == Command.FOLLOW
     assert route.command_at(first.s_entry_m - 5.0) == Command.LEFT
     assert route.command_at(first.s_exit_m - 1.0) == Command.LEFT
+    assert route.command_at(first.s_exit_m + COMMAND_HOLD_M - 1.0) == Command.LEFT  # held while leaving the turn
+    assert route.command_at(first.s_exit_m + COMMAND_HOLD_M - 1.0, hold_m=0.0) == Command.FOLLOW
     assert route.command_at(first.s_exit_m + 20.0) == Command.FOLLOW
     assert all(j.tls_id for j in route.junctions)
 
