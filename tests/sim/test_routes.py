@@ -55,3 +55,17 @@ def test_unreachable_and_unknown_edges(town01_map):
     with pytest.raises(LbcError, match="not connected"):
         from lbc.sim.routes import build_route
         build_route(town01_map, ["a0a1", "c3c4"])
+
+
+def test_a_held_command_ends_where_the_next_junctions_command_begins():
+    from lbc.sim.routes import COMMAND_LOOKAHEAD_M, Route, RouteJunction
+
+    near = 20.0 + COMMAND_LOOKAHEAD_M + 3.0  # the second junction's command begins 3 m after the first's end
+    junctions = (RouteJunction("a", 10.0, 20.0, Command.LEFT, "", -1),
+                 RouteJunction("b", near, near + 10.0, Command.RIGHT, "", -1))
+    xy = np.stack([np.arange(0.0, 100.0), np.zeros(100)], axis=1)
+    route = Route(("e",), ("e_0",), xy, np.arange(0.0, 100.0), junctions, 0.0, 99.0)
+    assert route.command_at(22.0) == Command.LEFT  # held past the first junction's end ...
+    assert route.command_at(23.5) == Command.RIGHT  # ... only until the next junction's command begins
+    assert route.command_at(near + 10.0 + COMMAND_HOLD_M - 0.5) == Command.RIGHT
+    assert route.command_at(near + 10.0 + COMMAND_HOLD_M + 0.5) == Command.FOLLOW
