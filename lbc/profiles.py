@@ -67,6 +67,9 @@ class TrainConfig:
     # privileged stage: frames where the expert slows down (``lbc/data/dataset.py: slowing_frames``) are drawn
     # this many times as often; the weights multiply with ``junction_weight``
     slowing_weight: float = 1.0
+    # privileged stage: frames where the expert moves with a pedestrian on its path ahead
+    # (``lbc/data/dataset.py: pedestrian_frames``) are drawn this many times as often; multiplies with the others
+    pedestrian_weight: float = 1.0
     # camera stages: share of the draws that take a frame's side view (if it has one) instead of its own image
     side_view_share: float = 0.0
     # camera stages: share of the training draws whose speed input is replaced by 0 (standstill) while the teacher

@@ -16,7 +16,7 @@ from lbc.errors import LbcError
 from lbc.fileio import read_json
 from lbc.geometry import CONTROL_DT_S, world_to_ego
 from lbc.profiles import Profile
-from lbc.sensors.bev import CROP_COLS, CROP_ROWS, crop
+from lbc.sensors.bev import BEV_CHANNELS, CROP_COLS, CROP_ROWS, bev_pixel_to_ego, crop
 from lbc.sim.routes import Command
 
 GAP_FRAMES = int(round(WAYPOINT_GAP_S / CONTROL_DT_S))  # 5
@@ -239,6 +239,48 @@ def slowing_frames(ds: "DrivingFrames") -> np.ndarray:
         return (speed[t] > SLOWING_FROM_MPS) & (later < SLOWING_RATIO * speed[t])
 
     return _flag_samples(ds, slowing)
+
+
+PATH_AHEAD_M = 12.0  # a pedestrian frame: a pedestrian within the next this many metres of the expert's path ...
+PATH_HALF_WIDTH_M = 1.6  # ... and within this distance of it (half a lane plus a pedestrian's reach)
+PATH_STEP_M = 0.5  # the path is sampled this densely
+
+
+def path_ahead(ep: Episode, t: int, ahead_m: float = PATH_AHEAD_M) -> np.ndarray:
+    """The ground the expert drives over from frame t on, up to ``ahead_m`` (however long it waits on the
+    way), in frame t's ego frame, sampled every ``PATH_STEP_M`` (N, 2); shorter where the episode ends."""
+    pose = ep["pose"]
+    travelled = np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(pose[t:, :2], axis=0), axis=1))]
+    s = np.arange(0.0, min(ahead_m, travelled[-1]) + 1e-9, PATH_STEP_M)
+    xy = np.stack([np.interp(s, travelled, pose[t:, 0]), np.interp(s, travelled, pose[t:, 1])], axis=1)
+    return world_to_ego(xy, tuple(pose[t]))
+
+
+def pedestrian_on_path(ep: Episode, t: int) -> bool:
+    """Whether frame t's BEV shows a pedestrian on the path the expert drives next (:func:`path_ahead`)."""
+    rows, cols = np.nonzero(ep.bev_channel(t, BEV_CHANNELS.index("pedestrian")))
+    if not len(rows):
+        return False
+    path = path_ahead(ep, t)
+    peds = bev_pixel_to_ego(np.stack([cols, rows], axis=1))
+    lo, hi = path.min(axis=0) - PATH_HALF_WIDTH_M, path.max(axis=0) + PATH_HALF_WIDTH_M
+    peds = peds[((peds >= lo) & (peds <= hi)).all(axis=1)]
+    if not len(peds):
+        return False
+    gaps = np.linalg.norm(peds[:, None] - path[None], axis=2)
+    return bool((gaps < PATH_HALF_WIDTH_M).any())
+
+
+def pedestrian_frames(ds: "DrivingFrames") -> np.ndarray:
+    """Which samples of ``ds`` are the expert moving with a pedestrian on the path it drives next (within
+    ``PATH_HALF_WIDTH_M`` of its next ``PATH_AHEAD_M``): the moments it must yield to one or may pass before
+    it (3 % of the cpu data's frames; a sixth of them in left turns)."""
+
+    def on_path(ep: Episode, t: np.ndarray) -> np.ndarray:
+        moving = ep["speed_mps"][t] > MOVING_MPS
+        return np.array([m and pedestrian_on_path(ep, int(k)) for k, m in zip(t, moving)], dtype=bool)
+
+    return _flag_samples(ds, on_path)
 
 
 def split_by_episode(episodes: list[Episode], val_fraction: float, seed: int = 0) -> tuple[list, list]:

@@ -45,6 +45,15 @@ def unpack_bev(blob: bytes, shape: tuple[int, int, int]) -> np.ndarray:
     return np.unpackbits(bits, count=int(np.prod(shape))).reshape(shape)
 
 
+def unpack_bev_channel(blob: bytes, shape: tuple[int, int, int], channel: int) -> np.ndarray:
+    """One channel (H, W) of a packed BEV, unpacking only its bits."""
+    _, h, w = shape
+    bits = np.frombuffer(zlib.decompress(blob), dtype=np.uint8)
+    start = channel * h * w
+    lo, skip = divmod(start, 8)
+    return np.unpackbits(bits[lo:lo + (skip + h * w + 7) // 8])[skip:skip + h * w].reshape(h, w)
+
+
 def encode_rgb(rgb: np.ndarray) -> bytes:
     ok, buf = cv2.imencode(".jpg", cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR), [cv2.IMWRITE_JPEG_QUALITY, JPEG_QUALITY])
     assert ok
@@ -210,6 +219,11 @@ class Episode:
     def bev(self, i: int) -> np.ndarray:
         o = self.arrays["bev_offsets"]
         return unpack_bev(self._bev[o[i]:o[i + 1]].tobytes(), self.bev_shape)
+
+    def bev_channel(self, i: int, channel: int) -> np.ndarray:
+        """Channel ``channel`` (H, W) of frame i's BEV."""
+        o = self.arrays["bev_offsets"]
+        return unpack_bev_channel(self._bev[o[i]:o[i + 1]].tobytes(), self.bev_shape, channel)
 
     def rgb(self, i: int) -> np.ndarray:
         o = self.arrays["rgb_offsets"]

@@ -13,7 +13,7 @@ import torch
 
 from lbc.agents.models import select_branch
 from lbc.agents.projection import ego_to_crop_norm
-from lbc.data.dataset import (DrivingFrames, junction_frames, load_episodes, slowing_frames,
+from lbc.data.dataset import (DrivingFrames, junction_frames, load_episodes, pedestrian_frames, slowing_frames,
                               split_by_episode)
 from lbc.profiles import Profile
 from lbc.train.common import (build_net, epoch_batches, fit, make_loader, model_payload, pick_device, prepare_out,
@@ -61,9 +61,12 @@ def train_privileged(profile: Profile, data: Path, out: Path, seed: int = 0, wor
                                                                {"val_loss": val_loss, "step": step}))
 
     weights = None
-    if cfg.junction_weight != 1.0 or cfg.slowing_weight != 1.0:
-        weights = (np.where(junction_frames(train_ds), cfg.junction_weight, 1.0)
-                   * np.where(slowing_frames(train_ds), cfg.slowing_weight, 1.0))
+    if cfg.junction_weight != 1.0 or cfg.slowing_weight != 1.0 or cfg.pedestrian_weight != 1.0:
+        weights = np.ones(len(train_ds))
+        for flags, weight in ((junction_frames, cfg.junction_weight), (slowing_frames, cfg.slowing_weight),
+                              (pedestrian_frames, cfg.pedestrian_weight)):
+            if weight != 1.0:
+                weights *= np.where(flags(train_ds), weight, 1.0)
     result = fit(net, opt, train_ds, cfg, weights=weights, seed=seed, workers=workers, progress=progress, desc="privileged",
                  sample_loss=lambda batch, step: privileged_loss(net, batch),
                  validate=lambda: mean_loss(net, lambda b: privileged_loss(net, b), val_ds, cfg.batch_size),

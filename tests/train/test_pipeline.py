@@ -94,15 +94,16 @@ def test_rerun_resumes_instead_of_restarting(chain):
     assert again["steps"] == chain["privileged"]["steps"]  # already finished: no new steps
 
 
-def test_privileged_stage_trains_with_junction_and_slowing_weights(chain, tmp_path):
+def test_privileged_stage_trains_with_junction_slowing_and_pedestrian_weights(chain, tmp_path):
     import dataclasses
 
     profile = dataclasses.replace(SMOKE, privileged=dataclasses.replace(SMOKE.privileged, junction_weight=2.0,
-                                                                        slowing_weight=3.0))
+                                                                        slowing_weight=3.0, pedestrian_weight=4.0))
     result = train_privileged(profile, chain["data"], tmp_path / "weighted", workers=0, progress=False)
     assert result["steps"] > 0 and (tmp_path / "weighted" / "model.pt").exists()
     config = json.loads((tmp_path / "weighted" / "config.json").read_text())
     assert config["profile"]["privileged"]["slowing_weight"] == 3.0
+    assert config["profile"]["privileged"]["pedestrian_weight"] == 4.0
 
 
 def test_learned_agents_drive(chain):
