@@ -1,3 +1,9 @@
+"""Probe (session 11): how many training samples of a dataset ``lbc/data/dataset.py: pedestrian_frames`` flags (the
+expert moves with a pedestrian on the path it drives next), by command, and how long flagging takes, for the cpu
+profile's privileged split.
+
+    python docs/results/cpu-session11/ped_flags.py runs/cpu/data
+"""
 import time, sys, json
 from pathlib import Path
 import numpy as np
