@@ -274,7 +274,7 @@ def pedestrian_on_path(ep: Episode, t: int) -> bool:
 def pedestrian_frames(ds: "DrivingFrames") -> np.ndarray:
     """Which samples of ``ds`` are the expert moving with a pedestrian on the path it drives next (within
     ``PATH_HALF_WIDTH_M`` of its next ``PATH_AHEAD_M``): the moments it must yield to one or may pass before
-    it (3 % of the cpu data's frames; a sixth of them in left turns)."""
+    it (6.6 % of the cpu data's training samples, 15 % of those in left turns; docs/RESULTS.md, session 11)."""
 
     def on_path(ep: Episode, t: np.ndarray) -> np.ndarray:
         moving = ep["speed_mps"][t] > MOVING_MPS
