@@ -16,6 +16,7 @@ import cv2
 import numpy as np
 
 from lbc.geometry import boxes_corners, ego_to_world, world_to_ego
+from lbc.sim.autopilot import PREDICT_S
 from lbc.sim.roadmap import RoadMap
 from lbc.sim.snapshot import SIGNAL_GREEN, SIGNAL_RED, SIGNAL_YELLOW, WorldSnapshot
 
@@ -48,6 +49,12 @@ class BevConfig:
     px_per_m: float = 5.0
     ego_row_px: int = 260
     ego_col_px: int = 160
+    # Our addition: a walking pedestrian's box is stretched forward over where its current velocity takes it in
+    # this many seconds (0 = the paper's box at its position). The expert's pedestrian guard
+    # (lbc/sim/autopilot.py) brakes for pedestrians it predicts on its path over the same horizon; a single
+    # frame of boxes cannot show which way a pedestrian walks, so the privileged net could not tell those
+    # frames from ones where the expert drives on (docs/RESULTS.md, session 12)
+    pedestrian_sweep_s: float = max(PREDICT_S)
 
 
 def crop(bev: np.ndarray) -> np.ndarray:
@@ -175,17 +182,17 @@ class BevRenderer:
             return
         # Few numpy calls on small arrays: per-call overhead, not arithmetic, is the cost here.
         actors = np.concatenate((veh, ped))
+        if na > nv:
+            sweep_pedestrians(actors[nv:], cfg.pedestrian_sweep_s)
         px = cv2.transform(np.concatenate((actors[:, :2], sig[:, :2]))[:, None, :], m)[:, 0]
         reach_px = float(self.light_radius_px)
-        if nv:  # half-diagonal of the largest vehicle
-            reach_px = max(reach_px, math.sqrt(0.5) * float(veh[:, 3:5].max()) * cfg.px_per_m)
+        if na:  # half-diagonal of the largest actor box
+            reach_px = max(reach_px, math.sqrt(0.5) * float(actors[:, 3:5].max()) * cfg.px_per_m)
         lo, hi = -reach_px - 1.0, cfg.size_px + reach_px
         idx = np.flatnonzero(cv2.inRange(px[:, None, :], (lo, lo), (hi, hi)))
         kv, ka = np.searchsorted(idx, (nv, na)).tolist()
         if ka:
             boxes = actors[idx[:ka]]
-            if ka > kv:  # pedestrians never vanish
-                np.maximum(boxes[kv:, 3:5], MIN_PEDESTRIAN_M, out=boxes[kv:, 3:5])
             quads = self._quads_fixed_point(px[idx[:ka]], boxes, snapshot.ego.yaw_rad)
             vehicle, pedestrian = out[VEHICLE], out[PEDESTRIAN]
             for quad in quads[:kv]:  # one call per box: a multi-polygon fillPoly XORs overlaps
@@ -208,6 +215,18 @@ class BevRenderer:
         corners = (self._corner_signs * boxes[:, None, 3:5]) @ rot
         corners += centres_px[:, None, :] * _ONE
         return np.rint(corners, out=corners).astype(np.int32)
+
+
+def sweep_pedestrians(pedestrians: np.ndarray, sweep_s: float) -> None:
+    """In place on rows of ``ACTOR_COLUMNS``: each box grown to :data:`MIN_PEDESTRIAN_M` (pedestrians never
+    vanish), then stretched forward along its heading by speed x ``sweep_s`` (its back edge stays put)."""
+    np.maximum(pedestrians[:, 3:5], MIN_PEDESTRIAN_M, out=pedestrians[:, 3:5])
+    if sweep_s <= 0.0:
+        return
+    reach_m = pedestrians[:, 5] * sweep_s
+    pedestrians[:, 0] += 0.5 * reach_m * np.cos(pedestrians[:, 2])
+    pedestrians[:, 1] += 0.5 * reach_m * np.sin(pedestrians[:, 2])
+    pedestrians[:, 3] += reach_m
 
 
 _RENDERERS: "weakref.WeakKeyDictionary[RoadMap, dict[BevConfig, BevRenderer]]" = weakref.WeakKeyDictionary()

@@ -60,9 +60,9 @@ def centroid(layer: np.ndarray) -> tuple[float, float]:
     return float(cols.mean()), float(rows.mean())
 
 
-def vehicle_at(pose, ego_xy, yaw_offset=0.0, length=4.6, width=1.9):
+def vehicle_at(pose, ego_xy, yaw_offset=0.0, length=4.6, width=1.9, speed=5.0):
     (x, y), = ego_to_world(np.array([ego_xy]), pose)
-    return [x, y, pose[2] + yaw_offset, length, width, 5.0]
+    return [x, y, pose[2] + yaw_offset, length, width, speed]
 
 
 # --- transforms ----------------------------------------------------------------------------
@@ -206,13 +206,33 @@ def test_tiny_pedestrian_never_vanishes(renderer):
     pose = (150.0, 108.25, 0.3)
     for _ in range(50):
         ex, ey = rng.uniform(-5, 30), rng.uniform(-20, 20)
-        ped = vehicle_at(pose, (ex, ey), rng.uniform(-3, 3), length=0.05, width=0.05)
+        ped = vehicle_at(pose, (ex, ey), rng.uniform(-3, 3), length=0.05, width=0.05, speed=0.0)
         layer = renderer.render(snapshot(pose, pedestrians=[ped]))[CH["pedestrian"]]
         side_px = MIN_PEDESTRIAN_M * renderer.cfg.px_per_m
         assert 0.7 * side_px ** 2 <= layer.sum() <= 1.5 * (side_px + 1) ** 2
         col, row = centroid(layer)
         c, r = ego_to_bev_pixel(np.array([[ex, ey]]))[0]
         assert abs(col - c) <= 1.0 and abs(row - r) <= 1.0
+
+
+@pytest.mark.parametrize("heading", [0.0, math.pi / 2, 2.5])
+def test_walking_pedestrian_is_swept_along_its_velocity(renderer, roadmap, heading):
+    pose = (150.0, 108.25, 0.3)
+    speed, sweep_s = 1.2, renderer.cfg.pedestrian_sweep_s
+    assert sweep_s > 0
+    standing = renderer.render(snapshot(pose, pedestrians=[vehicle_at(pose, (12.0, 3.0), heading, 0.5, 0.5, 0.0)]))
+    walking = renderer.render(snapshot(pose, pedestrians=[vehicle_at(pose, (12.0, 3.0), heading, 0.5, 0.5, speed)]))
+    standing, walking = standing[CH["pedestrian"]], walking[CH["pedestrian"]]
+    assert (walking >= standing).all()  # the box where it stands is still drawn
+    side_px, reach_px = MIN_PEDESTRIAN_M * renderer.cfg.px_per_m, speed * sweep_s * renderer.cfg.px_per_m
+    assert 0.8 * side_px * (side_px + reach_px) <= walking.sum() <= 1.3 * (side_px + 1) * (side_px + reach_px + 1)
+    # the stretch lies ahead of the pedestrian along its heading: the centroid moves by half the reach
+    step = (np.array(centroid(walking)) - centroid(standing)) / (0.5 * reach_px)
+    ahead = ego_to_bev_pixel(np.array([[math.cos(heading), math.sin(heading)]])) - ego_to_bev_pixel(np.zeros((1, 2)))
+    assert np.allclose(step, ahead[0] / renderer.cfg.px_per_m, atol=0.15)
+    paper = render_bev(snapshot(pose, pedestrians=[vehicle_at(pose, (12.0, 3.0), heading, 0.5, 0.5, speed)]),
+                       roadmap, BevConfig(pedestrian_sweep_s=0.0))  # the paper's BEV: the box where it stands
+    assert (paper[CH["pedestrian"]] == standing).all()
 
 
 def test_signal_channel_follows_state(renderer, roadmap):
