@@ -23,6 +23,7 @@ from lbc.data.side_views import view_snapshot
 from lbc.errors import LbcError, choose
 from lbc.fileio import read_json, write_json_atomic
 from lbc.profiles import Profile
+from lbc.sensors.bev import bev_record
 from lbc.sensors.camera import CameraConfig
 from lbc.sensors.weather import TRAIN_WEATHERS, WEATHERS
 
@@ -129,7 +130,7 @@ def record_expert_episode(job: EpisodeJob) -> dict:
 def _dataset_manifest(profile: Profile, town: str, weathers: tuple[str, ...], traffic: str, seed: int) -> dict:
     return {"format_version": FORMAT_VERSION, "kind": "expert", "profile": profile.name,
             "camera": dataclasses.asdict(profile.camera), "town": town, "weathers": list(weathers),
-            "traffic": traffic, "seed": seed, "side_views": profile.collect.side_views}
+            "traffic": traffic, "seed": seed, "side_views": profile.collect.side_views, "bev": bev_record()}
 
 
 def check_manifest(out: Path, manifest: dict) -> None:

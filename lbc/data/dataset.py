@@ -16,7 +16,7 @@ from lbc.errors import LbcError
 from lbc.fileio import read_json
 from lbc.geometry import CONTROL_DT_S, world_to_ego
 from lbc.profiles import Profile
-from lbc.sensors.bev import BEV_CHANNELS, CROP_COLS, CROP_ROWS, bev_pixel_to_ego, crop
+from lbc.sensors.bev import BEV_CHANNELS, CROP_COLS, CROP_ROWS, bev_pixel_to_ego, check_bev_record, crop
 from lbc.sim.routes import Command
 
 GAP_FRAMES = int(round(WAYPOINT_GAP_S / CONTROL_DT_S))  # 5
@@ -44,6 +44,8 @@ def load_episodes(data_dir: Path, profile: Profile, need_future: bool = True) ->
         raise LbcError(f"{str(root)!r} was collected with profile {manifest.get('profile')!r}, not "
                        f"{profile.name!r}; collect with --profile {profile.name} or train with "
                        f"--profile {manifest.get('profile')}")
+    if manifest is not None and manifest.get("kind", "expert") == "expert":
+        check_bev_record(manifest.get("bev"), f"dataset {str(root)!r}", "collect it again (`lbc collect --out DIR`)")
     episodes = [Episode(d) for d in dirs]
     cam = (profile.camera.height_px, profile.camera.width_px, 3)
     for ep in episodes:

@@ -8,13 +8,16 @@ with one ``cv2.warpAffine``; lights, vehicles and pedestrians are drawn per fram
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import weakref
 from dataclasses import dataclass
+from typing import Any
 
 import cv2
 import numpy as np
 
+from lbc.errors import LbcError
 from lbc.geometry import boxes_corners, ego_to_world, world_to_ego
 from lbc.sim.autopilot import PREDICT_S
 from lbc.sim.roadmap import RoadMap
@@ -55,6 +58,26 @@ class BevConfig:
     # frame of boxes cannot show which way a pedestrian walks, so the privileged net could not tell those
     # frames from ones where the expert drives on (docs/RESULTS.md, session 12)
     pedestrian_sweep_s: float = max(PREDICT_S)
+
+
+# what lbc rendered before datasets and checkpoints recorded their BEV (sessions 1-11): no pedestrian sweep
+UNRECORDED_BEV = BevConfig(pedestrian_sweep_s=0.0)
+
+
+def bev_record(cfg: BevConfig = BevConfig()) -> dict[str, Any]:
+    """The BEV config as datasets and privileged checkpoints record it."""
+    return dataclasses.asdict(cfg)
+
+
+def check_bev_record(record: dict[str, Any] | None, what: str, fix: str) -> None:
+    """One clear error when ``what`` was made with another BEV than this lbc renders (``None``: not recorded,
+    :data:`UNRECORDED_BEV`)."""
+    then = bev_record(UNRECORDED_BEV) if record is None else dict(record)
+    now = bev_record()
+    diff = sorted(k for k in set(then) | set(now) if then.get(k) != now.get(k))
+    if diff:
+        there = ", ".join(f"{k} {then.get(k)!r} there, {now.get(k)!r} now" for k in diff)
+        raise LbcError(f"{what} was made with another BEV ({there}); {fix}")
 
 
 def crop(bev: np.ndarray) -> np.ndarray:

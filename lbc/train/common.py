@@ -19,6 +19,7 @@ from lbc.agents.models import CameraNet, PrivilegedNet
 from lbc.errors import LbcError
 from lbc.fileio import write_json_atomic
 from lbc.profiles import NetConfig, Profile, get_profile
+from lbc.sensors.bev import bev_record, check_bev_record
 
 CHECKPOINT_VERSION = 1
 NET_KINDS: dict[str, type] = {"privileged": PrivilegedNet, "camera": CameraNet}
@@ -56,6 +57,8 @@ def load_checkpoint(path: Path, kind: str | None = None) -> dict[str, Any]:
         raise LbcError(f"{str(path)!r} is not an lbc checkpoint")
     if kind is not None and payload["kind"] != kind:
         raise LbcError(f"{str(path)!r} holds a {payload['kind']} model, but a {kind} model is needed here")
+    if payload["kind"] == "privileged":  # its input is the BEV: one rendered otherwise would mislead it
+        check_bev_record(payload.get("bev"), f"checkpoint {str(path)!r}", "train it again with `lbc train privileged`")
     return payload
 
 
@@ -76,7 +79,7 @@ def net_from_checkpoint(payload: dict[str, Any]) -> tuple[torch.nn.Module, Profi
 def model_payload(kind: str, profile: Profile, net: torch.nn.Module, stage: str, extra: dict | None = None) -> dict:
     return {"lbc_checkpoint": CHECKPOINT_VERSION, "kind": kind, "profile": profile.name, "stage": stage,
             "net": dataclasses.asdict(net.cfg), "model": {k: v.detach().cpu() for k, v in net.state_dict().items()},
-            **(extra or {})}
+            "bev": bev_record(), **(extra or {})}
 
 
 def prepare_out(out: Path, config: dict[str, Any]) -> dict[str, Any] | None:

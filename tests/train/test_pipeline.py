@@ -128,6 +128,22 @@ def test_bad_inputs_are_clear(chain, tmp_path):
                      workers=0, progress=False)
     with pytest.raises(LbcError, match="not found"):
         load_checkpoint(tmp_path / "missing.pt")
+    # made before lbc recorded its BEV (no pedestrian sweep): a dataset and a teacher checkpoint
+    old_data = tmp_path / "old_data"
+    old_data.mkdir()
+    (old_data / "episodes").symlink_to(root / "data" / "episodes")
+    manifest = json.loads((root / "data" / "dataset.json").read_text())
+    del manifest["bev"]
+    (old_data / "dataset.json").write_text(json.dumps(manifest))
+    with pytest.raises(LbcError, match=r"was made with another BEV \(pedestrian_sweep_s 0.0 there, 2.0 now\); collect"):
+        train_privileged(SMOKE, old_data, tmp_path / "o4", workers=0, progress=False)
+    payload = load_checkpoint(root / "priv" / "model.pt")
+    del payload["bev"]
+    torch.save(payload, tmp_path / "old_teacher.pt")
+    r = subprocess.run([sys.executable, "-m", "lbc.cli", "drive", "--agent", "privileged", "--checkpoint",
+                        str(tmp_path / "old_teacher.pt"), "--quiet"], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and "was made with another BEV" in r.stderr and "lbc train privileged" in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1
     junk = tmp_path / "junk.pt"
     junk.write_bytes(b"not a checkpoint")
     r = subprocess.run([sys.executable, "-m", "lbc.cli", "drive", "--agent", "camera", "--checkpoint", str(junk),
