@@ -13,19 +13,11 @@ import numpy as np
 from lbc.agents.control import (N_WAYPOINTS, PRIVILEGED_CONTROLLER, WAYPOINT_GAP_S, ControllerConfig, PIDGains,
                                 WaypointController)
 from lbc.geometry import world_to_ego
-from lbc.sim.routes import Command, Route, random_route
-
-CURVE_LATERAL_ACCEL_MPS2 = 2.0  # the ideal driver's speed in a curve of radius R: sqrt(a * R)
-CURVATURE_WINDOW_M = 4.0
-
+from lbc.sim.routes import Command, Route, curve_speed_at, curve_speed_profile, random_route
 
 def ideal_speed_mps(route: Route, s_m: float, cruise_mps: float) -> float:
-    """Cruise speed, lowered to sqrt(a * R) for the sharpest curve in the next 10 m."""
-    ahead = np.arange(s_m, s_m + 10.0, 1.0)
-    yaw = np.array([route.point_at(s)[2] for s in np.concatenate([ahead, ahead + CURVATURE_WINDOW_M])])
-    turn = np.abs(np.angle(np.exp(1j * (yaw[len(ahead):] - yaw[:len(ahead)]))))
-    curvature = float(turn.max()) / CURVATURE_WINDOW_M
-    return min(cruise_mps, math.sqrt(CURVE_LATERAL_ACCEL_MPS2 / max(curvature, 1e-6)))
+    """Cruise speed, lowered to the curve speed (``lbc/sim/routes.py: curve_speed_profile``) ahead."""
+    return min(cruise_mps, curve_speed_at(curve_speed_profile(route), s_m))
 
 
 def ideal_waypoints(route: Route, s_m: float, pose: tuple[float, float, float], cruise_mps: float) -> np.ndarray:

@@ -102,6 +102,32 @@ class Route:
         return float(p[0]), float(p[1]), math.atan2(seg[1], seg[0])
 
 
+# A careful driver's curve speed: sqrt(a * R) for the sharpest curve within CURVE_LOOKAHEAD_M ahead, its
+# curvature measured as the heading change over CURVATURE_WINDOW_M of route
+CURVE_LATERAL_ACCEL_MPS2 = 2.0
+CURVE_LOOKAHEAD_M = 10.0
+CURVATURE_WINDOW_M = 4.0
+
+
+def curve_speed_profile(route: Route, lateral_accel_mps2: float = CURVE_LATERAL_ACCEL_MPS2) -> np.ndarray:
+    """Speed limits (m/s) at every metre of ``route`` (index = floor of the arc length; inf on straights)."""
+    seg_yaw = np.arctan2(*np.diff(route.xy, axis=0).T[::-1])
+    at = np.arange(0.0, route.length_m + CURVE_LOOKAHEAD_M + CURVATURE_WINDOW_M + 1.0)
+    seg = np.clip(np.searchsorted(route.s_m, np.minimum(at, route.length_m), side="right") - 1, 0, len(seg_yaw) - 1)
+    yaw = seg_yaw[seg]
+    w = int(CURVATURE_WINDOW_M)
+    curvature = np.abs(np.angle(np.exp(1j * (yaw[w:] - yaw[:-w])))) / CURVATURE_WINDOW_M
+    ahead = np.lib.stride_tricks.sliding_window_view(curvature, int(CURVE_LOOKAHEAD_M)).max(axis=1)
+    n = int(math.floor(route.length_m)) + 1
+    with np.errstate(divide="ignore"):
+        return np.sqrt(lateral_accel_mps2 / ahead[:n])
+
+
+def curve_speed_at(profile: np.ndarray, s_m: float) -> float:
+    """The limit of a :func:`curve_speed_profile` at arc length ``s_m`` (clamped to the route)."""
+    return float(profile[min(max(int(s_m), 0), len(profile) - 1)])
+
+
 def junction_legs(roadmap: RoadMap, node_id: str) -> int:
     """Number of distinct neighbouring nodes reached by drivable edges (sidewalk-only edges ignored)."""
     node = roadmap.net.getNode(node_id)

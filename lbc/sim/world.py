@@ -18,7 +18,7 @@ from lbc.sim.autopilot import PedestrianGuard
 from lbc.sim.ego import Control, VehicleModel, control_from_motion, step_bicycle
 from lbc.sim.events import Collision, ContactTracker, RedLightViolation, find_contacts, static_contacts
 from lbc.sim.roadmap import CAR_CLASS, RoadMap, load_roadmap
-from lbc.sim.routes import Command, Route, RouteTracker, random_route
+from lbc.sim.routes import Command, Route, RouteTracker, curve_speed_at, curve_speed_profile, random_route
 from lbc.sim.snapshot import SIGNAL_RED, SIGNAL_STATE_CODES, EgoState, WorldSnapshot
 from lbc.sim.towns import Town, cache_dir, resolve_town
 from lbc.sim.traffic import (PEDESTRIAN_LENGTH_M, PEDESTRIAN_WIDTH_M, Population, TrafficConfig, additional_file,
@@ -61,6 +61,11 @@ class WorldConfig:
     # ... and 15 km/h from the LEFT/RIGHT command on until the turn is done (SUMO's own turn speeds come
     # from a 5.5 m/s^2 lateral limit, ~7 m/s in town corners, faster than a careful driver)
     autopilot_turn_speed_mps: float = 15.0 / 3.6
+    # ... and outside those turns no faster than sqrt(a * R) in a curve of radius R ahead, though never below the
+    # turn speed (0 = off, SUMO's own: the default until measured). SUMO drives town01's corner curves (lane
+    # centre R ~ 4 m, no junction, FOLLOW) at the 25 km/h cruise speed; the teachers' departures from the road
+    # cluster there (docs/RESULTS.md, session 12)
+    autopilot_curve_accel_mps2: float = 0.0
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "ego_driver", choose("ego driver", self.ego_driver, EGO_DRIVERS))
@@ -103,6 +108,8 @@ class World:
         self.ego_driver = self.cfg.ego_driver
         self.weather = weather or self.cfg.weather
         self.route = route if route is not None else random_route(self.roadmap, self.rng)
+        a = self.cfg.autopilot_curve_accel_mps2
+        self._curve_speed = curve_speed_profile(self.route, a) if a > 0 else None
         args = ["-n", str(self.town.net_path), "-a", str(additional_file(cache_dir())),
                 "--step-length", str(CONTROL_DT_S), "--seed", str(int(seed) % 2**31), "--time-to-teleport", "-1",
                 "--no-warnings", "--no-step-log", "--collision.action", "warn", "--device.rerouting.probability", "0"]
@@ -263,9 +270,12 @@ class World:
         return events
 
     def _limit_autopilot_speed(self, s_m: float) -> None:
-        """Cruise limit, lowered to the turn speed from a turn's command to the junction's end."""
+        """Cruise limit, lowered to the turn speed from a turn's command to the junction's end, else to the
+        curve speed ahead."""
         turning = self.route.command_at(s_m, hold_m=0.0) in (Command.LEFT, Command.RIGHT)
         limit = self.cfg.autopilot_turn_speed_mps if turning else self.cfg.autopilot_max_speed_mps
+        if not turning and self._curve_speed is not None:
+            limit = min(limit, max(self.cfg.autopilot_turn_speed_mps, curve_speed_at(self._curve_speed, s_m)))
         if self._speed > limit:  # faster (the agent drove until now): brake at the vehicle type's rate, no jump
             limit = max(limit, self._speed - AUTOPILOT_DECEL_MPS2 * CONTROL_DT_S)
         if limit != self._autopilot_limit_mps:

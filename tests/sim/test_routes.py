@@ -69,3 +69,24 @@ def test_a_held_command_ends_where_the_next_junctions_command_begins():
     assert route.command_at(23.5) == Command.RIGHT  # ... only until the next junction's command begins
     assert route.command_at(near + 10.0 + COMMAND_HOLD_M - 0.5) == Command.RIGHT
     assert route.command_at(near + 10.0 + COMMAND_HOLD_M + 0.5) == Command.FOLLOW
+
+
+def test_curve_speed_profile_of_a_quarter_circle():
+    from lbc.sim.routes import CURVE_LATERAL_ACCEL_MPS2, CURVE_LOOKAHEAD_M, Route, curve_speed_at, curve_speed_profile
+
+    radius = 10.0
+    arc = np.linspace(0.0, np.pi / 2, 33)
+    xy = np.concatenate([np.stack([np.arange(-30.0, 0.0), np.zeros(30)], axis=1),  # east for 30 m ...
+                         np.stack([radius * np.sin(arc), radius - radius * np.cos(arc)], axis=1),  # ... left on R 10 m
+                         np.stack([np.full(30, radius), radius + np.arange(1.0, 31.0)], axis=1)])  # ... north 30 m
+    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))])
+    route = Route(("e",), ("e_0",), xy, s, (), 0.0, float(s[-1]))
+    profile = curve_speed_profile(route)
+    assert len(profile) == int(route.length_m) + 1
+    curve_start = 30.0
+    assert np.isinf(curve_speed_at(profile, curve_start - CURVE_LOOKAHEAD_M - 5.0))  # straight, curve out of sight
+    assert np.isinf(curve_speed_at(profile, route.length_m - 5.0))
+    slowest = float(profile.min())
+    assert slowest == pytest.approx(np.sqrt(CURVE_LATERAL_ACCEL_MPS2 * radius), rel=0.05)
+    assert curve_speed_at(profile, curve_start - 5.0) == pytest.approx(slowest, rel=0.05)  # slow before it
+    assert curve_speed_at(profile, -3.0) == profile[0] and curve_speed_at(profile, 1e6) == profile[-1]

@@ -143,6 +143,35 @@ def test_autopilot_completes_route_on_town01():
     assert abs(world.applied.steer) <= 1.0
 
 
+@pytest.mark.parametrize("curve_accel", [2.0, 0.0])
+def test_autopilot_slows_for_a_corner_curve(curve_accel):
+    from lbc.sim.routes import curve_speed_at, curve_speed_profile
+
+    world = World(WorldConfig(town="town01", traffic=TrafficConfig("empty"), ego_driver="autopilot",
+                              autopilot_curve_accel_mps2=curve_accel))
+    route = shortest_route(world.roadmap, "a1a0", "a0b0")  # the corner at a0: a curve, no junction turn (FOLLOW)
+    profile = curve_speed_profile(route, 2.0)
+    curve_from_m = float(np.flatnonzero(np.isfinite(profile))[0])  # where the curve comes into sight
+    world.reset(seed=0, route=route)
+    in_curve = []
+    for _ in range(600):
+        ev = world.step()
+        s = world.tracker.s_m
+        if s > curve_from_m + 8.0 and np.isfinite(curve_speed_at(profile, s)):  # braked for it by then
+            in_curve.append((world.speed_mps, curve_speed_at(profile, s)))
+        if ev.arrived:
+            break
+    world.close()
+    assert ev.arrived and in_curve
+    speeds, limits = np.array(in_curve).T
+    if curve_accel:  # the lane centre turns on R ~ 4 m: sqrt(2 m/s^2 * 4 m) < 15 km/h, so the turn speed
+        turn = world.cfg.autopilot_turn_speed_mps
+        assert (speeds <= np.maximum(limits, turn) + 0.05).all()
+        assert speeds[limits < turn].max() <= turn + 0.05
+    else:
+        assert speeds.max() > 6.0  # SUMO's own: the 25 km/h cruise speed through the corner
+
+
 def test_autopilot_completes_route_on_carla_town01():
     world, arrived = _autopilot_completes(str(carla_net("Town01")), seed=5)
     assert arrived
