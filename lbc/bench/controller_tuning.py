@@ -15,6 +15,7 @@ from lbc.agents.control import (N_WAYPOINTS, PRIVILEGED_CONTROLLER, WAYPOINT_GAP
 from lbc.geometry import world_to_ego
 from lbc.sim.routes import Command, Route, curve_speed_at, curve_speed_profile, random_route
 
+
 def ideal_speed_mps(route: Route, s_m: float, cruise_mps: float) -> float:
     """Cruise speed, lowered to the curve speed (``lbc/sim/routes.py: curve_speed_profile``) ahead."""
     return min(cruise_mps, curve_speed_at(curve_speed_profile(route), s_m))
