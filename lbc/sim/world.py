@@ -18,7 +18,8 @@ from lbc.sim.autopilot import PedestrianGuard
 from lbc.sim.ego import Control, VehicleModel, control_from_motion, step_bicycle
 from lbc.sim.events import Collision, ContactTracker, RedLightViolation, find_contacts, static_contacts
 from lbc.sim.roadmap import CAR_CLASS, RoadMap, load_roadmap
-from lbc.sim.routes import Command, Route, RouteTracker, curve_speed_at, curve_speed_profile, random_route
+from lbc.sim.routes import (CURVE_LATERAL_ACCEL_MPS2, Command, Route, RouteTracker, curve_speed_at,
+                             curve_speed_profile, random_route)
 from lbc.sim.snapshot import SIGNAL_RED, SIGNAL_STATE_CODES, EgoState, WorldSnapshot
 from lbc.sim.towns import Town, cache_dir, resolve_town
 from lbc.sim.traffic import (PEDESTRIAN_LENGTH_M, PEDESTRIAN_WIDTH_M, Population, TrafficConfig, additional_file,
@@ -62,10 +63,10 @@ class WorldConfig:
     # from a 5.5 m/s^2 lateral limit, ~7 m/s in town corners, faster than a careful driver)
     autopilot_turn_speed_mps: float = 15.0 / 3.6
     # ... and outside those turns no faster than sqrt(a * R) in a curve of radius R ahead, though never below the
-    # turn speed (0 = off, SUMO's own: the default until measured). SUMO drives town01's corner curves (lane
-    # centre R ~ 4 m, no junction, FOLLOW) at the 25 km/h cruise speed; the teachers' departures from the road
-    # cluster there (docs/RESULTS.md, session 12)
-    autopilot_curve_accel_mps2: float = 0.0
+    # turn speed (0 = off: SUMO's own). SUMO drove town01's corner curves (lane centre R ~ 4 m, no junction,
+    # FOLLOW) at the 25 km/h cruise speed, where the teachers' departures from the road clustered; a teacher of
+    # this expert completed 67 / 75 routes, none leaving the road there (docs/RESULTS.md, session 12)
+    autopilot_curve_accel_mps2: float = CURVE_LATERAL_ACCEL_MPS2
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "ego_driver", choose("ego driver", self.ego_driver, EGO_DRIVERS))
