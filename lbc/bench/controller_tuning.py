@@ -16,17 +16,22 @@ from lbc.geometry import world_to_ego
 from lbc.sim.routes import Command, Route, curve_speed_at, curve_speed_profile, random_route
 
 
-def ideal_speed_mps(route: Route, s_m: float, cruise_mps: float) -> float:
-    """Cruise speed, lowered to the curve speed (``lbc/sim/routes.py: curve_speed_profile``) ahead."""
-    return min(cruise_mps, curve_speed_at(curve_speed_profile(route), s_m))
+def ideal_speed_mps(route: Route, s_m: float, cruise_mps: float, profile: np.ndarray | None = None) -> float:
+    """Cruise speed, lowered to the curve speed ahead (``profile``: the route's ``curve_speed_profile``, made
+    here when not given)."""
+    return min(cruise_mps, curve_speed_at(curve_speed_profile(route) if profile is None else profile, s_m))
 
 
-def ideal_waypoints(route: Route, s_m: float, pose: tuple[float, float, float], cruise_mps: float) -> np.ndarray:
-    """Ego-frame waypoints (K, 2) an ideal driver at ``s_m`` would reach every 0.5 s."""
+def ideal_waypoints(route: Route, s_m: float, pose: tuple[float, float, float], cruise_mps: float,
+                    profile: np.ndarray | None = None) -> np.ndarray:
+    """Ego-frame waypoints (K, 2) an ideal driver at ``s_m`` would reach every 0.5 s (``profile`` as for
+    :func:`ideal_speed_mps`)."""
+    if profile is None:
+        profile = curve_speed_profile(route)
     s, pts = s_m, []
     end_yaw = route.point_at(route.length_m)[2]
     for _ in range(N_WAYPOINTS):
-        s += ideal_speed_mps(route, s, cruise_mps) * WAYPOINT_GAP_S
+        s += ideal_speed_mps(route, s, cruise_mps, profile) * WAYPOINT_GAP_S
         beyond = max(s - route.length_m, 0.0)  # drive on past the goal, straight ahead
         x, y, _ = route.point_at(s)
         pts.append((x + beyond * math.cos(end_yaw), y + beyond * math.sin(end_yaw)))
@@ -46,9 +51,10 @@ def score(cfg: ControllerConfig, routes: Iterable[Route], world, cruise_mps: flo
     for i, route in enumerate(routes):
         world.reset(seed=i, route=route)
         ctl = WaypointController(cfg)
+        profile = curve_speed_profile(route)  # once per route, not per step
         for _ in range(max_steps):
             snap = world.snapshot()
-            wp = ideal_waypoints(route, world.tracker.s_m, snap.ego.pose, cruise_mps)
+            wp = ideal_waypoints(route, world.tracker.s_m, snap.ego.pose, cruise_mps, profile)
             ev = world.step(ctl.step(wp, snap.command, snap.ego.speed_mps))
             lateral.append(abs(world.tracker.project(world.snapshot().ego.pose[:2])[1]))
             if any(c.other == "off_road" for c in ev.collisions):

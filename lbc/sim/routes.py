@@ -9,6 +9,7 @@ from enum import IntEnum
 import numpy as np
 
 from lbc.errors import LbcError
+from lbc.geometry import wrap_angle
 from lbc.sim.roadmap import CAR_CLASS, RoadMap
 
 
@@ -116,7 +117,7 @@ def curve_speed_profile(route: Route, lateral_accel_mps2: float = CURVE_LATERAL_
     seg = np.clip(np.searchsorted(route.s_m, np.minimum(at, route.length_m), side="right") - 1, 0, len(seg_yaw) - 1)
     yaw = seg_yaw[seg]
     w = int(CURVATURE_WINDOW_M)
-    curvature = np.abs(np.angle(np.exp(1j * (yaw[w:] - yaw[:-w])))) / CURVATURE_WINDOW_M
+    curvature = np.abs(wrap_angle(yaw[w:] - yaw[:-w])) / CURVATURE_WINDOW_M
     ahead = np.lib.stride_tricks.sliding_window_view(curvature, int(CURVE_LOOKAHEAD_M)).max(axis=1)
     n = int(math.floor(route.length_m)) + 1
     with np.errstate(divide="ignore"):
