@@ -72,7 +72,9 @@ def bev_record(cfg: BevConfig = BevConfig()) -> dict[str, Any]:
 def check_bev_record(record: dict[str, Any] | None, what: str, fix: str) -> None:
     """One clear error when ``what`` was made with another BEV than this lbc renders (``None``: not recorded,
     :data:`UNRECORDED_BEV`)."""
-    then = bev_record(UNRECORDED_BEV) if record is None else dict(record)
+    then = bev_record(UNRECORDED_BEV) if record is None else record
+    if not isinstance(then, dict):
+        raise LbcError(f"{what} holds an unreadable BEV record ({then!r}); {fix}")
     now = bev_record()
     diff = sorted(k for k in set(then) | set(now) if then.get(k) != now.get(k))
     if diff:

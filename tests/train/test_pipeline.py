@@ -137,6 +137,9 @@ def test_bad_inputs_are_clear(chain, tmp_path):
     (old_data / "dataset.json").write_text(json.dumps(manifest))
     with pytest.raises(LbcError, match=r"was made with another BEV \(pedestrian_sweep_s 0.0 there, 2.0 now\); collect"):
         train_privileged(SMOKE, old_data, tmp_path / "o4", workers=0, progress=False)
+    (old_data / "dataset.json").write_text(json.dumps({**manifest, "bev": "junk"}))
+    with pytest.raises(LbcError, match=r"holds an unreadable BEV record \('junk'\); collect"):
+        train_privileged(SMOKE, old_data, tmp_path / "o5", workers=0, progress=False)
     payload = load_checkpoint(root / "priv" / "model.pt")
     del payload["bev"]
     torch.save(payload, tmp_path / "old_teacher.pt")
