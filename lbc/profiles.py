@@ -70,6 +70,9 @@ class TrainConfig:
     # privileged stage: frames where the expert moves with a pedestrian on its path ahead
     # (``lbc/data/dataset.py: pedestrian_frames``) are drawn this many times as often; multiplies with the others
     pedestrian_weight: float = 1.0
+    # privileged stage: STRAIGHT passages while moving (``lbc/data/dataset.py: straight_frames``) are drawn this
+    # many times as often; multiplies with the others
+    straight_weight: float = 1.0
     # camera stages: share of the draws that take a frame's side view (if it has one) instead of its own image
     side_view_share: float = 0.0
     # camera stages: share of the training draws whose speed input is replaced by 0 (standstill) while the teacher

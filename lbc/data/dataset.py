@@ -216,6 +216,14 @@ def junction_frames(ds: "DrivingFrames") -> np.ndarray:
                          & (ep["speed_mps"][t] > MOVING_MPS))
 
 
+def straight_frames(ds: "DrivingFrames") -> np.ndarray:
+    """Which samples of ``ds`` are STRAIGHT passages while the car moves: 3 % of the cpu data's frames against
+    10 % for each turn (town01 asks STRAIGHT only through the top of a T), and the branch that a teacher
+    followed into a left turn in 5 of its 8 failures (docs/RESULTS.md, session 13)."""
+    return _flag_samples(ds, lambda ep, t: (ep["command"][t] == int(Command.STRAIGHT))
+                         & (ep["speed_mps"][t] > MOVING_MPS))
+
+
 def _flag_samples(ds: "DrivingFrames", flag) -> np.ndarray:
     """``flag(episode, frames) -> bool array`` evaluated for every sample of ``ds``, in sample order."""
     pairs = ds.index.pairs

@@ -14,7 +14,7 @@ import torch
 from lbc.agents.models import select_branch
 from lbc.agents.projection import ego_to_crop_norm
 from lbc.data.dataset import (DrivingFrames, junction_frames, load_episodes, pedestrian_frames, slowing_frames,
-                              split_by_episode)
+                              split_by_episode, straight_frames)
 from lbc.profiles import Profile
 from lbc.train.common import (build_net, epoch_batches, fit, make_loader, model_payload, pick_device, prepare_out,
                               save_checkpoint, seed_everything, tensorboard, to_device)
@@ -61,10 +61,11 @@ def train_privileged(profile: Profile, data: Path, out: Path, seed: int = 0, wor
                                                                {"val_loss": val_loss, "step": step}))
 
     weights = None
-    if cfg.junction_weight != 1.0 or cfg.slowing_weight != 1.0 or cfg.pedestrian_weight != 1.0:
+    draw_weights = ((junction_frames, cfg.junction_weight), (slowing_frames, cfg.slowing_weight),
+                    (pedestrian_frames, cfg.pedestrian_weight), (straight_frames, cfg.straight_weight))
+    if any(weight != 1.0 for _, weight in draw_weights):
         weights = np.ones(len(train_ds))
-        for flags, weight in ((junction_frames, cfg.junction_weight), (slowing_frames, cfg.slowing_weight),
-                              (pedestrian_frames, cfg.pedestrian_weight)):
+        for flags, weight in draw_weights:
             if weight != 1.0:
                 weights *= np.where(flags(train_ds), weight, 1.0)
     result = fit(net, opt, train_ds, cfg, weights=weights, seed=seed, workers=workers, progress=progress, desc="privileged",

@@ -2,7 +2,7 @@ import numpy as np
 
 from lbc.data.dataset import (FUTURE_FRAMES, PATH_AHEAD_M, PATH_HALF_WIDTH_M, STANDSTILL_KEEP_EVERY, DrivingFrames,
                               FrameIndex, junction_frames, path_ahead, pedestrian_frames, pedestrian_on_path,
-                              slowing_frames)
+                              slowing_frames, straight_frames)
 from lbc.data.episodes import Episode, EpisodeWriter
 from lbc.sensors.bev import BEV_CHANNELS, ego_to_bev_pixel
 
@@ -46,6 +46,20 @@ def test_junction_frames_are_moving_frames_with_a_junction_command(tmp_path):
     expect = np.array([commands[t] != 4 and speeds[t] > 0.5 for t in frames])
     assert np.array_equal(flags, expect)
     assert flags.any() and not flags.all()
+
+
+def test_straight_frames_are_moving_frames_with_the_straight_command(tmp_path):
+    from lbc.profiles import PROFILES
+
+    speeds = [5.0] * 40 + [0.0] * 30 + [5.0] * 40 + [4.0] * 50  # wait at a light, go straight, then turn
+    commands = [4] * 30 + [3] * 70 + [4] * 20 + [2] * 40
+    ep = _episode(tmp_path, speeds, commands)
+    ds = DrivingFrames([ep], PROFILES["smoke"], bev=False, rgb=False, need_future=True)
+    flags = straight_frames(ds)
+    frames = ds.index.pairs[:, 1]
+    assert np.array_equal(flags, np.array([commands[t] == 3 and speeds[t] > 0.5 for t in frames]))
+    assert flags.any() and not flags[frames >= 110].any()  # the RIGHT turn is a junction frame, not a straight one
+    assert junction_frames(ds)[frames >= 120].all()
 
 
 def test_slowing_frames_are_the_expert_braking_from_speed(tmp_path):
