@@ -13,7 +13,6 @@ from dataclasses import asdict, dataclass
 from multiprocessing import get_context
 from pathlib import Path
 
-import numpy as np
 from tqdm import tqdm
 
 from lbc.bench.records import (CONFIG_FILE, EPISODES_FILE, EpisodeRecord, append_record, episode_key, read_records)
@@ -150,14 +149,7 @@ class EpisodeRunner:
             distance_m=round(info["distance_m"], 2), route_length_m=round(route.length_m, 2),
             route_completion=round(info["route_completion"], 4), steps=steps,
             wall_s=round(time.perf_counter() - start, 2), collisions=collisions, red_lights=red_lights,
-            error="SUMO lost the ego" if failure == "error" else None, end_off_route_m=self._off_route_m())
-
-    def _off_route_m(self) -> float:
-        """How far the ego is from its route now (searched near its last route position)."""
-        world = self.env.world
-        s = world.tracker.s_m
-        _, off = world.route.project_points(np.asarray(world.snapshot().ego.pose[:2])[None], s - 10.0, s + 30.0)
-        return round(float(off[0]), 2)
+            error="SUMO lost the ego" if failure == "error" else None, end_off_route_m=round(info["off_route_m"], 2))
 
 
 _RUNNER: EpisodeRunner | None = None

@@ -173,6 +173,7 @@ class UrbanDriveEnv(gym.Env):
             "distance_m": self.world.distance_m,
             "route_completion": events.route_completion,
             "distance_to_goal_m": events.distance_to_goal_m,
+            "off_route_m": events.off_route_m,
             "command": int(events.command),
             "applied_control": obs["applied_control"].tolist(),
         }

@@ -27,6 +27,7 @@ COMMAND_LOOKAHEAD_M = 15.0  # a junction's command is given from this far before
 # FOLLOW branch asked there (mid-turn) steered the session-10 teacher into cars standing in the oncoming lane
 # (docs/RESULTS.md, session 10)
 COMMAND_HOLD_M = 8.0
+OFF_ROUTE_M = 4.0  # further than this from its route, a car took a wrong way: its route's commands no longer apply
 _DIRECTION_COMMANDS = {"s": Command.STRAIGHT, "l": Command.LEFT, "L": Command.LEFT, "t": Command.LEFT,
                        "r": Command.RIGHT, "R": Command.RIGHT}
 

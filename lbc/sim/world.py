@@ -85,6 +85,7 @@ class StepEvents:
     distance_to_goal_m: float
     command: Command
     ego_lost: bool = False
+    off_route_m: float = 0.0  # the ego's distance from its route (further than OFF_ROUTE_M: it took a wrong way)
 
 
 class World:
@@ -252,7 +253,7 @@ class World:
         self.step_count += 1
         lost = self._read_state()
         prev_s = self.tracker.s_m
-        s_now, _ = self.tracker.project(self._pose[:2])  # once per step: events and the guard share it
+        s_now, off_route_m = self.tracker.project(self._pose[:2])  # once per step: events and the guard share it
         if self.ego_driver == "autopilot" and not lost:
             self._limit_autopilot_speed(s_now)
             if self.step_count % GUARD_EVERY_STEPS == 0:
@@ -264,7 +265,7 @@ class World:
             self.applied = control_from_motion(prev_speed, self._speed, yaw_rate, self.cfg.vehicle, CONTROL_DT_S)
         step_m = math.dist(prev_xy, self._pose[:2])
         self.distance_m += step_m
-        events = self._events(step_m, lost, prev_s, s_now)
+        events = self._events(step_m, lost, prev_s, s_now, off_route_m)
         if self.step_count % REPLENISH_EVERY_STEPS == 0:
             self.population.clear_jams(EGO_ID)
             self.population.replenish(self._pose[:2], EGO_ID)
@@ -327,7 +328,7 @@ class World:
         m = self.cfg.vehicle
         return np.array([*self._pose, m.length_m, m.width_m, self._speed])
 
-    def _events(self, step_m: float, lost: bool, prev_s: float, s: float) -> StepEvents:
+    def _events(self, step_m: float, lost: bool, prev_s: float, s: float, off_route_m: float) -> StepEvents:
         """Events of the step during which the ego's route position moved from ``prev_s`` to ``s``."""
         route, t = self.route, self.time_s
         ego_row = self._ego_row()
@@ -346,7 +347,7 @@ class World:
         to_goal = math.dist(self._pose[:2], route.goal_xy)
         arrived = to_goal <= ARRIVAL_RADIUS_M and s >= route.length_m - 2 * ARRIVAL_RADIUS_M
         return StepEvents(collisions, tuple(red), arrived, step_m, s, min(s / max(route.length_m, 1e-6), 1.0),
-                          to_goal, route.command_at(s + half), lost)
+                          to_goal, route.command_at(s + half), lost, off_route_m)
 
     # ----------------------------------------------------------------- views
     @property

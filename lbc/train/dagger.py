@@ -43,7 +43,7 @@ def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, bu
     from tqdm import tqdm
 
     from lbc.env.urban import EnvConfig, UrbanDriveEnv
-    from lbc.sim.routes import random_route
+    from lbc.sim.routes import OFF_ROUTE_M, random_route
     from lbc.sim.traffic import TrafficConfig
     from lbc.sim.world import WorldConfig
 
@@ -52,7 +52,7 @@ def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, bu
     env = UrbanDriveEnv(EnvConfig(world=WorldConfig(town=town, traffic=TrafficConfig(cfg.traffic)),
                                   sensors=("bev", "rgb"), camera=profile.camera))
     ep_root = buffer / "episodes"
-    frames, collisions, k = 0, 0, 0
+    frames, collisions, off_route, k = 0, 0, 0, 0
     bar = tqdm(total=cfg.frames_per_iteration, disable=not progress, desc=f"dagger rollout {iteration + 1}")
     try:
         while frames < cfg.frames_per_iteration:
@@ -81,6 +81,10 @@ def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, bu
                     collisions += 1
                     end = "collision"
                     break
+                if info["off_route_m"] > OFF_ROUTE_M:  # a wrong way: the route's commands no longer apply
+                    off_route += 1
+                    end = "off_route"
+                    break
                 if (terminated or truncated or frames + len(writer) >= cfg.frames_per_iteration
                         or (cfg.max_episode_frames is not None and len(writer) >= cfg.max_episode_frames)):
                     end = "arrived" if info["arrived"] else "timeout"
@@ -95,7 +99,8 @@ def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, bu
     finally:
         bar.close()
         env.close()
-    return {"iteration": iteration, "frames": frames, "episodes": k, "collisions": collisions, "student_share": p}
+    return {"iteration": iteration, "frames": frames, "episodes": k, "collisions": collisions, "off_route": off_route,
+            "student_share": p}
 
 
 def bound_buffer(buffer: Path, max_frames: int) -> int:
@@ -199,6 +204,7 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
         stats.update(train_steps=result["steps"], val_loss=result["val_loss"], samples_per_s=result["samples_per_s"])
         history.append(stats)
         log.add_scalar("dagger/collisions", stats["collisions"], it)
+        log.add_scalar("dagger/off_route", stats["off_route"], it)
         save_checkpoint(out / "model.pt", model_payload("camera", profile, student_net, "dagger",
                                                         {"iteration": it + 1, "history": history}))
         save_checkpoint(out / "last.pt", {"model": student_net.state_dict(), "optimizer": opt.state_dict(),

@@ -33,6 +33,7 @@ from lbc.errors import LbcError
 from lbc.geometry import CONTROL_DT_S, world_to_ego, wrap_angle
 from lbc.profiles import Profile
 from lbc.sensors.weather import TRAIN_WEATHERS
+from lbc.sim.routes import OFF_ROUTE_M
 from lbc.train.common import (build_net, fit, group_share_weights, load_checkpoint, model_payload, pick_device,
                               prepare_out, save_checkpoint, seed_everything, tensorboard)
 from lbc.train.dagger import bound_buffer
@@ -41,7 +42,6 @@ from lbc.train.privileged import mean_loss, privileged_loss
 ROUTE_LABEL_MAX_OFFSET_M = 1.5  # agent-driven frames get a route label when this close to the route ...
 ROUTE_LABEL_MAX_HEADING_RAD = math.radians(30.0)  # ... and heading this close to it
 LABEL_GRID_M = 0.2
-OFF_ROUTE_M = 4.0  # further than this from the route: the agent took a wrong way, the episode ends
 NO_PROGRESS_S = 30.0  # an episode that gains no route length for this long ends
 DROP_BEFORE_COLLISION = 5
 
@@ -146,7 +146,6 @@ def record_recovery_episode(job: RecoveryJob) -> dict:
             s_m = world.tracker.s_m
             if s_m > best_s + 1.0:
                 best_s, best_step = s_m, n_steps
-            _, off = world.route.project_points(np.asarray(obs["pose"][:2])[None], s_m - 10.0, s_m + 20.0)
             if info["collisions"]:
                 writer.drop_last(DROP_BEFORE_COLLISION)
                 del expert_steps[-DROP_BEFORE_COLLISION:], has_label[-DROP_BEFORE_COLLISION:]
@@ -155,7 +154,7 @@ def record_recovery_episode(job: RecoveryJob) -> dict:
                 end = "ego_lost"
             elif terminated and info["arrived"]:
                 end = "arrived"
-            elif float(off[0]) > OFF_ROUTE_M:
+            elif info["off_route_m"] > OFF_ROUTE_M:
                 end = "off_route"
             elif (n_steps - best_step) * CONTROL_DT_S > NO_PROGRESS_S:
                 end = "no_progress"

@@ -235,10 +235,11 @@ def test_autopilot_takes_over_and_hands_back():
     world = World(WorldConfig(town="town01", traffic=TrafficConfig("empty")))
     world.reset(seed=4)
     for _ in range(60):  # the agent drives off the centre line
-        world.step(Control(steer=0.02, throttle=0.4))
+        events = world.step(Control(steer=0.02, throttle=0.4))
     _, off_before = world.route.project_points(np.array([world._pose[:2]]), world.tracker.s_m - 5, world.tracker.s_m + 5)
     speed_before = world.speed_mps
     assert off_before[0] > 0.3 and speed_before > 3.0
+    assert abs(events.off_route_m - off_before[0]) < 1e-6  # the step reports how far off its route the car is
     world.set_ego_driver("autopilot")
     world.step()
     assert world.ego_driver == "autopilot" and abs(world.speed_mps - speed_before) < 0.5

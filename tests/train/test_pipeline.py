@@ -174,3 +174,28 @@ def test_dagger_cuts_episodes_and_trains_the_set_draws_with_the_buffer_share(cha
     assert hist["frames"] == sum(sizes) == dagger.frames_per_iteration
     assert len(sizes) >= 3 and max(sizes) <= 10  # 30 frames in episodes of at most 10
     assert hist["train_steps"] == 16 // SMOKE.distill.batch_size
+
+
+def test_dagger_rollout_ends_an_episode_where_the_car_leaves_its_route(chain, tmp_path):
+    """A student that drifts left leaves its route within seconds; past OFF_ROUTE_M the route's commands no longer
+    say where to go, so the teacher's labels would be for a command that does not apply: the episode ends."""
+    import dataclasses
+
+    from lbc.agents.registry import make_agent
+    from lbc.sim.routes import OFF_ROUTE_M
+    from lbc.train.dagger import rollout
+
+    class DriftLeft:
+        def reset(self) -> None:
+            pass
+
+        def act(self, obs) -> list[float]:
+            return [0.15, 0.4, 0.0]  # steer, throttle, brake
+
+    profile = dataclasses.replace(SMOKE, dagger=dataclasses.replace(SMOKE.dagger, frames_per_iteration=120))
+    teacher = make_agent("privileged", chain["root"] / "priv" / "model.pt")
+    stats = rollout(DriftLeft(), teacher, profile, tmp_path, 60, "town01", 0, False)  # the student drives 98 %
+    metas = [json.loads((e / "meta.json").read_text()) for e in sorted((tmp_path / "episodes").glob("ep_060_*"))]
+    assert stats["off_route"] >= 1 and stats["off_route"] == sum(m["end"] == "off_route" for m in metas)
+    assert all(m["end"] == "off_route" for m in metas[:-1])  # the last one may be cut by the frame budget
+    assert OFF_ROUTE_M == 4.0 and all(m["n_frames"] < 100 for m in metas)  # 4 m off within 10 s
