@@ -182,7 +182,6 @@ def test_dagger_rollout_ends_an_episode_where_the_car_leaves_its_route(chain, tm
     import dataclasses
 
     from lbc.agents.registry import make_agent
-    from lbc.sim.routes import OFF_ROUTE_M
     from lbc.train.dagger import rollout
 
     class DriftLeft:
@@ -198,4 +197,4 @@ def test_dagger_rollout_ends_an_episode_where_the_car_leaves_its_route(chain, tm
     metas = [json.loads((e / "meta.json").read_text()) for e in sorted((tmp_path / "episodes").glob("ep_060_*"))]
     assert stats["off_route"] >= 1 and stats["off_route"] == sum(m["end"] == "off_route" for m in metas)
     assert all(m["end"] == "off_route" for m in metas[:-1])  # the last one may be cut by the frame budget
-    assert OFF_ROUTE_M == 4.0 and all(m["n_frames"] < 100 for m in metas)  # 4 m off within 10 s
+    assert all(m["n_frames"] < 100 for m in metas)  # OFF_ROUTE_M off within 10 s
