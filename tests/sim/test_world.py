@@ -261,16 +261,17 @@ def test_agent_ego_remapped_off_its_route_keeps_driving():
     raised TraCIException ("current edge not found in new route") and ended the run with a traceback."""
     from lbc.agents.control import PRIVILEGED_CONTROLLER, WaypointController
     from lbc.bench.controller_tuning import ideal_waypoints, scaled
-    from lbc.sim.routes import random_route
+    from lbc.sim.routes import curve_speed_profile, random_route
 
     world = World(WorldConfig(town="town01", traffic=TrafficConfig("empty")))
     rng = np.random.default_rng(0)
     route = [random_route(world.roadmap, rng, 300.0, 800.0) for _ in range(6)][5]
     world.reset(seed=5, route=route)
+    profile = curve_speed_profile(route)  # once, as the tuner's score does
     # the controller it was seen with (pursuit from the centre, before session 9): independent of today's defaults
     controller = WaypointController(dataclasses.replace(scaled(PRIVILEGED_CONTROLLER, 1.5, 1.8), pursuit_origin_m=0.0))
     for _ in range(700):  # the remap happened at step 653
         snap = world.snapshot()
-        wp = ideal_waypoints(route, world.tracker.s_m, snap.ego.pose, world.cfg.autopilot_max_speed_mps)
+        wp = ideal_waypoints(route, world.tracker.s_m, snap.ego.pose, world.cfg.autopilot_max_speed_mps, profile)
         ev = world.step(controller.step(wp, snap.command, snap.ego.speed_mps))
         assert not ev.ego_lost

@@ -2,7 +2,7 @@
 
     python docs/results/cpu-session13/camera_snapshot.py CHECKPOINT SEED ROUTE_ID T_S
 """
-import sys, cv2, numpy as np
+import sys, cv2
 from pathlib import Path
 from lbc.bench.runner import BenchmarkConfig, EpisodeRunner, plan, prepare_folder
 ckpt, seed, route_id, t_at = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), float(sys.argv[4])

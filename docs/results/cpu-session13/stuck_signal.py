@@ -4,7 +4,6 @@ signal state of its link there and the distance from the car's front to its stop
     python docs/results/cpu-session13/stuck_signal.py CHECKPOINT SEED ROUTE_ID T_FROM
 """
 import sys
-import numpy as np
 from pathlib import Path
 from lbc.bench.runner import BenchmarkConfig, EpisodeRunner, plan, prepare_folder
 ckpt, seed, route_id, t_from = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), float(sys.argv[4])
