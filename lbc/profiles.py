@@ -49,6 +49,12 @@ class CollectConfig:
     # also render each frame's camera from beside the expert (lbc/data/side_views.py): our autopilot drives
     # the lane centre exactly, so without them the camera stages never see a car off centre
     side_views: bool = True
+    # share of the episodes whose random route asks STRAIGHT at a junction within its first ``straight_within_m``
+    # (our addition; 0 = the official collector's plain random routes). An episode ends after ``max_frames``,
+    # half-way along most routes, and a STRAIGHT passage is short: plain routes gave the cpu teacher 24 STRAIGHT
+    # passages against 66 LEFT and 71 RIGHT, and it turned left at T-junctions asked STRAIGHT (docs/RESULTS.md)
+    straight_route_share: float = 0.0
+    straight_within_m: float = 250.0
 
 
 @dataclass(frozen=True)

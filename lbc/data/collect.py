@@ -29,6 +29,7 @@ from lbc.sensors.weather import TRAIN_WEATHERS, WEATHERS
 
 DROP_BEFORE_COLLISION = 5  # frames kept out of the data before a collision
 SIDE_VIEW_STREAM = 7  # the side views' random stream of an episode: (episode seed, this)
+STRAIGHT_ROUTE_STREAM = 11  # the draw of whether an episode's route must pass a junction straight: (seed, this)
 WEATHER_SPLITS: dict[str, tuple[str, ...]] = {"train": TRAIN_WEATHERS, "all": WEATHERS}
 
 
@@ -59,12 +60,18 @@ class EpisodeJob:
     min_route_m: float
     max_route_m: float
     side_views: bool  # also render a side view per frame (lbc/data/side_views.py)
+    straight_within_m: float | None = None  # the route asks STRAIGHT at a junction within its first this many m
+
+
+def wants_straight_route(seed: int, share: float) -> bool:
+    """Whether the episode of ``seed`` drives a route with an early STRAIGHT passage (``share`` of episodes)."""
+    return share > 0 and np.random.default_rng((seed, STRAIGHT_ROUTE_STREAM)).random() < share
 
 
 def record_expert_episode(job: EpisodeJob) -> dict:
     """Drive one episode with the autopilot and write it; returns a summary (kept or dropped)."""
     from lbc.env.urban import EnvConfig, UrbanDriveEnv
-    from lbc.sim.routes import random_route
+    from lbc.sim.routes import passes_straight_within, random_route
     from lbc.sim.traffic import TrafficConfig
     from lbc.sim.world import WorldConfig
 
@@ -75,7 +82,9 @@ def record_expert_episode(job: EpisodeJob) -> dict:
     start = time.perf_counter()
     writer = None
     try:
-        route = random_route(env.world.roadmap, np.random.default_rng(job.seed), job.min_route_m, job.max_route_m)
+        within = job.straight_within_m
+        route = random_route(env.world.roadmap, np.random.default_rng(job.seed), job.min_route_m, job.max_route_m,
+                             accept=None if within is None else (lambda r: passes_straight_within(r, within)))
         obs, info = env.reset(seed=job.seed, options={"route": route})
         meta = {"kind": "expert", "index": job.index, "seed": job.seed, "town": info["town"], "weather": job.weather,
                 "traffic": job.traffic, "route_edges": list(route.edges), "route_length_m": route.length_m,
@@ -130,7 +139,17 @@ def record_expert_episode(job: EpisodeJob) -> dict:
 def _dataset_manifest(profile: Profile, town: str, weathers: tuple[str, ...], traffic: str, seed: int) -> dict:
     return {"format_version": FORMAT_VERSION, "kind": "expert", "profile": profile.name,
             "camera": dataclasses.asdict(profile.camera), "town": town, "weathers": list(weathers),
-            "traffic": traffic, "seed": seed, "side_views": profile.collect.side_views, "bev": bev_record()}
+            "traffic": traffic, "seed": seed, "side_views": profile.collect.side_views, "bev": bev_record(),
+            "straight_routes": _straight_routes_record(profile)}
+
+
+def _straight_routes_record(profile: Profile) -> dict:
+    c = profile.collect
+    return {"share": c.straight_route_share, "within_m": c.straight_within_m if c.straight_route_share > 0 else None}
+
+
+# what a manifest written before a key existed collected: lbc then had only plain random routes
+_MANIFEST_BEFORE = {"straight_routes": {"share": 0.0, "within_m": None}}
 
 
 def check_manifest(out: Path, manifest: dict) -> None:
@@ -138,6 +157,7 @@ def check_manifest(out: Path, manifest: dict) -> None:
     path = out / "dataset.json"
     old = read_json(path, "delete it (the episodes are kept) or use another --out")
     if old is not None:
+        old = {**_MANIFEST_BEFORE, **old}
         diff = sorted(k for k in manifest if old.get(k) != manifest[k])
         if diff:
             there = ", ".join(f"{k}: {old[k]!r} there, {manifest[k]!r} now" if k in old else
@@ -182,7 +202,9 @@ def collect(out: Path, profile: Profile, *, town: str | None = None, weathers: s
     kept = sum(1 for p in ep_dir.glob("ep_*") if p.is_dir())
     max_index = 3 * target + 10  # stop trying after this many indices (too many dropped)
     jobs = (EpisodeJob(str(ep_dir), i, episode_seed(seed, i), town, weather_list[i % len(weather_list)], traffic,
-                       profile.camera, c.max_frames, c.min_frames, c.min_route_m, c.max_route_m, c.side_views)
+                       profile.camera, c.max_frames, c.min_frames, c.min_route_m, c.max_route_m, c.side_views,
+                       c.straight_within_m if wants_straight_route(episode_seed(seed, i), c.straight_route_share)
+                       else None)
             for i in range(max_index) if done(i) is None)
     frames = 0
     start = time.perf_counter()

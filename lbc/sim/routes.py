@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from enum import IntEnum
 
@@ -247,21 +248,33 @@ def shortest_route(roadmap: RoadMap, start_edge: str, goal_edge: str, start_pos_
     return build_route(roadmap, [e.getID() for e in path], start_pos_m, goal_pos_m)
 
 
+def passes_straight_within(route: Route, within_m: float) -> bool:
+    """Whether ``route`` asks STRAIGHT at a junction whose stop line lies within its first ``within_m``."""
+    return any(j.command == Command.STRAIGHT and j.s_entry_m <= within_m for j in route.junctions)
+
+
 def random_route(roadmap: RoadMap, rng: np.random.Generator, min_length_m: float = 200.0,
-                 max_length_m: float = 800.0, tries: int = 200) -> Route:
-    """A random route whose length lies in [min_length_m, max_length_m] (seeded by ``rng``)."""
+                 max_length_m: float = 800.0, tries: int = 200,
+                 accept: Callable[[Route], bool] | None = None) -> Route:
+    """A random route whose length lies in [min_length_m, max_length_m] (seeded by ``rng``) and, when ``accept``
+    is given, that ``accept`` takes (else, after ``tries``, the nearest in length among those it takes, then any)."""
     edges = [e.getID() for e in roadmap.car_edges if e.getLength() > 12.0]
-    best = None
+    best, best_taken = None, None
     for _ in range(tries):
         a, b = rng.choice(len(edges), size=2, replace=False)
         try:
             route = shortest_route(roadmap, edges[a], edges[b])
         except LbcError:
             continue
-        if min_length_m <= route.length_m <= max_length_m:
+        taken = accept is None or accept(route)
+        if taken and min_length_m <= route.length_m <= max_length_m:
             return route
         if best is None or abs(route.length_m - min_length_m) < abs(best.length_m - min_length_m):
             best = route
+        if taken and (best_taken is None
+                      or abs(route.length_m - min_length_m) < abs(best_taken.length_m - min_length_m)):
+            best_taken = route
+    best = best_taken or best
     if best is None:
         raise LbcError(f"no drivable route found in {roadmap.net_path.name}")
     return best
