@@ -1,5 +1,6 @@
 """Expert collection on real SUMO (smoke profile): validity, resume after a kill, settings guard."""
 
+import dataclasses
 import json
 import math
 import signal
@@ -10,7 +11,7 @@ import time
 import numpy as np
 import pytest
 
-from lbc.data.collect import collect
+from lbc.data.collect import collect, episode_seed, wants_straight_route
 from lbc.data.dataset import load_episodes
 from lbc.errors import LbcError
 from lbc.profiles import get_profile
@@ -57,3 +58,22 @@ def test_refuses_to_mix_settings(tmp_path):
     collect(tmp_path, SMOKE, episodes=1, progress=False)
     with pytest.raises(LbcError, match="collected with other settings"):
         collect(tmp_path, SMOKE, episodes=1, traffic="dense", progress=False)
+    straight = dataclasses.replace(SMOKE, collect=dataclasses.replace(SMOKE.collect, straight_route_share=0.5))
+    with pytest.raises(LbcError, match="straight_routes"):
+        collect(tmp_path, straight, episodes=1, progress=False)
+
+
+def test_a_dataset_from_before_the_straight_routes_record_still_resumes(tmp_path):
+    collect(tmp_path, SMOKE, episodes=1, progress=False)
+    manifest = json.loads((tmp_path / "dataset.json").read_text())
+    del manifest["straight_routes"]  # as lbc wrote it before the record existed: plain random routes
+    (tmp_path / "dataset.json").write_text(json.dumps(manifest))
+    assert collect(tmp_path, SMOKE, episodes=1, progress=False)["episodes"] == 1
+
+
+def test_a_share_of_the_episodes_asks_for_a_straight_route():
+    seeds = [episode_seed(0, i) for i in range(400)]
+    assert not any(wants_straight_route(s, 0.0) for s in seeds)
+    assert all(wants_straight_route(s, 1.0) for s in seeds)
+    assert 0.2 < np.mean([wants_straight_route(s, 0.3) for s in seeds]) < 0.4
+    assert [wants_straight_route(s, 0.3) for s in seeds] == [wants_straight_route(s, 0.3) for s in seeds]
