@@ -270,8 +270,8 @@ def _run_parallel(cfg: BenchmarkConfig, todo: list[EpisodeSpec], workers: int, f
     pending = list(todo)
     while pending:
         retry: list[EpisodeSpec] = []
-        with ProcessPoolExecutor(workers, mp_context=get_context("spawn"), initializer=_init_worker,
-                                 initargs=(cfg,)) as pool:
+        pool = ProcessPoolExecutor(workers, mp_context=get_context("spawn"), initializer=_init_worker, initargs=(cfg,))
+        try:
             futures = {pool.submit(_run_in_worker, s): s for s in pending}
             for fut in as_completed(futures):
                 spec = futures[fut]
@@ -283,4 +283,18 @@ def _run_parallel(cfg: BenchmarkConfig, todo: list[EpisodeSpec], workers: int, f
                         finish(_error_record(cfg, spec, town_name, exc))
                     else:
                         retry.append(spec)
+        except BaseException:  # interrupted (Ctrl-C, `kill`): stop the workers' episodes too, keep what is written
+            _stop_workers(pool)
+            raise
+        pool.shutdown()
         pending = retry
+
+
+def _stop_workers(pool: ProcessPoolExecutor) -> None:
+    """Terminate a pool's worker processes now (``shutdown`` alone waits for their running episodes)."""
+    processes = list((getattr(pool, "_processes", None) or {}).values())  # no public handle before Python 3.14
+    pool.shutdown(wait=False, cancel_futures=True)
+    for proc in processes:
+        proc.terminate()
+    for proc in processes:
+        proc.join(timeout=10)

@@ -111,6 +111,56 @@ def test_resume_after_kill_never_double_counts(tmp_path):
     assert json.loads(r.stdout)["new_episodes"] == 5 - before
 
 
+def _pool_workers(pid: int) -> list[int]:
+    """The multiprocessing pool workers among a process's children (Linux /proc)."""
+    try:
+        children = open(f"/proc/{pid}/task/{pid}/children").read().split()
+    except OSError:
+        return []
+    workers = []
+    for child in map(int, children):
+        try:
+            cmdline = open(f"/proc/{child}/cmdline", "rb").read()
+        except OSError:
+            continue
+        if b"spawn_main" in cmdline and b"resource_tracker" not in cmdline:
+            workers.append(child)
+    return workers
+
+
+def _alive(pid: int) -> bool:
+    try:
+        state = open(f"/proc/{pid}/stat").read().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return False
+    return state != "Z"
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_sigterm_stops_the_workers_and_keeps_the_records(tmp_path):
+    cmd = [sys.executable, "-m", "lbc.cli", "benchmark", "--agent", "autopilot", "--suite", "corl2017", "--tasks",
+           "straight", "--town", "town02", "--seeds", "1", "--episodes", "6", "--workers", "2", "--out",
+           str(tmp_path), "--quiet"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    episodes = tmp_path / "episodes.jsonl"
+    deadline, workers = time.time() + 180, []
+    while time.time() < deadline and (len(workers) < 2 or not episodes.exists()):
+        workers = _pool_workers(proc.pid) or workers
+        time.sleep(0.05)
+    assert len(workers) == 2, (workers, episodes.exists(), proc.poll())
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130 and err.strip().splitlines()[-1] == "lbc: interrupted"
+    deadline = time.time() + 20
+    while time.time() < deadline and any(_alive(w) for w in workers):
+        time.sleep(0.1)
+    assert not any(_alive(w) for w in workers)  # not left running their episodes as orphans
+    before = len(read_records(episodes))
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert len(read_records(episodes)) == 6 and json.loads(r.stdout)["new_episodes"] == 6 - before
+
+
 def test_results_folder_of_another_run_is_refused(tmp_path):
     cfg = BenchmarkConfig(suite="corl2017", town="town02", agent="autopilot", tasks="straight", seeds=1)
     run_benchmark(cfg, tmp_path, episodes=1, progress=False)
