@@ -52,7 +52,9 @@ class CollectConfig:
     # share of the episodes whose random route asks STRAIGHT at a junction within its first ``straight_within_m``
     # (our addition; 0 = the official collector's plain random routes). An episode ends after ``max_frames``,
     # half-way along most routes, and a STRAIGHT passage is short: plain routes gave the cpu teacher 24 STRAIGHT
-    # passages against 66 LEFT and 71 RIGHT, and it turned left at T-junctions asked STRAIGHT (docs/RESULTS.md)
+    # passages against 66 LEFT and 71 RIGHT, and it turned left at T-junctions asked STRAIGHT. Share 0.3 gave 41
+    # STRAIGHT against 53 LEFT and a teacher without wrong ways that stood and hit cars more: not adopted
+    # (docs/RESULTS.md, session 14)
     straight_route_share: float = 0.0
     straight_within_m: float = 250.0
 

@@ -148,7 +148,7 @@ def _straight_routes_record(profile: Profile) -> dict:
     return {"share": c.straight_route_share, "within_m": c.straight_within_m if c.straight_route_share > 0 else None}
 
 
-# what a manifest written before a key existed collected: lbc then had only plain random routes
+# the values of keys that manifests written before the key existed lack (lbc then had only plain random routes)
 _MANIFEST_BEFORE = {"straight_routes": {"share": 0.0, "within_m": None}}
 
 
