@@ -201,11 +201,14 @@ def collect(out: Path, profile: Profile, *, town: str | None = None, weathers: s
 
     kept = sum(1 for p in ep_dir.glob("ep_*") if p.is_dir())
     max_index = 3 * target + 10  # stop trying after this many indices (too many dropped)
-    jobs = (EpisodeJob(str(ep_dir), i, episode_seed(seed, i), town, weather_list[i % len(weather_list)], traffic,
-                       profile.camera, c.max_frames, c.min_frames, c.min_route_m, c.max_route_m, c.side_views,
-                       c.straight_within_m if wants_straight_route(episode_seed(seed, i), c.straight_route_share)
-                       else None)
-            for i in range(max_index) if done(i) is None)
+
+    def job(i: int) -> EpisodeJob:
+        s = episode_seed(seed, i)
+        return EpisodeJob(str(ep_dir), i, s, town, weather_list[i % len(weather_list)], traffic, profile.camera,
+                          c.max_frames, c.min_frames, c.min_route_m, c.max_route_m, c.side_views,
+                          c.straight_within_m if wants_straight_route(s, c.straight_route_share) else None)
+
+    jobs = (job(i) for i in range(max_index) if done(i) is None)
     frames = 0
     start = time.perf_counter()
     bar = tqdm(total=target, initial=min(kept, target), disable=not progress, unit="ep", desc="collect")

@@ -259,7 +259,7 @@ def random_route(roadmap: RoadMap, rng: np.random.Generator, min_length_m: float
     """A random route whose length lies in [min_length_m, max_length_m] (seeded by ``rng``) and, when ``accept``
     is given, that ``accept`` takes (else, after ``tries``, the nearest in length among those it takes, then any)."""
     edges = [e.getID() for e in roadmap.car_edges if e.getLength() > 12.0]
-    best, best_taken = None, None
+    best, best_key = None, None
     for _ in range(tries):
         a, b = rng.choice(len(edges), size=2, replace=False)
         try:
@@ -269,12 +269,9 @@ def random_route(roadmap: RoadMap, rng: np.random.Generator, min_length_m: float
         taken = accept is None or accept(route)
         if taken and min_length_m <= route.length_m <= max_length_m:
             return route
-        if best is None or abs(route.length_m - min_length_m) < abs(best.length_m - min_length_m):
-            best = route
-        if taken and (best_taken is None
-                      or abs(route.length_m - min_length_m) < abs(best_taken.length_m - min_length_m)):
-            best_taken = route
-    best = best_taken or best
+        key = (not taken, abs(route.length_m - min_length_m))  # taken ones first, then the nearest in length
+        if best_key is None or key < best_key:
+            best, best_key = route, key
     if best is None:
         raise LbcError(f"no drivable route found in {roadmap.net_path.name}")
     return best
