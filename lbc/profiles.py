@@ -161,7 +161,7 @@ PROFILES: dict[str, Profile] = {
         privileged=TrainConfig(epochs=3, batch_size=32, lr=1e-3, lr_schedule="cosine", junction_weight=2.0),
         distill=TrainConfig(epochs=2, batch_size=32, lr=5e-4, warmup_iters=300, lr_schedule="cosine",
                             side_view_share=0.5, speed_dropout=0.25),
-        # four DAgger iterations (~20-35 min each here): on the session-12 teacher's student 8 / 50 routes after
+        # four DAgger iterations (24-37 min each here, beside other jobs): on the session-12 teacher's student 8 / 50 routes after
         # distillation, then 18 / 26 / 31 of 50 after 1 / 3 / 4 iterations (docs/RESULTS.md, session 14; session
         # 5's second iteration on an older student, 15 / 50 against 17 / 50, had suggested one)
         dagger=DaggerConfig(iterations=4, frames_per_iteration=2000, epochs_per_iteration=1, buffer_frames=20_000),
