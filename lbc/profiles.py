@@ -5,6 +5,7 @@
 from __future__ import annotations
 
 import dataclasses
+import typing
 from dataclasses import dataclass
 from typing import Any
 
@@ -183,6 +184,18 @@ PROFILES: dict[str, Profile] = {
                               train_steps_per_iteration=3, traffic="regular", buffer_frames=2000),
     ),
 }
+
+
+def config_from_dict(cls: type, values: dict[str, Any]) -> Any:
+    """Rebuild the (nested) config dataclass ``cls`` from ``to_dict`` output; a field the dict lacks (it was written
+    before the field existed) takes its default, which keeps the older behaviour. Unknown keys raise ``TypeError``."""
+    hints = typing.get_type_hints(cls)
+    kwargs = {}
+    for key, value in values.items():
+        kind = hints.get(key)
+        kwargs[key] = config_from_dict(kind, value) if dataclasses.is_dataclass(kind) and isinstance(value, dict) \
+            else value
+    return cls(**kwargs)
 
 
 def get_profile(name: str) -> Profile:

@@ -18,7 +18,7 @@ from tqdm import tqdm
 from lbc.agents.models import CameraNet, PrivilegedNet
 from lbc.errors import LbcError
 from lbc.fileio import write_json_atomic
-from lbc.profiles import NetConfig, Profile, get_profile
+from lbc.profiles import NetConfig, Profile, config_from_dict, get_profile
 from lbc.sensors.bev import bev_record, check_bev_record
 
 CHECKPOINT_VERSION = 1
@@ -82,6 +82,24 @@ def model_payload(kind: str, profile: Profile, net: torch.nn.Module, stage: str,
             "bev": bev_record(), **(extra or {})}
 
 
+def _with_new_defaults(config: dict[str, Any]) -> dict[str, Any]:
+    """``config`` with the profile fields it lacks (written by an older lbc) at their defaults, which keep the
+    behaviour it ran with; as written when its profile does not parse."""
+    try:
+        profile = config_from_dict(Profile, config["profile"])
+    except (KeyError, TypeError):
+        return config
+    return {**config, "profile": json.loads(json.dumps(profile.to_dict()))}
+
+
+def _differing_keys(old: Any, new: Any, prefix: str = "") -> list[str]:
+    """The dotted paths of the leaves where two nested dicts differ."""
+    if not (isinstance(old, dict) and isinstance(new, dict)):
+        return [prefix] if old != new else []
+    return [path for key in sorted(set(old) | set(new))
+            for path in _differing_keys(old.get(key), new.get(key), f"{prefix}.{key}" if prefix else key)]
+
+
 def prepare_out(out: Path, config: dict[str, Any]) -> dict[str, Any] | None:
     """Create ``out``, write ``config.json``; return the resume state in ``out/last.pt`` if any.
 
@@ -94,9 +112,12 @@ def prepare_out(out: Path, config: dict[str, Any]) -> dict[str, Any] | None:
             old = json.loads(cfg_path.read_text())
         except json.JSONDecodeError:
             old = None
-        if old is not None and old != json.loads(json.dumps(config)):
-            diff = sorted(k for k in set(old) | set(config) if old.get(k) != json.loads(json.dumps(config)).get(k))
-            raise LbcError(f"{out} holds a run with another config ({', '.join(diff)} differ); use another --out")
+        new = json.loads(json.dumps(config))
+        old = None if old is None else _with_new_defaults(old)
+        if old is not None and old != new:
+            diff = _differing_keys(old, new)
+            shown = ", ".join(diff[:4]) + (f" and {len(diff) - 4} more" if len(diff) > 4 else "")
+            raise LbcError(f"{out} holds a run with another config ({shown} differ); use another --out")
     write_json_atomic(cfg_path, config)
     last = out / "last.pt"
     if last.exists():

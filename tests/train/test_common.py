@@ -1,8 +1,12 @@
+import dataclasses
+import json
+
 import numpy as np
 import pytest
 
-from lbc.profiles import TrainConfig
-from lbc.train.common import group_share_weights, lr_factor
+from lbc.errors import LbcError
+from lbc.profiles import TrainConfig, get_profile
+from lbc.train.common import group_share_weights, lr_factor, prepare_out
 
 
 def test_constant_schedule_keeps_the_base_rate():
@@ -28,3 +32,34 @@ def test_group_share_weights_give_the_second_group_its_share_and_keep_relative_w
     assert abs(out[1] / out[0] - 3.0) < 1e-12 and abs(out[4] / out[2] - 2.0) < 1e-12
     alone = group_share_weights(w, np.zeros(5, bool), 0.5)  # no second group: the first keeps its weights
     assert np.allclose(alone / alone.sum(), w / w.sum())
+
+
+def _config(profile) -> dict:
+    return {"stage": "dagger", "profile": profile.to_dict(), "seed": 0}
+
+
+def test_prepare_out_resumes_a_run_whose_config_predates_a_profile_field(tmp_path):
+    profile = get_profile("cpu")
+    written = json.loads(json.dumps(_config(profile)))
+    del written["profile"]["collect"]["straight_route_share"]  # as an lbc before that field wrote it
+    (tmp_path / "config.json").write_text(json.dumps(written))
+    assert prepare_out(tmp_path, _config(profile)) is None
+    assert json.loads((tmp_path / "config.json").read_text()) == json.loads(json.dumps(_config(profile)))
+
+
+def test_prepare_out_refuses_a_run_whose_missing_field_would_now_change(tmp_path):
+    profile = get_profile("cpu")
+    written = json.loads(json.dumps(_config(profile)))
+    del written["profile"]["collect"]["straight_route_share"]  # the older run drove plain routes
+    (tmp_path / "config.json").write_text(json.dumps(written))
+    straight = dataclasses.replace(profile, collect=dataclasses.replace(profile.collect, straight_route_share=0.3))
+    with pytest.raises(LbcError, match=r"profile\.collect\.straight_route_share differ"):
+        prepare_out(tmp_path, _config(straight))
+
+
+def test_prepare_out_names_the_profile_field_that_differs(tmp_path):
+    profile = get_profile("cpu")
+    prepare_out(tmp_path, _config(profile))
+    other = dataclasses.replace(profile, dagger=dataclasses.replace(profile.dagger, iterations=9))
+    with pytest.raises(LbcError, match=r"profile\.dagger\.iterations differ"):
+        prepare_out(tmp_path, _config(other))
