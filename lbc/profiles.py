@@ -104,8 +104,11 @@ class DaggerConfig:
     # ... this share of the training draws comes from the on-policy buffer (else uniform over expert + buffer
     # frames; each group's loss-weighted resampling kept) ...
     buffer_share: float | None = None
-    # ... and an iteration trains on this many draws instead of ``epochs_per_iteration`` passes over all frames
+    # ... and an iteration trains on this many draws instead of ``epochs_per_iteration`` passes over all frames;
+    # the student's or the teacher's control holds for this many frames (1: drawn every frame, the official way;
+    # longer: the student drives long enough to reach its own failures, e.g. slowing to a stop)
     samples_per_iteration: int | None = None
+    mix_block_frames: int = 1
 
 
 @dataclass(frozen=True)
