@@ -1,5 +1,6 @@
 """Run profiles: one frozen config per component, nested. ``paper`` = the paper's sizes (GPU);
-``cpu`` = same geometry, lower resolution and slimmer backbones (trains here in < 1 h);
+``cpu`` = same geometry, lower resolution and slimmer backbones (sized for 2 CPU cores; the issue's 1 h for
+collect -> privileged -> distill -> DAgger is not met: about 3.5 h here, docs/RESULTS.md);
 ``smoke`` = seconds, for tests."""
 
 from __future__ import annotations
@@ -104,11 +105,8 @@ class DaggerConfig:
     # ... this share of the training draws comes from the on-policy buffer (else uniform over expert + buffer
     # frames; each group's loss-weighted resampling kept) ...
     buffer_share: float | None = None
-    # ... and an iteration trains on this many draws instead of ``epochs_per_iteration`` passes over all frames;
-    # the student's or the teacher's control holds for this many frames (1: drawn every frame, the official way;
-    # longer: the student drives long enough to reach its own failures, e.g. slowing to a stop)
+    # ... and an iteration trains on this many draws instead of ``epochs_per_iteration`` passes over all frames
     samples_per_iteration: int | None = None
-    mix_block_frames: int = 1
 
 
 @dataclass(frozen=True)

@@ -6,8 +6,7 @@ frames before a collision dropped) in a bounded replay buffer on disk, and the s
 expert + buffer frames, labelled by the frozen teacher on all branches, with loss-weighted
 resampling (hard frames more often). Resumable per iteration. Our additions (``DaggerConfig``):
 rollout episodes cut to ``max_episode_frames`` (more routes per iteration), a fixed ``buffer_share``
-of the draws from the on-policy frames, ``samples_per_iteration`` draws per iteration, and
-``mix_block_frames``: who drives is drawn once per block of frames instead of every frame.
+of the draws from the on-policy frames, and ``samples_per_iteration`` draws per iteration.
 """
 
 from __future__ import annotations
@@ -38,24 +37,6 @@ def student_share(iteration: int) -> float:
     return 0.5 + 0.5 * (1.0 - 0.95 ** iteration)
 
 
-class MixedPolicy:
-    """Who drives each frame of a rollout: the student with probability ``p``, else the teacher, drawn afresh
-    every ``block_frames`` frames (1: every frame, as the official code does)."""
-
-    def __init__(self, p: float, block_frames: int, rng: np.random.Generator):
-        if block_frames < 1:
-            raise LbcError(f"dagger mix_block_frames must be at least 1, got {block_frames}")
-        self.p, self.block_frames, self.rng = p, block_frames, rng
-        self.frame, self.student = 0, False
-
-    def student_drives(self) -> bool:
-        """Whether the student's control applies to the next frame."""
-        if self.frame % self.block_frames == 0:
-            self.student = bool(self.rng.random() < self.p)
-        self.frame += 1
-        return self.student
-
-
 def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, buffer: Path, iteration: int,
             town: str, seed: int, progress: bool) -> dict:
     """Drive ``frames_per_iteration`` frames with the mixed policy; write them as buffer episodes."""
@@ -80,7 +61,6 @@ def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, bu
             weather = TRAIN_WEATHERS[k % len(TRAIN_WEATHERS)]
             route = random_route(env.world.roadmap, rng, profile.collect.min_route_m, profile.collect.max_route_m)
             obs, info = env.reset(seed=s, options={"route": route, "weather": weather})
-            mix = MixedPolicy(p, cfg.mix_block_frames, rng)
             student.reset()
             teacher.reset()
             writer = EpisodeWriter(ep_root, f"ep_{iteration:03d}_{k:03d}",
@@ -89,7 +69,7 @@ def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, bu
             end = "timeout"
             while True:
                 a_student, a_teacher = student.act(obs), teacher.act(obs)
-                action = a_student if mix.student_drives() else a_teacher
+                action = a_student if rng.random() < p else a_teacher
                 pending = obs
                 obs, _, terminated, truncated, info = env.step(action)
                 writer.add(pose=pending["pose"], speed_mps=float(pending["speed_mps"][0]),

@@ -12,7 +12,7 @@ from lbc.data.collect import collect
 from lbc.errors import LbcError
 from lbc.profiles import get_profile
 from lbc.train.common import load_checkpoint
-from lbc.train.dagger import MixedPolicy, student_share, train_dagger
+from lbc.train.dagger import student_share, train_dagger
 from lbc.train.distill import train_camera
 from lbc.train.privileged import train_privileged
 from lbc.train.recover import draw_weights, train_recover
@@ -153,20 +153,6 @@ def test_bad_inputs_are_clear(chain, tmp_path):
                         "--quiet"], capture_output=True, text=True, timeout=120)
     assert r.returncode == 2 and r.stderr.startswith("lbc: error: cannot read checkpoint")
     assert len(r.stderr.strip().splitlines()) == 1
-
-
-def test_mixed_policy_draws_every_frame_by_default_as_the_official_code():
-    mix, rng = MixedPolicy(0.6, 1, np.random.default_rng(3)), np.random.default_rng(3)
-    assert [mix.student_drives() for _ in range(200)] == [bool(rng.random() < 0.6) for _ in range(200)]
-
-
-def test_mixed_policy_holds_its_choice_for_a_block_and_keeps_the_share():
-    mix = MixedPolicy(0.6, 20, np.random.default_rng(0))
-    drives = np.array([mix.student_drives() for _ in range(20 * 500)]).reshape(500, 20)
-    assert (drives == drives[:, :1]).all()  # one choice per block
-    assert 0.5 < drives[:, 0].mean() < 0.7
-    with pytest.raises(LbcError, match="mix_block_frames must be at least 1"):
-        MixedPolicy(0.6, 0, np.random.default_rng(0))
 
 
 def test_student_share_schedule():

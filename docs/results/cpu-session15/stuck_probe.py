@@ -1,5 +1,6 @@
 """Probe of a camera student's stuck episode: every 2 s from T_FROM, the ego's speed, the student's and the teacher's
-(privileged net on the same frame's BEV) waypoints of the commanded branch (ego frame, metres: x ahead, y left), and
+(privileged net on the same frame's BEV) waypoints of the commanded branch (ego frame, metres: x ahead, y left), the
+student's last waypoint on the same image given the speeds 0 / 3 / 6 m/s instead of the true one, and
 the vehicles / pedestrians near it; at T_SAVE the RGB and the BEV go to /tmp/probe/.
 
     python docs/results/cpu-session15/stuck_probe.py STUDENT TEACHER SEED ROUTE_ID T_FROM T_SAVE
@@ -13,6 +14,7 @@ import numpy as np
 
 from lbc.agents.learned import load_learned_agent
 from lbc.bench.runner import BenchmarkConfig, EpisodeRunner, plan, prepare_folder
+from lbc.data.dataset import rgb_input
 
 student_ckpt, teacher_ckpt = sys.argv[1], sys.argv[2]
 seed, route_id, t_from, t_save = int(sys.argv[3]), int(sys.argv[4]), float(sys.argv[5]), float(sys.argv[6])
@@ -50,7 +52,11 @@ def act(obs):
     if t >= t_from and tick % 20 == 0:
         teacher_wp = teacher.waypoints(obs)
         fmt = lambda wp: "[" + " ".join(f"{p[0]:.1f},{p[1]:.1f}" for p in wp[[0, 2, 4]]) + "]"
-        print(f"t={t:.1f} v={world.speed_mps:.2f} cmd={int(obs['command'])} student={fmt(student.waypoints_ego)} "
+        cmd = int(obs["command"])
+        at_speed = {v: student.projection.image_norm_to_ego(
+            student.predict_all(rgb_input(obs["rgb"]), v)[cmd - 1]).numpy() for v in (0.0, 3.0, 6.0)}
+        print(f"t={t:.1f} v={world.speed_mps:.2f} cmd={cmd} student={fmt(student.waypoints_ego)} "
+              f"student_at_0/3/6_mps={[round(float(w[-1, 0]), 1) for w in at_speed.values()]} "
               f"teacher={fmt(teacher_wp)} control={np.round(control, 2).tolist()} "
               f"vehicles={near(world._vehicles, world._pose)} "
               f"pedestrians={near(world._pedestrians, world._pose, world._ped_waiting)}")
