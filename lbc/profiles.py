@@ -105,8 +105,13 @@ class DaggerConfig:
     # ... this share of the training draws comes from the on-policy buffer (else uniform over expert + buffer
     # frames; each group's loss-weighted resampling kept) ...
     buffer_share: float | None = None
-    # ... and an iteration trains on this many draws instead of ``epochs_per_iteration`` passes over all frames
+    # ... an iteration trains on this many draws instead of ``epochs_per_iteration`` passes over all frames ...
     samples_per_iteration: int | None = None
+    # ... and rollout routes are "random" (the official way) or "rare_passages": each route enters, within its
+    # first ``rare_within_m``, one of the junction passages that the expert data and the buffer drove least
+    # (lbc.data.coverage), so the student is labelled where the data leaves it alone
+    rollout_routes: str = "random"
+    rare_within_m: float = 250.0
 
 
 @dataclass(frozen=True)

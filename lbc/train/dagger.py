@@ -6,7 +6,8 @@ frames before a collision dropped) in a bounded replay buffer on disk, and the s
 expert + buffer frames, labelled by the frozen teacher on all branches, with loss-weighted
 resampling (hard frames more often). Resumable per iteration. Our additions (``DaggerConfig``):
 rollout episodes cut to ``max_episode_frames`` (more routes per iteration), a fixed ``buffer_share``
-of the draws from the on-policy frames, and ``samples_per_iteration`` draws per iteration.
+of the draws from the on-policy frames, ``samples_per_iteration`` draws per iteration, and
+``rollout_routes="rare_passages"``: rollout routes aimed at the junction passages the data drove least.
 """
 
 from __future__ import annotations
@@ -37,10 +38,17 @@ def student_share(iteration: int) -> float:
     return 0.5 + 0.5 * (1.0 - 0.95 ** iteration)
 
 
+ROLLOUT_ROUTES = ("random", "rare_passages")
+
+
 def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, buffer: Path, iteration: int,
-            town: str, seed: int, progress: bool) -> dict:
-    """Drive ``frames_per_iteration`` frames with the mixed policy; write them as buffer episodes."""
+            town: str, seed: int, progress: bool, driven_metas: list[dict] = ()) -> dict:
+    """Drive ``frames_per_iteration`` frames with the mixed policy; write them as buffer episodes.
+    ``driven_metas``: the ``meta.json`` of the episodes driven so far (expert and buffer), which
+    ``rollout_routes="rare_passages"`` counts junction passages from."""
     from tqdm import tqdm
+
+    from lbc.data.coverage import PassageCounts
 
     from lbc.env.urban import EnvConfig, UrbanDriveEnv
     from lbc.sim.routes import OFF_ROUTE_M, random_route
@@ -52,6 +60,8 @@ def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, bu
     env = UrbanDriveEnv(EnvConfig(world=WorldConfig(town=town, traffic=TrafficConfig(cfg.traffic)),
                                   sensors=("bev", "rgb"), camera=profile.camera))
     ep_root = buffer / "episodes"
+    counts = PassageCounts(env.world.roadmap, driven_metas) if cfg.rollout_routes == "rare_passages" else None
+    accept = None if counts is None else (lambda r: counts.passes_rare_within(r, cfg.rare_within_m))
     frames, collisions, off_route, k = 0, 0, 0, 0
     bar = tqdm(total=cfg.frames_per_iteration, disable=not progress, desc=f"dagger rollout {iteration + 1}")
     try:
@@ -59,7 +69,8 @@ def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, bu
             s = episode_seed(seed + 7919 * (iteration + 1), k)
             rng = np.random.default_rng(s)
             weather = TRAIN_WEATHERS[k % len(TRAIN_WEATHERS)]
-            route = random_route(env.world.roadmap, rng, profile.collect.min_route_m, profile.collect.max_route_m)
+            route = random_route(env.world.roadmap, rng, profile.collect.min_route_m, profile.collect.max_route_m,
+                                 accept=accept)
             obs, info = env.reset(seed=s, options={"route": route, "weather": weather})
             student.reset()
             teacher.reset()
@@ -90,6 +101,8 @@ def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, bu
                     end = "arrived" if info["arrived"] else "timeout"
                     break
             n = len(writer)
+            if counts is not None:
+                counts.add(route, info["route_completion"] * route.length_m)
             if n:
                 writer.finish({"end": end, "route_completion": info["route_completion"]})
             else:
@@ -154,6 +167,8 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
     """Run (or resume) all DAgger iterations; writes ``out/model.pt`` after each."""
     cfg = profile.dagger
     train_cfg = profile.distill
+    if cfg.rollout_routes not in ROLLOUT_ROUTES:
+        raise LbcError(f"dagger rollout_routes must be one of {', '.join(ROLLOUT_ROUTES)}; got {cfg.rollout_routes!r}")
     config = {"stage": "dagger", "profile": profile.to_dict(), "data": str(data), "teacher": str(teacher_path),
               "init": str(init), "town": town, "seed": seed}
     out = Path(out)
@@ -181,7 +196,10 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
         for stale in list((buffer / "episodes").glob(f"ep_{it:03d}_*")) + list((buffer / "episodes").glob(".tmp-*")):
             shutil.rmtree(stale, ignore_errors=True)  # a killed rollout of this iteration is redone whole
         student_net.eval()
-        stats = rollout(student, teacher, profile, buffer, it, town, seed, progress)
+        driven = [ep.meta for ep in expert + expert_val]  # for rare_passages routes: what was driven so far
+        if buffer.is_dir():
+            driven += [json.loads((d / "meta.json").read_text()) for d in episode_dirs(buffer)]
+        stats = rollout(student, teacher, profile, buffer, it, town, seed, progress, driven)
         stats["buffer_frames"] = bound_buffer(buffer, cfg.buffer_frames)
         student_net.train()
         episodes = expert + load_episodes(buffer, profile, need_future=False)

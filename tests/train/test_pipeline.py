@@ -1,5 +1,6 @@
 """collect -> train privileged -> recover -> distill -> dagger (and direct) end to end, smoke profile, real SUMO."""
 
+import dataclasses
 import json
 import subprocess
 import sys
@@ -48,6 +49,36 @@ def test_every_stage_writes_model_and_config(chain):
     hist = chain["dagger"]["history"]
     assert hist[0]["frames"] > 0 and hist[0]["student_share"] == 0.5
     assert list((root / "dagger" / "buffer" / "episodes").glob("ep_000_*"))
+
+
+def test_dagger_rollouts_aim_at_rare_passages_when_asked(chain, tmp_path):
+    from lbc.agents.learned import load_learned_agent
+    from lbc.data.coverage import route_passages, town_passages
+    from lbc.data.dataset import episode_dirs
+    from lbc.sim.roadmap import RoadMap
+    from lbc.sim.routes import build_route
+    from lbc.sim.towns import resolve_town
+    from lbc.train.dagger import rollout
+
+    profile = dataclasses.replace(SMOKE, dagger=dataclasses.replace(SMOKE.dagger, rollout_routes="rare_passages"))
+    root = chain["root"]
+    student = load_learned_agent("camera", root / "distill" / "model.pt")
+    teacher = load_learned_agent("privileged", root / "priv" / "model.pt")
+    roadmap = RoadMap(resolve_town("town02").net_path)
+    target = ("f1f2", "f2g2")
+    driven = [{"route_edges": list(p), "route_completion": 1.0} for p in town_passages(roadmap) if p != target]
+    stats = rollout(student, teacher, profile, tmp_path / "buffer", 0, "town02", 0, False, driven)
+    assert stats["frames"] == profile.dagger.frames_per_iteration
+    first = json.loads((episode_dirs(tmp_path / "buffer")[0] / "meta.json").read_text())
+    route = build_route(roadmap, first["route_edges"])
+    k = route_passages(route).index(target)  # the one passage nobody drove ...
+    assert route.junctions[k].s_entry_m <= profile.dagger.rare_within_m  # ... entered early
+    train_dagger(profile, chain["data"], tmp_path / "dagger", teacher_path=root / "priv" / "model.pt",
+                 init=root / "distill" / "model.pt", town="town02", workers=0, progress=False)
+    bad = dataclasses.replace(SMOKE, dagger=dataclasses.replace(SMOKE.dagger, rollout_routes="nearest"))
+    with pytest.raises(LbcError, match="rollout_routes must be one of random, rare_passages"):
+        train_dagger(bad, chain["data"], tmp_path / "bad", teacher_path=root / "priv" / "model.pt",
+                     init=root / "distill" / "model.pt", town="town02", workers=0, progress=False)
 
 
 def test_training_moves_the_weights(chain):
