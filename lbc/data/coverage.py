@@ -46,6 +46,7 @@ class PassageCounts:
                 self.counts[passage] += 1
 
     def add_meta(self, meta: dict[str, Any]) -> None:
+        """Count an episode's driven passages from its ``meta.json``."""
         edges, completion = meta.get("route_edges"), meta.get("route_completion")
         if not edges or completion is None:
             return  # an episode without its route (none written by lbc) adds nothing

@@ -16,6 +16,7 @@ import dataclasses
 import json
 import shutil
 from pathlib import Path
+from typing import Any, Iterable
 
 import numpy as np
 import torch
@@ -42,14 +43,13 @@ ROLLOUT_ROUTES = ("random", "rare_passages")
 
 
 def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, buffer: Path, iteration: int,
-            town: str, seed: int, progress: bool, driven_metas: list[dict] = ()) -> dict:
+            town: str, seed: int, progress: bool, driven_metas: Iterable[dict[str, Any]] = ()) -> dict:
     """Drive ``frames_per_iteration`` frames with the mixed policy; write them as buffer episodes.
     ``driven_metas``: the ``meta.json`` of the episodes driven so far (expert and buffer), which
     ``rollout_routes="rare_passages"`` counts junction passages from."""
     from tqdm import tqdm
 
     from lbc.data.coverage import PassageCounts
-
     from lbc.env.urban import EnvConfig, UrbanDriveEnv
     from lbc.sim.routes import OFF_ROUTE_M, random_route
     from lbc.sim.traffic import TrafficConfig
