@@ -87,7 +87,7 @@ def _with_new_defaults(config: dict[str, Any]) -> dict[str, Any]:
     behaviour it ran with; as written when its profile does not parse."""
     try:
         profile = config_from_dict(Profile, config["profile"])
-    except (KeyError, TypeError):
+    except (KeyError, TypeError, AttributeError):  # no profile, unknown fields, a profile not a dict: as written
         return config
     return {**config, "profile": json.loads(json.dumps(profile.to_dict()))}
 
@@ -113,7 +113,7 @@ def prepare_out(out: Path, config: dict[str, Any]) -> dict[str, Any] | None:
         except json.JSONDecodeError:
             old = None
         new = json.loads(json.dumps(config))
-        old = None if old is None else _with_new_defaults(old)
+        old = _with_new_defaults(old) if isinstance(old, dict) else None  # not a config: rewritten, as a corrupt one
         if old is not None and old != new:
             diff = _differing_keys(old, new)
             shown = ", ".join(diff[:4]) + (f" and {len(diff) - 4} more" if len(diff) > 4 else "")

@@ -196,9 +196,11 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
         for stale in list((buffer / "episodes").glob(f"ep_{it:03d}_*")) + list((buffer / "episodes").glob(".tmp-*")):
             shutil.rmtree(stale, ignore_errors=True)  # a killed rollout of this iteration is redone whole
         student_net.eval()
-        driven = [ep.meta for ep in expert + expert_val]  # for rare_passages routes: what was driven so far
-        if buffer.is_dir():
-            driven += [json.loads((d / "meta.json").read_text()) for d in episode_dirs(buffer)]
+        driven = []  # rare_passages routes only: the metas of what the expert and the buffer drove so far
+        if cfg.rollout_routes == "rare_passages":
+            driven = [ep.meta for ep in expert + expert_val]
+            if buffer.is_dir():
+                driven += [json.loads((d / "meta.json").read_text()) for d in episode_dirs(buffer)]
         stats = rollout(student, teacher, profile, buffer, it, town, seed, progress, driven)
         stats["buffer_frames"] = bound_buffer(buffer, cfg.buffer_frames)
         student_net.train()
