@@ -8,6 +8,7 @@ import signal
 import sys
 import warnings
 from pathlib import Path
+from typing import Callable
 
 from lbc.errors import LbcError
 
@@ -312,14 +313,42 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     warnings.formatwarning = lambda msg, cat, *a, **k: f"lbc: warning: {msg}\n"
     signal.signal(signal.SIGTERM, _interrupt)  # `kill` stops a job as Ctrl-C does: workers stopped, output kept
+    return run_command(args.func, args)
+
+
+def run_command(func: Callable[[argparse.Namespace], int], args: argparse.Namespace) -> int:
+    """Run one subcommand; its expected failures become one line on stderr and an exit status."""
     try:
-        return args.func(args)
+        return func(args)
     except LbcError as exc:
         print(f"lbc: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("lbc: interrupted", file=sys.stderr)
         return 130
+    except RuntimeError as exc:  # torch's SIGCHLD handler: a data-loader worker ended before the main process
+        if "DataLoader worker" not in str(exc):
+            raise
+        return _worker_ended(exc)
+
+
+def _worker_ended(exc: BaseException) -> int:
+    """A stopped job whose data-loader worker got the signal first (``kill`` of its process group, ``pkill -f``)
+    stops as an interrupted one; any other worker death (e.g. the kernel's out-of-memory kill) is one error line.
+    torch may wrap the signal's report ("is killed by signal: ...") in "exited unexpectedly": the chain is read."""
+    chain = []
+    while exc is not None and len(chain) < 10:
+        chain.append(str(exc).strip())
+        exc = exc.__cause__ or exc.__context__
+    if any("signal: Terminated" in m or "signal: Interrupt" in m for m in chain):
+        print("lbc: interrupted", file=sys.stderr)
+        return 130
+    reports = [m for m in chain if "DataLoader worker" in m]
+    report = next((m for m in reports if "signal" in m), reports[0])
+    print(f"lbc: error: a data-loader worker ended ({report.rstrip('.')}); the "
+          "last checkpoint is kept: rerun the same command to resume (with --workers 0 if memory ran out)",
+          file=sys.stderr)
+    return 2
 
 
 if __name__ == "__main__":

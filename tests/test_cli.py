@@ -1,10 +1,17 @@
 """The `lbc` command end to end: drive with video + metrics, and one-line errors on bad input."""
 
+import argparse
 import json
+import os
+import signal
 import subprocess
 import sys
+import time
 
 import pytest
+from torch.utils.data import DataLoader, Dataset
+
+from lbc.cli import run_command
 
 
 def _lbc(*args, timeout=300):
@@ -50,3 +57,35 @@ def test_non_net_file_is_one_clear_line(tmp_path):
     junk.write_text("<routes/>")
     r = _lbc("drive", "--town", str(junk), "--quiet", "--steps", "5")
     assert r.returncode == 2 and "is not a SUMO net" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+
+
+class _WorkerEndsItself(Dataset):
+    """Each item is its index; reading the first sends ``signum`` to the data-loader worker (after a pause, so that
+    the main process waits on the worker's queue, as a training does between batches)."""
+
+    def __init__(self, signum: int):
+        self.signum = signum
+
+    def __len__(self) -> int:
+        return 100
+
+    def __getitem__(self, index: int) -> int:
+        if index == 0:
+            time.sleep(0.5)
+            os.kill(os.getpid(), self.signum)
+        return index
+
+
+@pytest.mark.parametrize("signum, status, line", [
+    (signal.SIGTERM, 130, "lbc: interrupted"),  # `kill` of the job's process group, `pkill -f`
+    (signal.SIGKILL, 2, "lbc: error: a data-loader worker ended (DataLoader worker (pid"),  # e.g. out of memory
+])
+def test_a_data_loader_worker_ending_first_is_one_line(capsys, signum, status, line):
+    def job(_args) -> int:
+        for _ in DataLoader(_WorkerEndsItself(signum), batch_size=1, num_workers=1):
+            pass
+        return 0
+
+    assert run_command(job, argparse.Namespace()) == status
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(line), err
