@@ -78,7 +78,7 @@ def check_bev_record(record: dict[str, Any] | None, what: str, fix: str) -> None
     now = bev_record()
     diff = sorted(k for k in set(then) | set(now) if then.get(k) != now.get(k))
     if diff:
-        there = ", ".join(f"{k} {then.get(k)!r} there, {now.get(k)!r} now" for k in diff)
+        there = ", ".join(f"{k}: {then.get(k)!r} there, {now.get(k)!r} now" for k in diff)
         raise LbcError(f"{what} was made with another BEV ({there}); {fix}")
 
 

@@ -166,7 +166,7 @@ def test_bad_inputs_are_clear(chain, tmp_path):
     manifest = json.loads((root / "data" / "dataset.json").read_text())
     del manifest["bev"]
     (old_data / "dataset.json").write_text(json.dumps(manifest))
-    with pytest.raises(LbcError, match=r"was made with another BEV \(pedestrian_sweep_s 0.0 there, 2.0 now\); collect"):
+    with pytest.raises(LbcError, match=r"was made with another BEV \(pedestrian_sweep_s: 0.0 there, 2.0 now\); collect"):
         train_privileged(SMOKE, old_data, tmp_path / "o4", workers=0, progress=False)
     (old_data / "dataset.json").write_text(json.dumps({**manifest, "bev": "junk"}))
     with pytest.raises(LbcError, match=r"holds an unreadable BEV record \('junk'\); collect"):
