@@ -327,7 +327,7 @@ def run_command(func: Callable[[argparse.Namespace], int], args: argparse.Namesp
         print("lbc: interrupted", file=sys.stderr)
         return 130
     except RuntimeError as exc:  # torch's SIGCHLD handler: a data-loader worker ended before the main process
-        if "DataLoader worker" not in str(exc):
+        if "DataLoader worker (pid" not in str(exc):  # an exception raised inside a worker, or another error
             raise
         return _worker_ended(exc)
 
