@@ -4,15 +4,14 @@ them: 25 town01 NoCrash-regular routes, training weathers cycled), to see whethe
     python docs/results/cpu-session16/corner_probe.py CHECKPOINT SEED:ROUTE[,SEED:ROUTE...] VARIANT [VARIANT ...]
 
 VARIANT: ``base`` (the shipped camera controller) or comma-joined edits ``lane=KP`` (STRAIGHT/FOLLOW lateral kp),
-``turn=KP`` (LEFT/RIGHT kp, the RIGHT one scaled as in the shipped controller), ``fwp=N`` (FOLLOW's 1-based
-waypoint).
+``fwp=N`` (FOLLOW's 1-based waypoint).
 """
 import dataclasses
 import json
 import sys
 from pathlib import Path
 
-from lbc.agents.control import CAMERA_CONTROLLER, PIDGains, WaypointController
+from lbc.agents.control import CAMERA_CONTROLLER, WaypointController
 from lbc.bench.runner import BenchmarkConfig, EpisodeRunner, plan
 
 ROUTES = Path(__file__).resolve().parents[3] / "lbc" / "bench" / "routes" / "town01.json"
@@ -24,14 +23,10 @@ def variant(name: str):
         return cfg
     for edit in name.split(","):
         key, value = edit.split("=")
-        lat = dict(cfg.lateral)
         if key == "lane":
+            lat = dict(cfg.lateral)
             lat[3] = dataclasses.replace(lat[3], kp=float(value))
             lat[4] = dataclasses.replace(lat[4], kp=float(value))
-            cfg = dataclasses.replace(cfg, lateral=lat)
-        elif key == "turn":
-            lat[1] = dataclasses.replace(lat[1], kp=float(value))
-            lat[2] = dataclasses.replace(lat[2], kp=float(value) * 1.4)
             cfg = dataclasses.replace(cfg, lateral=lat)
         elif key == "fwp":
             cfg = dataclasses.replace(cfg, waypoint_index={**cfg.waypoint_index, 4: int(value)})

@@ -3,18 +3,18 @@ each one: failures shared by all students against ones that come and go between 
 
     python docs/results/cpu-session16/episode_agreement.py NAME=FOLDER [NAME=FOLDER ...]
 """
-import json
 import sys
 from collections import Counter
 from pathlib import Path
 
+from lbc.bench.records import read_records
+
 runs = dict(arg.split("=", 1) for arg in sys.argv[1:])
 outcome = {}
 for name, folder in runs.items():
-    for line in (Path(folder) / "episodes.jsonl").read_text().splitlines():
-        r = json.loads(line)
-        why = "ok" if r["success"] else (r["collisions"][0]["kind"] if r["collisions"] else r["failure"])
-        outcome.setdefault((r["seed"], r["route_id"]), {})[name] = why
+    for r in read_records(Path(folder) / "episodes.jsonl"):
+        why = "ok" if r.success else (r.collisions[0]["kind"] if r.collisions else r.failure)
+        outcome.setdefault((r.seed, r.route_id), {})[name] = why
 print("seed route " + " ".join(f"{n:>10}" for n in runs) + "  completed by")
 for key in sorted(outcome):
     row = outcome[key]
