@@ -321,7 +321,7 @@ def run_command(func: Callable[[argparse.Namespace], int], args: argparse.Namesp
     try:
         return func(args)
     except LbcError as exc:
-        print(f"lbc: error: {exc}", file=sys.stderr)
+        print(f"lbc: error: {_own_message(exc)}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("lbc: interrupted", file=sys.stderr)
@@ -330,6 +330,16 @@ def run_command(func: Callable[[argparse.Namespace], int], args: argparse.Namesp
         if "DataLoader worker (pid" not in str(exc):  # an exception raised inside a worker, or another error
             raise
         return _worker_ended(exc)
+
+
+def _own_message(exc: LbcError) -> str:
+    """The error's message; one raised inside a data-loader worker (e.g. a damaged frame) comes back from torch as
+    "Caught LbcError in DataLoader worker ..." plus the worker's traceback, whose last line holds the message."""
+    text = str(exc)
+    if not text.startswith("Caught LbcError in DataLoader worker"):
+        return text
+    last = text.strip().splitlines()[-1]
+    return last.split("LbcError: ", 1)[-1]
 
 
 def _worker_ended(exc: BaseException) -> int:

@@ -8,10 +8,12 @@ import subprocess
 import sys
 import time
 
+import numpy as np
 import pytest
 from torch.utils.data import DataLoader, Dataset
 
 from lbc.cli import run_command
+from lbc.data.episodes import Episode, EpisodeWriter
 
 
 def _lbc(*args, timeout=300):
@@ -89,3 +91,38 @@ def test_a_data_loader_worker_ending_first_is_one_line(capsys, signum, status, l
     assert run_command(job, argparse.Namespace()) == status
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith(line), err
+
+
+class _DamagedFrames(Dataset):
+    """Reads the images of a real episode whose frame 1 has a damaged JPEG, as a training's loader worker does."""
+
+    def __init__(self, episode):
+        self.episode = episode
+
+    def __len__(self) -> int:
+        return len(self.episode)
+
+    def __getitem__(self, index: int):
+        return self.episode.rgb(index)
+
+
+def test_a_damaged_frame_read_in_a_data_loader_worker_is_one_line(tmp_path, capsys):
+    writer = EpisodeWriter(tmp_path, "ep_00000", {})
+    for t in range(3):
+        writer.add(pose=(t, 0.0, 0.0), speed_mps=1.0, command=4, control=(0.0, 0.5, 0.0), time_s=0.1 * t,
+                   bev=np.zeros((7, 32, 32), np.uint8), rgb=np.full((16, 24, 3), 60 * t, np.uint8))
+    path = writer.finish()
+    start = int(np.load(path / "frames.npz")["rgb_offsets"][1])
+    with open(path / "rgb.bin", "r+b") as f:  # the JPEG's header of frame 1, sizes intact
+        f.seek(start)
+        f.write(bytes(4))
+
+    def job(_args) -> int:
+        for _ in DataLoader(_DamagedFrames(Episode(path)), batch_size=1, num_workers=1):
+            pass
+        return 0
+
+    assert run_command(job, argparse.Namespace()) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("lbc: error: damaged image of frame 1 in episode "), err
+    assert "rerun the collection" in err[0]
