@@ -36,12 +36,16 @@ def test_write_read_round_trip_and_drop_last(tmp_path):
     assert not list(tmp_path.glob(".tmp-*"))
 
 
-def test_corrupt_episode_is_one_clear_error(tmp_path):
-    rng = np.random.default_rng(2)
-    w = EpisodeWriter(tmp_path, "ep_00001", {})
+def _three_frame_episode(root, name: str, seed: int):
+    rng = np.random.default_rng(seed)
+    w = EpisodeWriter(root, name, {})
     for t in range(3):
         w.add(**_frame(rng, t))
-    path = w.finish()
+    return w.finish()
+
+
+def test_corrupt_episode_is_one_clear_error(tmp_path):
+    path = _three_frame_episode(tmp_path, "ep_00001", 2)
     with open(path / "bev.bin", "r+b") as f:
         f.truncate(10)
     with pytest.raises(LbcError, match="corrupt episode"):
@@ -60,11 +64,7 @@ def _damage(path, blob: str, offsets: str, frame: int) -> None:
 
 
 def test_a_damaged_frame_is_one_clear_error_naming_it(tmp_path):
-    rng = np.random.default_rng(3)
-    w = EpisodeWriter(tmp_path, "ep_00002", {})
-    for t in range(3):
-        w.add(**_frame(rng, t))
-    path = w.finish()
+    path = _three_frame_episode(tmp_path, "ep_00002", 3)
     _damage(path, "bev.bin", "bev_offsets", 1)
     _damage(path, "rgb.bin", "rgb_offsets", 2)
     ep = Episode(path)  # the sizes match: loading succeeds, decoding the damaged frames does not
