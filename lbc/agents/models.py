@@ -84,8 +84,9 @@ class WaypointNet(nn.Module):
         self.backbone = ResNetBackbone(cfg.backbone, cfg.width, cfg.in_channels)
         c = self.backbone.out_channels + cfg.speed_channels
         ups_out = tuple(cfg.up_channels) or (c * 2 // 5, c // 5, c // 10)  # 640 -> 256 -> 128 -> 64 at the paper's size
-        if len(ups_out) != 3:
-            raise LbcError(f"up_channels needs 3 widths (one per up-sampling stage), got {tuple(cfg.up_channels)}")
+        if not 3 <= len(ups_out) <= 5:  # the backbone's stride is 32: at most 5 doublings, back to the input's size
+            raise LbcError(f"up_channels needs 3 to 5 widths (one per x2 up-sampling stage; the paper has 3), "
+                           f"got {tuple(cfg.up_channels)}")
         widths = [c, *ups_out]
         ups: list[nn.Module] = []
         for a, b in zip(widths[:-1], widths[1:]):
