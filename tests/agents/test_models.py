@@ -92,5 +92,15 @@ def test_up_channels_set_the_head_width():
     net = PrivilegedNet(cfg)
     assert net.heads[0][1].in_channels == 12
     assert net(torch.rand(2, 7, 48, 48), torch.zeros(2)).shape == (2, 4, 5, 2)
-    with pytest.raises(LbcError, match="3 widths"):
+    with pytest.raises(LbcError, match="3 to 5 widths"):
         PrivilegedNet(dataclasses.replace(cfg, up_channels=(16, 8)))
+
+
+def test_a_fourth_up_sampling_stage_doubles_the_heatmap_resolution():
+    cfg = dataclasses.replace(PROFILES["smoke"].camera_net, up_channels=(24, 16, 12, 8))
+    net = CameraNet(cfg)
+    sizes = []
+    net.heads[0].register_forward_hook(lambda _m, _i, out: sizes.append(tuple(out.shape[2:])))
+    out = net(torch.rand(2, 3, 64, 96), torch.zeros(2))
+    assert sizes == [(32, 48)] and out.shape == (2, 4, 5, 2)  # 1/2 of the input (3 stages: 1/4)
+    assert net.heads[0][1].in_channels == 8 and out.abs().max() <= 1
