@@ -32,9 +32,10 @@ class NetConfig:
     # inertia of behaviour cloning; on the cpu privileged net it traded stuck episodes for off-road ones
     # (docs/RESULTS.md), so the profiles keep the paper's speed input
     speed_input: bool = True
-    # output channels of the x2 up-sampling stages, 3 to 5 of them (the paper: 3); () = the paper's ratios of the fused width (640 -> 256, 128,
-    # 64). The cpu nets widen them: with the ratios their heads read 16 channels, too few to keep the
-    # commands' branches apart where a turn begins (docs/RESULTS.md)
+    # output channels of the x2 up-sampling stages, 3 to 5 of them (the paper: 3; a 4th, heatmaps at half the
+    # input's resolution, did not lower the cpu camera net's distillation error: docs/RESULTS.md, session 17);
+    # () = the paper's ratios of the fused width (640 -> 256, 128, 64). The cpu nets widen them: with the ratios
+    # their heads read 16 channels, too few to keep the commands' branches apart where a turn begins
     up_channels: tuple[int, ...] = ()
 
 
