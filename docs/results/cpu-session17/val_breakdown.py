@@ -55,6 +55,7 @@ def main(data: str, teacher_path: str, students: list[str]) -> None:
     print(f"{len(cmd)} held-out frames of {len(val_eps)} episodes (long waits thinned); L1 |dx|+|dy| in metres to "
           "the teacher's waypoints")
     for p in students:
+        print(f"\n{p}")
         exy = np.concatenate(errs[p])  # (N, C, K, 2)
         e = exy.sum(-1)  # (N, C, K) L1
         taken_xy = exy[np.arange(len(cmd)), cmd - 1]  # (N, K, 2)
@@ -72,7 +73,6 @@ def main(data: str, teacher_path: str, students: list[str]) -> None:
             print(f"    {name:28s} {sel.sum():5d}  {taken[sel].sum() / taken.sum():.2f}  {dv[sel].mean():.2f} m/s"
                   f"   of them: ego standing {(sel & (speed <= MOVING_MPS)).sum()}, expert slowing "
                   f"{(sel & slowing).sum()}, pedestrian on the expert's path {(sel & pedestrian).sum()}")
-        print(f"\n{p}")
         print(f"  all branches, mean: {e.mean():.3f}  taken: {taken.mean():.3f}  other branches: {other.mean():.3f}")
         print("  taken branch by waypoint 1..5: " + " ".join(f"{v:.3f}" for v in taken.mean(0)))
         print("    of it along the car (|dx|): " + " ".join(f"{v:.3f}" for v in taken_xy[..., 0].mean(0))
