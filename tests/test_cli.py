@@ -14,6 +14,7 @@ from torch.utils.data import DataLoader, Dataset
 
 from lbc.cli import run_command
 from lbc.data.episodes import Episode, EpisodeWriter
+from tests.data.damage import damage_frame
 
 
 def _lbc(*args, timeout=300):
@@ -112,10 +113,7 @@ def test_a_damaged_frame_read_in_a_data_loader_worker_is_one_line(tmp_path, caps
         writer.add(pose=(t, 0.0, 0.0), speed_mps=1.0, command=4, control=(0.0, 0.5, 0.0), time_s=0.1 * t,
                    bev=np.zeros((7, 32, 32), np.uint8), rgb=np.full((16, 24, 3), 60 * t, np.uint8))
     path = writer.finish()
-    start = int(np.load(path / "frames.npz")["rgb_offsets"][1])
-    with open(path / "rgb.bin", "r+b") as f:  # the JPEG's header of frame 1, sizes intact
-        f.seek(start)
-        f.write(bytes(4))
+    damage_frame(path, "rgb.bin", "rgb_offsets", 1)  # the JPEG's header of frame 1, sizes intact
 
     def job(_args) -> int:
         for _ in DataLoader(_DamagedFrames(Episode(path)), batch_size=1, num_workers=1):

@@ -216,27 +216,27 @@ class Episode:
     def __len__(self) -> int:
         return int(self.meta["n_frames"])
 
-    def _decode(self, what: str, i: int, decode: Callable[[], np.ndarray]) -> np.ndarray:
-        """``decode()`` of frame i's ``what``; a damaged blob (sizes intact, bytes not) is one clear error."""
+    def _decode(self, what: str, blobs: np.ndarray, offsets: str, i: int,
+                decode: Callable[[np.ndarray], np.ndarray]) -> np.ndarray:
+        """``decode`` of frame i's blob in ``blobs`` (bounds from the ``offsets`` array); a damaged blob (sizes
+        intact, bytes not) is one clear error."""
+        o = self.arrays[offsets]
         try:
-            return decode()
+            return decode(blobs[o[i]:o[i + 1]])
         except (zlib.error, ValueError) as exc:
             raise LbcError(f"damaged {what} of frame {i} in episode {str(self.path)!r} ({exc}); "
                            "delete the episode and rerun the collection to redo it") from None
 
     def bev(self, i: int) -> np.ndarray:
-        o = self.arrays["bev_offsets"]
-        return self._decode("BEV", i, lambda: unpack_bev(self._bev[o[i]:o[i + 1]].tobytes(), self.bev_shape))
+        return self._decode("BEV", self._bev, "bev_offsets", i, lambda b: unpack_bev(b.tobytes(), self.bev_shape))
 
     def bev_channel(self, i: int, channel: int) -> np.ndarray:
         """Channel ``channel`` (H, W) of frame i's BEV."""
-        o = self.arrays["bev_offsets"]
-        return self._decode("BEV", i, lambda: unpack_bev_channel(self._bev[o[i]:o[i + 1]].tobytes(),
-                                                                 self.bev_shape, channel))
+        return self._decode("BEV", self._bev, "bev_offsets", i,
+                            lambda b: unpack_bev_channel(b.tobytes(), self.bev_shape, channel))
 
     def rgb(self, i: int) -> np.ndarray:
-        o = self.arrays["rgb_offsets"]
-        return self._decode("image", i, lambda: decode_rgb(self._rgb[o[i]:o[i + 1]]))
+        return self._decode("image", self._rgb, "rgb_offsets", i, decode_rgb)
 
     @property
     def has_side_views(self) -> bool:
@@ -244,8 +244,7 @@ class Episode:
 
     def side_rgb(self, i: int) -> np.ndarray:
         """The camera image of frame i's side view (``self["side_view"][i]``)."""
-        o = self.arrays["rgb_side_offsets"]
-        return self._decode("side view", i, lambda: decode_rgb(self._side[o[i]:o[i + 1]]))
+        return self._decode("side view", self._side, "rgb_side_offsets", i, decode_rgb)
 
     def __getitem__(self, key: str) -> np.ndarray:
         return self.arrays[key]

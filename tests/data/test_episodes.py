@@ -5,6 +5,7 @@ import pytest
 
 from lbc.data.episodes import Episode, EpisodeWriter, pack_bev, unpack_bev
 from lbc.errors import LbcError
+from tests.data.damage import damage_frame
 
 
 def _frame(rng, t):
@@ -55,18 +56,10 @@ def test_corrupt_episode_is_one_clear_error(tmp_path):
         Episode(path)
 
 
-def _damage(path, blob: str, offsets: str, frame: int) -> None:
-    """Zero the first 4 bytes of one frame's blob (the JPEG or zlib header): sizes stay as meta.json says."""
-    start = int(np.load(path / "frames.npz")[offsets][frame])
-    with open(path / blob, "r+b") as f:
-        f.seek(start)
-        f.write(bytes(4))
-
-
 def test_a_damaged_frame_is_one_clear_error_naming_it(tmp_path):
     path = _three_frame_episode(tmp_path, "ep_00002", 3)
-    _damage(path, "bev.bin", "bev_offsets", 1)
-    _damage(path, "rgb.bin", "rgb_offsets", 2)
+    damage_frame(path, "bev.bin", "bev_offsets", 1)
+    damage_frame(path, "rgb.bin", "rgb_offsets", 2)
     ep = Episode(path)  # the sizes match: loading succeeds, decoding the damaged frames does not
     assert ep.bev(0).shape == (7, 320, 320) and ep.rgb(1).shape == (64, 96, 3)
     with pytest.raises(LbcError, match="damaged BEV of frame 1 in episode .*ep_00002.*rerun the collection"):
