@@ -37,6 +37,11 @@ class NetConfig:
     # () = the paper's ratios of the fused width (640 -> 256, 128, 64). The cpu nets widen them: with the ratios
     # their heads read 16 channels, too few to keep the commands' branches apart where a turn begins
     up_channels: tuple[int, ...] = ()
+    # camera net only: images stacked along the channels, the current one and ``frames - 1`` earlier ones, each
+    # ``frame_gap`` control steps (0.1 s) before the next (1 = the paper's single image). The teacher's BEV shows
+    # where pedestrians walk (swept along their velocity) and one image does not; motion is the cue (our addition)
+    frames: int = 1
+    frame_gap: int = 3
 
 
 @dataclass(frozen=True)

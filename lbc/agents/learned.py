@@ -11,7 +11,7 @@ import torch
 from lbc.agents.control import (CAMERA_CONTROLLER, PRIVILEGED_CONTROLLER, ControllerConfig, WaypointController,
                                 controller_from_dict)
 from lbc.agents.projection import GroundProjection, crop_norm_to_ego, norm_to_pixel
-from lbc.data.dataset import bev_input, rgb_input
+from lbc.data.dataset import bev_input, history_frames, stacked_rgb_input
 from lbc.profiles import Profile
 from lbc.sensors.bev import ego_to_bev_pixel
 from lbc.sensors.camera import PIXEL_CENTRE_OFFSET, CameraConfig
@@ -74,9 +74,22 @@ class CameraAgent(_WaypointAgent):
         super().__init__(net, profile, controller)
         self.camera_config = profile.camera
         self.projection = GroundProjection(profile.camera)
+        self.images: list[np.ndarray] = []  # this episode's latest images, the newest last (stacked inputs)
+
+    def reset(self) -> None:
+        super().reset()
+        self.images = []
+
+    def stacked_input(self, rgb: np.ndarray) -> np.ndarray:
+        """The net's input for the newest image: it alone, or stacked with earlier ones as in training."""
+        cfg = self.net.cfg
+        keep = (cfg.frames - 1) * cfg.frame_gap + 1
+        self.images = [*self.images[-(keep - 1):], rgb] if keep > 1 else [rgb]
+        now = len(self.images) - 1
+        return stacked_rgb_input([self.images[j] for j in history_frames(now, cfg.frames, cfg.frame_gap)])
 
     def act(self, obs: dict[str, Any]) -> np.ndarray:
-        allb = self.predict_all(rgb_input(obs["rgb"]), float(obs["speed_mps"][0]))
+        allb = self.predict_all(self.stacked_input(obs["rgb"]), float(obs["speed_mps"][0]))
         branch = allb[int(obs["command"]) - 1]
         self.waypoints_rgb_px = (norm_to_pixel(branch, self.projection.size) + PIXEL_CENTRE_OFFSET).numpy()
         return self._control(self.projection.image_norm_to_ego(branch).numpy(), obs)

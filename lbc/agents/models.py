@@ -81,7 +81,9 @@ class WaypointNet(nn.Module):
     def __init__(self, cfg: NetConfig):
         super().__init__()
         self.cfg = cfg
-        self.backbone = ResNetBackbone(cfg.backbone, cfg.width, cfg.in_channels)
+        if cfg.frames < 1 or cfg.frame_gap < 1:
+            raise LbcError(f"frames and frame_gap must be at least 1, got {cfg.frames} and {cfg.frame_gap}")
+        self.backbone = ResNetBackbone(cfg.backbone, cfg.width, cfg.in_channels * cfg.frames)
         c = self.backbone.out_channels + cfg.speed_channels
         ups_out = tuple(cfg.up_channels) or (c * 2 // 5, c // 5, c // 10)  # 640 -> 256 -> 128 -> 64 at the paper's size
         if not 3 <= len(ups_out) <= 5:  # the backbone's stride is 32: at most 5 doublings, back to the input's size
@@ -123,8 +125,9 @@ class CameraNet(WaypointNet):
 
     def __init__(self, cfg: NetConfig, imagenet_weights: Path | None = None):
         super().__init__(cfg)
-        self.register_buffer("mean", torch.tensor(self.IMAGENET_MEAN).reshape(1, 3, 1, 1), persistent=False)
-        self.register_buffer("std", torch.tensor(self.IMAGENET_STD).reshape(1, 3, 1, 1), persistent=False)
+        mean, std = torch.tensor(self.IMAGENET_MEAN * cfg.frames), torch.tensor(self.IMAGENET_STD * cfg.frames)
+        self.register_buffer("mean", mean.reshape(1, -1, 1, 1), persistent=False)
+        self.register_buffer("std", std.reshape(1, -1, 1, 1), persistent=False)
         if imagenet_weights is not None:
             self.load_imagenet(Path(imagenet_weights))
 
@@ -145,11 +148,13 @@ class CameraNet(WaypointNet):
             head = key.split(".", 1)[0]
             if head in names:
                 mapped[f"{names.index(head)}.{key.split('.', 1)[1]}"] = value
+        if self.cfg.frames > 1 and "conv1.weight" in state:  # stacked images: each gets the filters / frames
+            mapped["0.weight"] = state["conv1.weight"].repeat(1, self.cfg.frames, 1, 1) / self.cfg.frames
         missing, unexpected = self.backbone.body.load_state_dict(mapped, strict=False)
         if missing:
             raise LbcError(f"{str(path)!r} is not a torchvision {self.cfg.backbone} state dict "
                            f"({len(missing)} backbone tensors missing)")
 
     def forward(self, image: torch.Tensor, speed_mps: torch.Tensor) -> torch.Tensor:
-        """``image``: (B, 3, H, W) float in [0, 1]."""
+        """``image``: (B, 3 * frames, H, W) float in [0, 1], the current image first."""
         return super().forward((image - self.mean) / self.std, speed_mps)

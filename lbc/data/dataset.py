@@ -80,6 +80,24 @@ def rgb_input(rgb: np.ndarray) -> np.ndarray:
     return np.ascontiguousarray(rgb.transpose(2, 0, 1), dtype=np.float32) / 255.0
 
 
+def history_frames(t: int, frames: int, gap: int) -> list[int]:
+    """The frames a camera input of frame t stacks, the current one first: t, t - gap, ... (the episode's first
+    frame where the history would start before it, as the driving agent repeats its first image)."""
+    return [max(t - j * gap, 0) for j in range(frames)]
+
+
+def stacked_rgb_input(images: list[np.ndarray]) -> np.ndarray:
+    """(H, W, 3) uint8 images -> (3 * n, H, W) float32 in [0, 1], the first image's channels first."""
+    return np.concatenate([rgb_input(img) for img in images], axis=0)
+
+
+def jitter_together(images: list[np.ndarray], rng: np.random.Generator) -> list[np.ndarray]:
+    """One colour jitter for the images of a stack (side by side, so the noise differs as a camera's does)."""
+    if len(images) == 1:
+        return [jitter_rgb(images[0], rng)]
+    return np.split(jitter_rgb(np.concatenate(images, axis=1), rng), len(images), axis=1)
+
+
 def future_waypoints(ep: Episode, t: int) -> np.ndarray:
     """The expert's positions 0.5, 1.0, ... 2.5 s after frame t, in the ego frame of frame t (K, 2)."""
     pose = ep["pose"]
@@ -196,10 +214,13 @@ class DrivingFrames(Dataset):
             cropped = transform_bev(bev, m, window=(*CROP_ROWS, *CROP_COLS)) if m is not None else crop(bev)
             out["bev"] = torch.from_numpy(downsample(cropped, self.profile.bev_crop_px))
         if self.use_rgb:
-            img = ep.side_rgb(t) if side else ep.rgb(t)
+            net = self.profile.camera_net
+            # a side view has no earlier views of its own pose: its stack repeats it (a still scene)
+            images = ([ep.side_rgb(t)] * net.frames if side else
+                      [ep.rgb(j) for j in history_frames(int(t), net.frames, net.frame_gap)])
             if self.augment_rgb:
-                img = jitter_rgb(img, rng)
-            out["rgb"] = torch.from_numpy(rgb_input(img))
+                images = jitter_together(images, rng)
+            out["rgb"] = torch.from_numpy(stacked_rgb_input(images))
         if target is not None:
             out["target_ego"] = torch.from_numpy(target)
         return out

@@ -104,3 +104,23 @@ def test_a_fourth_up_sampling_stage_doubles_the_heatmap_resolution():
     out = net(torch.rand(2, 3, 64, 96), torch.zeros(2))
     assert sizes == [(32, 48)] and out.shape == (2, 4, 5, 2)  # 1/2 of the input (3 stages: 1/4)
     assert net.heads[0][1].in_channels == 8 and out.abs().max() <= 1
+
+
+def test_stacked_frames_widen_the_camera_input_only():
+    cfg = dataclasses.replace(PROFILES["smoke"].camera_net, frames=2)
+    net = CameraNet(cfg)
+    assert net.backbone.body[0].in_channels == 6
+    assert net(torch.rand(2, 6, 64, 96), torch.zeros(2)).shape == (2, 4, 5, 2)
+    with pytest.raises(LbcError, match="at least 1"):
+        CameraNet(dataclasses.replace(cfg, frame_gap=0))
+
+
+def test_imagenet_filters_are_shared_by_stacked_frames(tmp_path):
+    import torchvision
+
+    path = tmp_path / "resnet18.pth"
+    torch.save(torchvision.models.resnet18(weights=None).state_dict(), path)
+    cfg = dataclasses.replace(PROFILES["paper"].camera_net, backbone="resnet18", frames=2)
+    net = CameraNet(cfg, imagenet_weights=path)
+    w = torch.load(path, weights_only=True)["conv1.weight"]
+    assert torch.allclose(net.backbone.body[0].weight, torch.cat([w, w], dim=1) / 2)
