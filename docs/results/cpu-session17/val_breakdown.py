@@ -3,10 +3,12 @@ held-out expert episodes of a dataset, per branch (taken / other), waypoint, com
 
     python docs/results/cpu-session17/val_breakdown.py DATA TEACHER STUDENT [STUDENT ...]
 
-Each student is built from its checkpoint's own net config (so a width-32 one loads with main's code)."""
+Each student is built from its checkpoint's own net config (so a width-32 one loads with main's code); students
+that stack earlier images (``frames`` > 1, session 18) get the stack their config asks for (one ``frame_gap`` for all)."""
 
 from __future__ import annotations
 
+import dataclasses
 import sys
 from pathlib import Path
 
@@ -30,11 +32,17 @@ def student_from(path: str):
 def main(data: str, teacher_path: str, students: list[str]) -> None:
     torch.set_num_threads(1)
     base = get_profile("cpu")
+    nets = [student_from(p) for p in students]
+    gaps = {net.cfg.frame_gap for net, _ in nets if net.cfg.frames > 1}
+    if len(gaps) > 1:
+        sys.exit(f"students stack images at different gaps {sorted(gaps)}; give them one at a time")
+    stacked = max(nets, key=lambda n: n[0].cfg.frames)[0].cfg  # the deepest stack; the others read its first images
+    base = dataclasses.replace(base, camera_net=dataclasses.replace(base.camera_net, frames=stacked.frames,
+                                                                    frame_gap=stacked.frame_gap))
     _, val_eps = split_by_episode(load_episodes(Path(data), base), base.distill.val_fraction, 0)
     ds = DrivingFrames(val_eps, base, bev=True, rgb=True, need_future=False, thin_waits=True)
     teacher = load_teacher(Path(teacher_path), base, torch.device("cpu"))
     loader = torch.utils.data.DataLoader(ds, batch_size=64, num_workers=0)
-    nets = [student_from(p) for p in students]
     errs = {p: [] for p in students}
     target_mps = {p: [] for p in students}  # the camera controller's target speed from the taken branch
     cmds, speeds, teacher_mps = [], [], []
@@ -46,7 +54,8 @@ def main(data: str, teacher_path: str, students: list[str]) -> None:
             teacher_mps.append([target_speed_mps(w) for w in target_ego[idx].numpy()])
             speeds.append(batch["speed"].numpy())
             for p, (net, profile) in zip(students, nets):
-                pred = GroundProjection(profile.camera).image_norm_to_ego(net(batch["rgb"], batch["speed"]))
+                rgb = batch["rgb"][:, :3 * net.cfg.frames]
+                pred = GroundProjection(profile.camera).image_norm_to_ego(net(rgb, batch["speed"]))
                 errs[p].append((pred - target_ego).abs().numpy())  # (B, C, K, 2) |dx|, |dy| metres
                 target_mps[p].append([target_speed_mps(w) for w in pred[idx].numpy()])
     cmd = np.concatenate(cmds)
