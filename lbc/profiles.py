@@ -38,8 +38,9 @@ class NetConfig:
     # their heads read 16 channels, too few to keep the commands' branches apart where a turn begins
     up_channels: tuple[int, ...] = ()
     # camera net only: images stacked along the channels, the current one and ``frames - 1`` earlier ones, each
-    # ``frame_gap`` control steps (0.1 s) before the next (1 = the paper's single image). The teacher's BEV shows
-    # where pedestrians walk (swept along their velocity) and one image does not; motion is the cue (our addition)
+    # ``frame_gap`` control steps (0.1 s) before the next (1 = the paper's single image; our addition: the teacher's
+    # BEV shows where pedestrians walk, one image does not). Two images 0.3 s apart came closer to the cpu teacher
+    # offline but drove 9 / 50 after one DAgger iteration against the single image's 18 (docs/RESULTS.md, session 18)
     frames: int = 1
     frame_gap: int = 3
 
@@ -94,6 +95,10 @@ class TrainConfig:
     # camera stages: share of the training draws whose speed input is replaced by 0 (standstill) while the teacher
     # keeps the true speed; a standing student then has to look at the image to tell a wait from a departure
     speed_dropout: float = 0.0
+    # camera stages: weight of the waypoints' cross-track part in the L1 (the crop frame's columns) against the
+    # along-track part's 1 (1 = the paper's plain L1). Across 11 cpu students the far waypoints' cross error tracked
+    # the closed loop's success, the overall error less (docs/RESULTS.md, session 18)
+    lateral_weight: float = 1.0
     log_every: int = 50
 
 

@@ -116,6 +116,11 @@ def select_branch(all_branches: torch.Tensor, command: torch.Tensor) -> torch.Te
 class PrivilegedNet(WaypointNet):
     """BEV crop (7 channels) + speed -> waypoints in the crop's normalised pixel frame."""
 
+    def __init__(self, cfg: NetConfig):
+        if cfg.frames != 1:  # the BEV shows motion itself (pedestrians swept along their velocity)
+            raise LbcError(f"the privileged net reads one BEV; frames must be 1, got {cfg.frames}")
+        super().__init__(cfg)
+
 
 class CameraNet(WaypointNet):
     """RGB image + speed -> waypoints in the image's normalised pixel frame."""

@@ -67,6 +67,21 @@ def build_net(kind: str, profile: Profile) -> torch.nn.Module:
     return NET_KINDS[kind](cfg)
 
 
+def load_init(net: torch.nn.Module, path: Path, kind: str) -> None:
+    """Start ``net`` from the weights of checkpoint ``path`` (``--init``); one clear error when that net was
+    built otherwise (another width, up-sampling or image stack) than this profile's."""
+    payload = load_checkpoint(path, kind)
+    saved = dict(payload["net"])
+    saved["up_channels"] = tuple(saved.get("up_channels", ()))
+    theirs, ours = NetConfig(**saved), net.cfg
+    if theirs != ours:
+        diff = ", ".join(f"{f.name} {getattr(theirs, f.name)!r} (this profile: {getattr(ours, f.name)!r})"
+                         for f in dataclasses.fields(NetConfig) if getattr(theirs, f.name) != getattr(ours, f.name))
+        raise LbcError(f"--init {str(path)!r} holds a {kind} net that differs from this profile's: {diff}; "
+                       "start from a checkpoint trained with this profile's net")
+    net.load_state_dict(payload["model"])
+
+
 def net_from_checkpoint(payload: dict[str, Any]) -> tuple[torch.nn.Module, Profile]:
     """The model (eval mode, CPU) and profile of a loaded checkpoint."""
     profile = get_profile(payload["profile"])
@@ -103,11 +118,13 @@ def _differing_keys(old: Any, new: Any, prefix: str = "") -> list[str]:
 def prepare_out(out: Path, config: dict[str, Any]) -> dict[str, Any] | None:
     """Create ``out``, write ``config.json``; return the resume state in ``out/last.pt`` if any.
 
-    A folder that holds a run with a different config is refused (one clear error)."""
+    A folder that holds a run with a different config is refused (one clear error); one where a run stopped
+    before it wrote anything but its config (e.g. at a wrong ``--init``) is started afresh."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     cfg_path = out / "config.json"
-    if cfg_path.exists():
+    ran = any(p.name not in ("config.json", "tb") for p in out.iterdir())
+    if cfg_path.exists() and ran:
         try:
             old = json.loads(cfg_path.read_text())
         except json.JSONDecodeError:

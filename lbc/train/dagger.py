@@ -28,7 +28,7 @@ from lbc.data.episodes import Episode, EpisodeWriter
 from lbc.errors import LbcError
 from lbc.profiles import DaggerConfig, Profile, TrainConfig
 from lbc.sensors.weather import TRAIN_WEATHERS
-from lbc.train.common import (build_net, fit, group_share_weights, load_checkpoint, model_payload, pick_device,
+from lbc.train.common import (build_net, fit, group_share_weights, load_init, model_payload, pick_device,
                               prepare_out, save_checkpoint, seed_everything, tensorboard)
 from lbc.train.distill import CameraLoss, load_teacher
 from lbc.train.privileged import mean_loss
@@ -184,13 +184,13 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
         opt.load_state_dict(resume["optimizer"])
         start_it, losses, history = resume["iteration"], LossTable(resume["losses"]), resume["history"]
     else:
-        student_net.load_state_dict(load_checkpoint(init, "camera")["model"])
+        load_init(student_net, init, "camera")
     expert, expert_val = split_by_episode(load_episodes(data, profile, need_future=False), train_cfg.val_fraction, seed)
     val_ds = DrivingFrames(expert_val, profile, bev=True, rgb=True, need_future=False, thin_waits=True)
     buffer = out / "buffer"
     teacher = PrivilegedAgent(teacher_net, profile)
     student = CameraAgent(student_net, profile)
-    loss_fn = CameraLoss(profile, teacher_net, "all", train_cfg.speed_dropout)
+    loss_fn = CameraLoss(profile, teacher_net, "all", train_cfg.speed_dropout, train_cfg.lateral_weight)
     log = tensorboard(out)
     for it in range(start_it, cfg.iterations):
         for stale in list((buffer / "episodes").glob(f"ep_{it:03d}_*")) + list((buffer / "episodes").glob(".tmp-*")):

@@ -14,8 +14,8 @@ from lbc.agents.projection import GroundProjection, crop_norm_to_ego, ego_to_cro
 from lbc.data.dataset import DrivingFrames, load_episodes, split_by_episode
 from lbc.errors import LbcError, choose
 from lbc.profiles import Profile
-from lbc.train.common import (build_net, fit, load_checkpoint, model_payload, net_from_checkpoint, pick_device,
-                              prepare_out, save_checkpoint, seed_everything, tensorboard)
+from lbc.train.common import (build_net, fit, load_checkpoint, load_init, model_payload, net_from_checkpoint,
+                              pick_device, prepare_out, save_checkpoint, seed_everything, tensorboard)
 from lbc.train.privileged import mean_loss
 from lbc.train.losses import waypoint_l1
 
@@ -36,9 +36,13 @@ def load_teacher(path: Path, profile: Profile, device: torch.device) -> torch.nn
 class CameraLoss:
     """Loss of the camera net for a batch, against teacher branches or expert waypoints."""
 
-    def __init__(self, profile: Profile, teacher: torch.nn.Module | None, branches: str, speed_dropout: float = 0.0):
+    def __init__(self, profile: Profile, teacher: torch.nn.Module | None, branches: str, speed_dropout: float = 0.0,
+                 lateral_weight: float = 1.0):
         if not 0.0 <= speed_dropout < 1.0:
             raise LbcError(f"speed_dropout must be within [0, 1), got {speed_dropout}")
+        if not lateral_weight > 0.0:
+            raise LbcError(f"lateral_weight must be positive, got {lateral_weight}")
+        self.lateral_weight = lateral_weight
         self.proj = GroundProjection(profile.camera)
         self.teacher = teacher
         self.branches = branches
@@ -65,8 +69,8 @@ class CameraLoss:
             if target.dim() == 4:
                 target = select_branch(target, batch["command"])
         if image_space:  # warm-up: targets projected into the image
-            return waypoint_l1(pred, self.proj.ego_to_image_norm(crop_norm_to_ego(target)))
-        return waypoint_l1(ego_to_crop_norm(self.proj.image_norm_to_ego(pred)), target)
+            return waypoint_l1(pred, self.proj.ego_to_image_norm(crop_norm_to_ego(target)), self.lateral_weight)
+        return waypoint_l1(ego_to_crop_norm(self.proj.image_norm_to_ego(pred)), target, self.lateral_weight)
 
 
 def train_camera(profile: Profile, data: Path, out: Path, *, teacher_path: Path | None, branches: str = "all",
@@ -90,9 +94,9 @@ def train_camera(profile: Profile, data: Path, out: Path, *, teacher_path: Path 
     val_ds = DrivingFrames(val_eps, profile, **kw)
     student = build_net("camera", profile).to(device)
     if init is not None:
-        student.load_state_dict(load_checkpoint(init, "camera")["model"])
+        load_init(student, init, "camera")
     opt = torch.optim.Adam(student.parameters(), lr=cfg.lr)
-    loss_fn = CameraLoss(profile, teacher, branches, cfg.speed_dropout)
+    loss_fn = CameraLoss(profile, teacher, branches, cfg.speed_dropout, cfg.lateral_weight)
     warmup = 0 if init is not None else cfg.warmup_iters
     log = tensorboard(out)
 

@@ -34,7 +34,7 @@ from lbc.geometry import CONTROL_DT_S, world_to_ego, wrap_angle
 from lbc.profiles import Profile
 from lbc.sensors.weather import TRAIN_WEATHERS
 from lbc.sim.routes import OFF_ROUTE_M
-from lbc.train.common import (build_net, fit, group_share_weights, load_checkpoint, model_payload, pick_device,
+from lbc.train.common import (build_net, fit, group_share_weights, load_init, model_payload, pick_device,
                               prepare_out, save_checkpoint, seed_everything, tensorboard)
 from lbc.train.dagger import bound_buffer
 from lbc.train.privileged import mean_loss, privileged_loss
@@ -252,7 +252,7 @@ def train_recover(profile: Profile, data: Path, out: Path, *, init: Path, town: 
         opt.load_state_dict(resume["optimizer"])
         start_it, history = resume["iteration"], resume["history"]
     else:
-        net.load_state_dict(load_checkpoint(init, "privileged")["model"])
+        load_init(net, init, "privileged")
     expert, expert_val = split_by_episode(load_episodes(data, profile), profile.privileged.val_fraction, seed)
     val_ds = DrivingFrames(expert_val, profile, bev=True, rgb=False, need_future=True)
     buffer = out / "buffer"

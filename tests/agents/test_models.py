@@ -113,6 +113,8 @@ def test_stacked_frames_widen_the_camera_input_only():
     assert net(torch.rand(2, 6, 64, 96), torch.zeros(2)).shape == (2, 4, 5, 2)
     with pytest.raises(LbcError, match="at least 1"):
         CameraNet(dataclasses.replace(cfg, frame_gap=0))
+    with pytest.raises(LbcError, match="one BEV"):
+        PrivilegedNet(dataclasses.replace(PROFILES["smoke"].privileged_net, frames=2))
 
 
 def test_imagenet_filters_are_shared_by_stacked_frames(tmp_path):

@@ -3,6 +3,7 @@ import json
 
 import numpy as np
 import pytest
+import torch
 
 from lbc.errors import LbcError
 from lbc.profiles import TrainConfig, get_profile
@@ -52,6 +53,7 @@ def test_prepare_out_refuses_a_run_whose_missing_field_would_now_change(tmp_path
     written = json.loads(json.dumps(_config(profile)))
     del written["profile"]["collect"]["straight_route_share"]  # the older run drove plain routes
     (tmp_path / "config.json").write_text(json.dumps(written))
+    (tmp_path / "model.pt").write_bytes(b"")  # the older run trained something
     straight = dataclasses.replace(profile, collect=dataclasses.replace(profile.collect, straight_route_share=0.3))
     with pytest.raises(LbcError, match=r"profile\.collect\.straight_route_share differ"):
         prepare_out(tmp_path, _config(straight))
@@ -60,6 +62,31 @@ def test_prepare_out_refuses_a_run_whose_missing_field_would_now_change(tmp_path
 def test_prepare_out_names_the_profile_field_that_differs(tmp_path):
     profile = get_profile("cpu")
     prepare_out(tmp_path, _config(profile))
+    (tmp_path / "buffer").mkdir()  # the run got as far as its first rollout
     other = dataclasses.replace(profile, dagger=dataclasses.replace(profile.dagger, iterations=9))
     with pytest.raises(LbcError, match=r"profile\.dagger\.iterations differ"):
         prepare_out(tmp_path, _config(other))
+
+
+def test_prepare_out_starts_afresh_where_a_run_wrote_only_its_config(tmp_path):
+    profile = get_profile("cpu")
+    prepare_out(tmp_path, {**_config(profile), "init": "wrong.pt"})  # stopped at once, e.g. by a wrong --init
+    (tmp_path / "tb").mkdir()
+    assert prepare_out(tmp_path, {**_config(profile), "init": "right.pt"}) is None
+    assert json.loads((tmp_path / "config.json").read_text())["init"] == "right.pt"
+
+
+def test_an_init_checkpoint_of_another_net_is_one_clear_error(tmp_path):
+    from lbc.profiles import PROFILES
+    from lbc.train.common import build_net, load_init, model_payload, save_checkpoint
+
+    smoke = PROFILES["smoke"]
+    stacked = dataclasses.replace(smoke, camera_net=dataclasses.replace(smoke.camera_net, frames=2))
+    path = tmp_path / "two_images.pt"
+    save_checkpoint(path, model_payload("camera", stacked, build_net("camera", stacked), "distill"))
+    with pytest.raises(LbcError, match=r"frames 2 \(this profile: 1\)"):
+        load_init(build_net("camera", smoke), path, "camera")
+    net = build_net("camera", stacked)
+    load_init(net, path, "camera")  # the same net loads
+    same = torch.load(path, weights_only=False)["model"]
+    assert all(torch.equal(v, same[k]) for k, v in net.state_dict().items())

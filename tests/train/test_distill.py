@@ -25,3 +25,32 @@ def test_speed_dropout_zeroes_a_share_of_the_training_speeds_only():
 def test_speed_dropout_is_checked():
     with pytest.raises(LbcError, match="speed_dropout"):
         CameraLoss(SMOKE, None, "taken", speed_dropout=1.0)
+
+
+class _FixedStudent(torch.nn.Module):
+    """Predicts the given image-frame waypoints for every branch."""
+
+    def __init__(self, image_norm: torch.Tensor):
+        super().__init__()
+        self.image_norm = image_norm
+
+    def forward(self, rgb, speed):
+        return self.image_norm[None, None].expand(len(rgb), 4, -1, -1)
+
+
+def test_lateral_weight_scales_the_cross_track_error_only():
+    from lbc.agents.projection import GroundProjection
+
+    proj = GroundProjection(SMOKE.camera)
+    truth_ego = torch.tensor([[4.0, 0.0], [6.0, 0.0], [8.0, 0.0], [10.0, 0.0], [12.0, 0.0]])
+    batch = {"rgb": torch.zeros(1, 3, 2, 2), "speed": torch.ones(1), "command": torch.tensor([4]),
+             "target_ego": truth_ego[None]}
+    losses = {}
+    for name, shift in (("across", torch.tensor([0.0, 0.5])), ("along", torch.tensor([0.5, 0.0]))):
+        student = _FixedStudent(proj.ego_to_image_norm(truth_ego + shift))
+        losses[name] = [CameraLoss(SMOKE, None, "taken", lateral_weight=w)(student, batch, image_space=False).item()
+                        for w in (1.0, 3.0)]
+    assert losses["across"][1] == pytest.approx(3 * losses["across"][0], rel=1e-3)
+    assert losses["along"][1] == pytest.approx(losses["along"][0], rel=1e-3)
+    with pytest.raises(LbcError, match="lateral_weight"):
+        CameraLoss(SMOKE, None, "taken", lateral_weight=0.0)
