@@ -97,7 +97,8 @@ class TrainConfig:
     speed_dropout: float = 0.0
     # camera stages: weight of the waypoints' cross-track part in the L1 (the crop frame's columns) against the
     # along-track part's 1 (1 = the paper's plain L1). Across 11 cpu students the far waypoints' cross error tracked
-    # the closed loop's success, the overall error less (docs/RESULTS.md, session 18)
+    # the closed loop's success, the overall error less; a 5th DAgger iteration of the shipped student with 2 left the
+    # road once in 50 episodes (32 / 50 against 31; docs/RESULTS.md, session 18), no profile uses it yet
     lateral_weight: float = 1.0
     log_every: int = 50
 
