@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections import deque
 from pathlib import Path
 from typing import Any
 
@@ -74,19 +75,20 @@ class CameraAgent(_WaypointAgent):
         super().__init__(net, profile, controller)
         self.camera_config = profile.camera
         self.projection = GroundProjection(profile.camera)
-        self.images: list[np.ndarray] = []  # this episode's latest images, the newest last (stacked inputs)
+        cfg = net.cfg
+        # this episode's latest images, the newest last: as many as the net's stack reaches back
+        self.images: deque[np.ndarray] = deque(maxlen=(cfg.frames - 1) * cfg.frame_gap + 1)
 
     def reset(self) -> None:
         super().reset()
-        self.images = []
+        self.images.clear()
 
     def stacked_input(self, rgb: np.ndarray) -> np.ndarray:
         """The net's input for the newest image: it alone, or stacked with earlier ones as in training."""
+        self.images.append(rgb)
         cfg = self.net.cfg
-        keep = (cfg.frames - 1) * cfg.frame_gap + 1
-        self.images = [*self.images[-(keep - 1):], rgb] if keep > 1 else [rgb]
-        now = len(self.images) - 1
-        return stacked_rgb_input([self.images[j] for j in history_frames(now, cfg.frames, cfg.frame_gap)])
+        return stacked_rgb_input([self.images[j] for j in history_frames(len(self.images) - 1, cfg.frames,
+                                                                          cfg.frame_gap)])
 
     def act(self, obs: dict[str, Any]) -> np.ndarray:
         allb = self.predict_all(self.stacked_input(obs["rgb"]), float(obs["speed_mps"][0]))

@@ -93,8 +93,6 @@ def stacked_rgb_input(images: list[np.ndarray]) -> np.ndarray:
 
 def jitter_together(images: list[np.ndarray], rng: np.random.Generator) -> list[np.ndarray]:
     """One colour jitter for the images of a stack (side by side, so the noise differs as a camera's does)."""
-    if len(images) == 1:
-        return [jitter_rgb(images[0], rng)]
     return np.split(jitter_rgb(np.concatenate(images, axis=1), rng), len(images), axis=1)
 
 

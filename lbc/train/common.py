@@ -67,13 +67,16 @@ def build_net(kind: str, profile: Profile) -> torch.nn.Module:
     return NET_KINDS[kind](cfg)
 
 
+def saved_net_config(payload: dict[str, Any]) -> NetConfig:
+    """The net config a checkpoint was built with (fields it predates at their defaults)."""
+    return NetConfig(**payload["net"])
+
+
 def load_init(net: torch.nn.Module, path: Path, kind: str) -> None:
     """Start ``net`` from the weights of checkpoint ``path`` (``--init``); one clear error when that net was
     built otherwise (another width, up-sampling or image stack) than this profile's."""
     payload = load_checkpoint(path, kind)
-    saved = dict(payload["net"])
-    saved["up_channels"] = tuple(saved.get("up_channels", ()))
-    theirs, ours = NetConfig(**saved), net.cfg
+    theirs, ours = saved_net_config(payload), net.cfg
     if theirs != ours:
         diff = ", ".join(f"{f.name} {getattr(theirs, f.name)!r} (this profile: {getattr(ours, f.name)!r})"
                          for f in dataclasses.fields(NetConfig) if getattr(theirs, f.name) != getattr(ours, f.name))
@@ -85,7 +88,7 @@ def load_init(net: torch.nn.Module, path: Path, kind: str) -> None:
 def net_from_checkpoint(payload: dict[str, Any]) -> tuple[torch.nn.Module, Profile]:
     """The model (eval mode, CPU) and profile of a loaded checkpoint."""
     profile = get_profile(payload["profile"])
-    net = NET_KINDS[payload["kind"]](NetConfig(**payload["net"]))
+    net = NET_KINDS[payload["kind"]](saved_net_config(payload))
     net.load_state_dict(payload["model"])
     net.eval()
     return net, profile

@@ -15,12 +15,14 @@ def _stacking_profile(frames: int, gap: int):
     return dataclasses.replace(p, camera_net=dataclasses.replace(p.camera_net, frames=frames, frame_gap=gap))
 
 
-def _numbered_episode(tmp_path, n: int, shape: tuple[int, int, int]) -> Episode:
-    """An episode whose frame t's image is filled with the value t."""
+def _numbered_episode(tmp_path, n: int, shape: tuple[int, int, int], side_views: bool = False) -> Episode:
+    """An episode whose frame t's image is filled with the value t (its side view's, with ``side_views``,
+    with 100 + t)."""
     w = EpisodeWriter(tmp_path, "ep_00000", {"kind": "expert", "rgb_shape": list(shape)})
     for t in range(n):
+        side = dict(side_rgb=np.full(shape, 100 + t, np.uint8), side_view=(0.05, 0.5)) if side_views else {}
         w.add(pose=(float(t), 0.0, 0.0), speed_mps=1.0, command=4, control=(0.0, 0.0, 0.0), time_s=t * 0.1,
-              bev=np.zeros((7, 320, 320), np.uint8), rgb=np.full(shape, t, np.uint8))
+              bev=np.zeros((7, 320, 320), np.uint8), rgb=np.full(shape, t, np.uint8), **side)
     return Episode(w.finish({"end": "timeout"}))
 
 
@@ -53,13 +55,7 @@ def test_a_stacking_camera_agent_drives_from_its_image_history(tmp_path):
 
 def test_side_views_stack_themselves(tmp_path):
     profile = _stacking_profile(frames=2, gap=1)
-    shape = (profile.camera.height_px, profile.camera.width_px, 3)
-    w = EpisodeWriter(tmp_path, "ep_00000", {"kind": "expert", "rgb_shape": list(shape)})
-    for t in range(6):
-        w.add(pose=(float(t), 0.0, 0.0), speed_mps=1.0, command=4, control=(0.0, 0.0, 0.0), time_s=t * 0.1,
-              bev=np.zeros((7, 320, 320), np.uint8), rgb=np.full(shape, t, np.uint8),
-              side_rgb=np.full(shape, 100 + t, np.uint8), side_view=(0.05, 0.5))
-    ep = Episode(w.finish({"end": "timeout"}))
+    ep = _numbered_episode(tmp_path, 6, (profile.camera.height_px, profile.camera.width_px, 3), side_views=True)
     ds = DrivingFrames([ep], profile, bev=False, rgb=True, need_future=False, side_view_share=1.0)
     x = ds[4]["rgb"]
     assert torch.equal(x[:3], x[3:]) and abs(float(x[0, 0, 0]) * 255 - 104) < 1e-3
