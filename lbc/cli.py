@@ -38,6 +38,13 @@ def _add_world_args(p: argparse.ArgumentParser) -> None:
                    help="share of pedestrians that cross against the signal (default: 0.1)")
 
 
+def _add_controller_arg(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--controller", action="append", default=None, metavar="KEY=VALUE",
+                        help="learned agents: replace one scalar field of the waypoint controller, e.g. "
+                             "brake_below_mps=0.5 (repeatable; a wrong key lists the valid ones; recorded in the "
+                             "benchmark's config.json)")
+
+
 def _world_config(args: argparse.Namespace):
     from lbc.sim.traffic import TrafficConfig
     from lbc.sim.world import WorldConfig
@@ -47,12 +54,13 @@ def _world_config(args: argparse.Namespace):
 
 
 def cmd_drive(args: argparse.Namespace) -> int:
+    from lbc.agents.control import parse_controller_overrides
     from lbc.agents.registry import make_agent
     from lbc.drive import drive
     from lbc.fileio import write_json_atomic
     from lbc.env.urban import EnvConfig
 
-    agent = make_agent(args.agent, args.checkpoint)
+    agent = make_agent(args.agent, args.checkpoint, parse_controller_overrides(args.controller or ()))
     if args.steps is not None and args.steps <= 0:
         raise LbcError(f"--steps must be positive, got {args.steps}")
     route = [args.start_edge, args.goal_edge] if args.start_edge or args.goal_edge else None
@@ -149,6 +157,7 @@ def cmd_train(args: argparse.Namespace) -> int:
 
 
 def cmd_benchmark(args: argparse.Namespace) -> int:
+    from lbc.agents.control import parse_controller_overrides
     from lbc.bench.runner import BenchmarkConfig, run_benchmark
 
     if args.episodes is not None and args.episodes <= 0:
@@ -156,7 +165,8 @@ def cmd_benchmark(args: argparse.Namespace) -> int:
     cfg = BenchmarkConfig(suite=args.suite, town=args.town, agent=args.agent,
                           checkpoint=str(args.checkpoint) if args.checkpoint else None, label=args.label,
                           tasks=args.tasks, weathers=args.weathers, seeds=args.seeds, add_signals=not args.keep_net,
-                          routes=args.routes, weather_mode=args.weather_mode)
+                          routes=args.routes, weather_mode=args.weather_mode,
+                          controller_overrides=parse_controller_overrides(args.controller or ()))
     print(json.dumps(run_benchmark(cfg, args.out, workers=args.workers, episodes=args.episodes,
                                    progress=not args.quiet)))
     return 0
@@ -187,6 +197,7 @@ def build_parser() -> argparse.ArgumentParser:
                        formatter_class=_DefaultsHelp)
     p.add_argument("--agent", default="autopilot", help=f"agent: {', '.join(AGENT_NAMES)}")
     p.add_argument("--checkpoint", type=Path, default=None, help="checkpoint of a learned agent")
+    _add_controller_arg(p)
     _add_world_args(p)
     p.add_argument("--seed", type=int, default=0, help="seed of route, traffic and SUMO")
     p.add_argument("--steps", type=int, default=None,
@@ -237,6 +248,7 @@ def build_parser() -> argparse.ArgumentParser:
                        formatter_class=_DefaultsHelp)
     k.add_argument("--agent", default="autopilot", help=f"agent: {', '.join(AGENT_NAMES)}")
     k.add_argument("--checkpoint", type=Path, default=None, help="model.pt of a learned agent")
+    _add_controller_arg(k)
     k.add_argument("--label", default=None, help="name in the report (default: LBC, PV, AT or direct by agent)")
     k.add_argument("--suite", default="nocrash", help="corl2017 or nocrash")
     k.add_argument("--tasks", default=None, help="comma list of the suite's tasks (default: all)")

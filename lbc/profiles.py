@@ -124,6 +124,13 @@ class DaggerConfig:
     # (lbc.data.coverage), so the student is labelled where the data leaves it alone
     rollout_routes: str = "random"
     rare_within_m: float = 250.0
+    # ... and the rollout's control is mixed per "frame" (the paper: each frame's applied control is the student's
+    # with probability p) or per "segment": the student and the teacher take turns at the wheel for stretches of
+    # random length, the student's ``student_segment_s`` long on average (the teacher's set so that the student
+    # still drives a share p of the time), so the student alone reaches the places where it would stop for good
+    # (per-frame mixing keeps the car rolling past them) and the teacher labels it standing there
+    mixing: str = "frame"
+    student_segment_s: float = 8.0
 
 
 @dataclass(frozen=True)

@@ -11,11 +11,12 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections import deque
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from lbc.errors import choose
+from lbc.errors import LbcError, choose
 from lbc.sim.ego import Control, VehicleModel
 from lbc.sim.routes import Command
 
@@ -63,6 +64,9 @@ class ControllerConfig:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "steer_input", choose("controller steer input", self.steer_input, STEER_INPUTS))
+        if min(self.lateral_window, self.speed_window) < 1:
+            raise LbcError(f"controller windows must be >= 1 step, got lateral_window={self.lateral_window}, "
+                           f"speed_window={self.speed_window}")
 
 
 # The privileged agent pursues from the rear axle, with the official turn gain and a raised lane gain (the teacher's
@@ -89,6 +93,34 @@ CAMERA_CONTROLLER = ControllerConfig(
     # 5 / 25 (6 stuck) with 2.0, 6 / 25 (3 stuck) with 1.0 (docs/results/cpu-session5/camera_controller_sweep.*)
     brake_below_mps=1.0,
 )
+
+
+# the fields ``--controller KEY=VALUE`` may set, with their types (the per-command tables and gains are not among them)
+OVERRIDABLE_FIELDS: dict[str, type] = {f.name: {"float": float, "int": int, "str": str}[f.type]
+                                       for f in dataclasses.fields(ControllerConfig) if f.type in ("float", "int", "str")}
+
+
+def parse_controller_overrides(items: Sequence[str]) -> dict[str, float | int | str]:
+    """``["brake_below_mps=0.5", ...]`` (the CLI's ``--controller``) -> ``{"brake_below_mps": 0.5, ...}``."""
+    out: dict[str, float | int | str] = {}
+    for item in items:
+        key, sep, value = (part.strip() for part in item.partition("="))
+        if not sep or not key:
+            raise LbcError(f"--controller takes KEY=VALUE (e.g. brake_below_mps=0.5), got {item!r}")
+        if key not in OVERRIDABLE_FIELDS:
+            raise LbcError(f"unknown controller field {key!r}; valid: {', '.join(OVERRIDABLE_FIELDS)}")
+        kind = OVERRIDABLE_FIELDS[key]
+        try:
+            out[key] = kind(value)
+        except ValueError:
+            raise LbcError(f"--controller {key} takes {'an integer' if kind is int else 'a number'}, "
+                           f"got {value!r}") from None
+    return out
+
+
+def with_overrides(cfg: ControllerConfig, overrides: Mapping[str, float | int | str] | None) -> ControllerConfig:
+    """``cfg`` with the given fields replaced (``overrides`` as :func:`parse_controller_overrides` returns)."""
+    return dataclasses.replace(cfg, **overrides) if overrides else cfg
 
 
 def controller_to_dict(cfg: ControllerConfig) -> dict:

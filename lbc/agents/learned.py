@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections import deque
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -10,7 +11,7 @@ import numpy as np
 import torch
 
 from lbc.agents.control import (CAMERA_CONTROLLER, PRIVILEGED_CONTROLLER, ControllerConfig, WaypointController,
-                                controller_from_dict)
+                                controller_from_dict, with_overrides)
 from lbc.agents.projection import GroundProjection, crop_norm_to_ego, norm_to_pixel
 from lbc.data.dataset import bev_input, history_frames, stacked_rgb_input
 from lbc.profiles import Profile
@@ -97,19 +98,25 @@ class CameraAgent(_WaypointAgent):
         return self._control(self.projection.image_norm_to_ego(branch).numpy(), obs)
 
 
-def agent_controller(name: str, payload: dict[str, Any]) -> ControllerConfig:
-    """The controller a learned agent drives with: its checkpoint's, else its kind's default."""
+def agent_controller(name: str, payload: dict[str, Any],
+                     overrides: Mapping[str, float | int | str] | None = None) -> ControllerConfig:
+    """The controller a learned agent drives with: its checkpoint's, else its kind's default; ``overrides``
+    (``--controller KEY=VALUE``) replace single fields of it."""
     if payload.get("controller"):
-        return controller_from_dict(payload["controller"])
-    return (PrivilegedAgent if name == "privileged" else CameraAgent).controller_config
+        base = controller_from_dict(payload["controller"])
+    else:
+        base = (PrivilegedAgent if name == "privileged" else CameraAgent).controller_config
+    return with_overrides(base, overrides)
 
 
-def load_learned_agent(name: str, checkpoint: Path) -> _WaypointAgent:
+def load_learned_agent(name: str, checkpoint: Path,
+                       controller_overrides: Mapping[str, float | int | str] | None = None) -> _WaypointAgent:
     """A privileged or camera agent from its checkpoint (the kind must match the name)."""
     from lbc.train.common import load_checkpoint, net_from_checkpoint
 
     payload = load_checkpoint(checkpoint, "privileged" if name == "privileged" else "camera")
     net, profile = net_from_checkpoint(payload)
-    agent = (PrivilegedAgent if name == "privileged" else CameraAgent)(net, profile, agent_controller(name, payload))
+    agent = (PrivilegedAgent if name == "privileged" else CameraAgent)(
+        net, profile, agent_controller(name, payload, controller_overrides))
     agent.name = name
     return agent

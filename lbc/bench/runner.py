@@ -9,7 +9,7 @@ import time
 import warnings
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from multiprocessing import get_context
 from pathlib import Path
 
@@ -37,6 +37,8 @@ class BenchmarkConfig:
     routes: int | None = None  # first N routes of each task (None: all 25)
     weather_mode: str = "all"  # all: every weather x seed x route; cycle: one weather per (route, seed)
     max_steps: int | None = None  # cap on every episode's time limit (smoke runs only)
+    # single controller fields replaced for this run (``--controller KEY=VALUE``; lbc.agents.control)
+    controller_overrides: dict[str, float | int | str] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -96,7 +98,8 @@ class EpisodeRunner:
 
         torch.set_num_threads(1)  # one core per worker: parallelism is processes
         self.cfg = cfg
-        self.agent = agent or make_agent(cfg.agent, Path(cfg.checkpoint) if cfg.checkpoint else None)
+        self.agent = agent or make_agent(cfg.agent, Path(cfg.checkpoint) if cfg.checkpoint else None,
+                                         cfg.controller_overrides)
         camera = getattr(self.agent, "camera_config", None)
         env_cfg = EnvConfig(world=WorldConfig(town=cfg.town, traffic=TrafficConfig("empty"), add_signals=cfg.add_signals,
                                               ego_driver=self.agent.ego_driver), sensors=self.agent.sensors)
@@ -193,11 +196,12 @@ def prepare_folder(cfg: BenchmarkConfig, out: Path) -> tuple[dict, list[EpisodeR
 
         payload = load_checkpoint(Path(cfg.checkpoint))
         config["profile"] = payload["profile"]
-        config["controller"] = controller_to_dict(agent_controller(cfg.agent, payload))
+        config["controller"] = controller_to_dict(agent_controller(cfg.agent, payload, cfg.controller_overrides))
     path = out / CONFIG_FILE
     if path.exists():
         old = json.loads(path.read_text())
-        for k in ("suite", "town", "agent", "checkpoint", "label"):
+        old.setdefault("controller_overrides", {})  # folders written before the option
+        for k in ("suite", "town", "agent", "checkpoint", "label", "controller_overrides"):
             if old.get(k) != config.get(k):
                 raise LbcError(f"{out} holds results of another run ({k}: {old.get(k)!r} there, {config.get(k)!r} "
                                "now); use another --out")
@@ -219,10 +223,11 @@ def run_benchmark(cfg: BenchmarkConfig, out: Path, workers: int = 1, episodes: i
         raise LbcError(f"unknown weather mode {cfg.weather_mode!r}; valid choices: all, cycle")
     if cfg.routes is not None and not 1 <= cfg.routes <= 25:
         raise LbcError(f"--routes must be in 1..25, got {cfg.routes}")
-    if cfg.agent != "autopilot":
+    if cfg.agent != "autopilot" or cfg.controller_overrides:
         from lbc.agents.registry import make_agent
 
-        make_agent(cfg.agent, Path(cfg.checkpoint) if cfg.checkpoint else None)  # fail early, one clear line
+        # fail early, one clear line
+        make_agent(cfg.agent, Path(cfg.checkpoint) if cfg.checkpoint else None, cfg.controller_overrides)
     out = Path(out)
     routes, done, town_name = prepare_folder(cfg, out)
     specs = plan(cfg, routes)

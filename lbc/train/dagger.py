@@ -7,7 +7,8 @@ expert + buffer frames, labelled by the frozen teacher on all branches, with los
 resampling (hard frames more often). Resumable per iteration. Our additions (``DaggerConfig``):
 rollout episodes cut to ``max_episode_frames`` (more routes per iteration), a fixed ``buffer_share``
 of the draws from the on-policy frames, ``samples_per_iteration`` draws per iteration, and
-``rollout_routes="rare_passages"``: rollout routes aimed at the junction passages the data drove least.
+``rollout_routes="rare_passages"``: rollout routes aimed at the junction passages the data drove least, and
+``mixing="segment"``: the student and the teacher drive in turns rather than frame by frame.
 """
 
 from __future__ import annotations
@@ -26,6 +27,7 @@ from lbc.data.collect import episode_seed
 from lbc.data.dataset import DrivingFrames, episode_dirs, load_episodes, split_by_episode
 from lbc.data.episodes import Episode, EpisodeWriter
 from lbc.errors import LbcError
+from lbc.geometry import CONTROL_DT_S
 from lbc.profiles import DaggerConfig, Profile, TrainConfig
 from lbc.sensors.weather import TRAIN_WEATHERS
 from lbc.train.common import (build_net, fit, group_share_weights, load_init, model_payload, pick_device,
@@ -40,6 +42,34 @@ def student_share(iteration: int) -> float:
 
 
 ROLLOUT_ROUTES = ("random", "rare_passages")
+MIXING = ("frame", "segment")
+
+
+class ControlMixer:
+    """Whose control a rollout applies, step by step: the student's with probability ``p`` each frame
+    (``"frame"``, the paper), or in turns of random length (``"segment"``): geometric, ``student_segment_s``
+    long on average for the student and ``student_segment_s * (1 - p) / p`` for the teacher, so the student's
+    share of the time is still ``p``; an episode's first turn is the student's with probability ``p``.
+    Draws from the episode's ``rng``: call :meth:`reset` with it at each episode's start."""
+
+    def __init__(self, mode: str, p: float, student_segment_s: float):
+        self.mode, self.p = mode, p
+        student_steps = student_segment_s / CONTROL_DT_S
+        self.mean_steps = {True: student_steps, False: student_steps * (1.0 - p) / max(p, 1e-9)}
+        self.rng = np.random.default_rng(0)
+        self.student, self.left = True, None
+
+    def reset(self, rng: np.random.Generator) -> None:
+        self.rng, self.left = rng, None
+
+    def student_drives(self) -> bool:
+        if self.mode == "frame" or not 0.0 < self.p < 1.0:
+            return bool(self.rng.random() < self.p)
+        if not self.left:
+            self.student = bool(self.rng.random() < self.p) if self.left is None else not self.student
+            self.left = int(self.rng.geometric(min(1.0, 1.0 / self.mean_steps[self.student])))
+        self.left -= 1
+        return self.student
 
 
 def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, buffer: Path, iteration: int,
@@ -62,7 +92,8 @@ def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, bu
     ep_root = buffer / "episodes"
     counts = PassageCounts(env.world.roadmap, driven_metas) if cfg.rollout_routes == "rare_passages" else None
     accept = None if counts is None else (lambda r: counts.passes_rare_within(r, cfg.rare_within_m))
-    frames, collisions, off_route, k = 0, 0, 0, 0
+    frames, collisions, off_route, k, student_steps = 0, 0, 0, 0, 0
+    mixer = ControlMixer(cfg.mixing, p, cfg.student_segment_s)
     bar = tqdm(total=cfg.frames_per_iteration, disable=not progress, desc=f"dagger rollout {iteration + 1}")
     try:
         while frames < cfg.frames_per_iteration:
@@ -74,13 +105,16 @@ def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, bu
             obs, info = env.reset(seed=s, options={"route": route, "weather": weather})
             student.reset()
             teacher.reset()
+            mixer.reset(rng)
             writer = EpisodeWriter(ep_root, f"ep_{iteration:03d}_{k:03d}",
                                    {"kind": "dagger", "iteration": iteration, "seed": s, "weather": weather,
                                     "town": info["town"], "student_share": p, "route_edges": list(route.edges)})
             end = "timeout"
             while True:
                 a_student, a_teacher = student.act(obs), teacher.act(obs)
-                action = a_student if rng.random() < p else a_teacher
+                by_student = mixer.student_drives()
+                student_steps += by_student
+                action = a_student if by_student else a_teacher
                 pending = obs
                 obs, _, terminated, truncated, info = env.step(action)
                 writer.add(pose=pending["pose"], speed_mps=float(pending["speed_mps"][0]),
@@ -113,7 +147,7 @@ def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, bu
         bar.close()
         env.close()
     return {"iteration": iteration, "frames": frames, "episodes": k, "collisions": collisions, "off_route": off_route,
-            "student_share": p}
+            "student_share": p, "student_steps": student_steps}
 
 
 def bound_buffer(buffer: Path, max_frames: int) -> int:
@@ -169,6 +203,9 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
     train_cfg = profile.distill
     if cfg.rollout_routes not in ROLLOUT_ROUTES:
         raise LbcError(f"dagger rollout_routes must be one of {', '.join(ROLLOUT_ROUTES)}; got {cfg.rollout_routes!r}")
+    if cfg.mixing not in MIXING or cfg.student_segment_s <= 0:
+        raise LbcError(f"dagger mixing must be one of {', '.join(MIXING)} with student_segment_s > 0; got "
+                       f"{cfg.mixing!r}, {cfg.student_segment_s}")
     config = {"stage": "dagger", "profile": profile.to_dict(), "data": str(data), "teacher": str(teacher_path),
               "init": str(init), "town": town, "seed": seed}
     out = Path(out)

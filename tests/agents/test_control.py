@@ -6,7 +6,9 @@ import pytest
 
 from lbc.agents.control import (CAMERA_CONTROLLER, PRIVILEGED_CONTROLLER, WAYPOINT_GAP_S, PIDGains,
                                 WaypointController, controller_from_dict, controller_to_dict,
-                                fit_circle_through_origin, target_speed_mps)
+                                fit_circle_through_origin, parse_controller_overrides, target_speed_mps,
+                                with_overrides)
+from lbc.errors import LbcError
 from lbc.geometry import world_to_ego
 from lbc.sim.ego import Control, VehicleModel, step_bicycle
 from lbc.sim.routes import Command
@@ -58,6 +60,40 @@ def test_controller_config_round_trips_through_json():
 
     d = json.loads(json.dumps(controller_to_dict(CAMERA_CONTROLLER)))
     assert controller_from_dict(d) == CAMERA_CONTROLLER
+
+
+def test_controller_overrides_replace_single_fields():
+    overrides = parse_controller_overrides(["brake_below_mps=0.5", " speed_window = 12", "steer_input=angle"])
+    assert overrides == {"brake_below_mps": 0.5, "speed_window": 12, "steer_input": "angle"}
+    cfg = with_overrides(CAMERA_CONTROLLER, overrides)
+    assert (cfg.brake_below_mps, cfg.speed_window, cfg.steer_input) == (0.5, 12, "angle")
+    assert dataclasses.replace(cfg, brake_below_mps=CAMERA_CONTROLLER.brake_below_mps, speed_window=30,
+                               steer_input="pure_pursuit") == CAMERA_CONTROLLER
+    assert with_overrides(CAMERA_CONTROLLER, {}) is CAMERA_CONTROLLER
+    # a standing car asking 0.8 m/s brakes below the camera default (1 m/s) and sets off below 0.5 m/s
+    slow = _straight(0.8)
+    assert WaypointController(CAMERA_CONTROLLER).step(slow, Command.FOLLOW, 0.0).brake == 1.0
+    c = WaypointController(cfg).step(slow, Command.FOLLOW, 0.0)
+    assert c.brake == 0.0 and c.throttle > 0.0
+
+
+@pytest.mark.parametrize("items, message", [
+    (["brake_below_mps"], "--controller takes KEY=VALUE (e.g. brake_below_mps=0.5), got 'brake_below_mps'"),
+    (["brake=1"], "unknown controller field 'brake'; valid: brake_below_mps, lateral_window"),
+    (["brake_below_mps=fast"], "--controller brake_below_mps takes a number, got 'fast'"),
+    (["speed_window=2.5"], "--controller speed_window takes an integer, got '2.5'"),
+])
+def test_bad_controller_overrides_are_one_clear_line(items, message):
+    with pytest.raises(LbcError) as err:
+        parse_controller_overrides(items)
+    assert str(err.value).startswith(message)
+
+
+def test_an_override_that_breaks_the_controller_is_refused():
+    with pytest.raises(LbcError, match="controller windows must be >= 1 step"):
+        with_overrides(CAMERA_CONTROLLER, parse_controller_overrides(["lateral_window=0"]))
+    with pytest.raises(LbcError, match="unknown controller steer input 'wheel'"):
+        with_overrides(CAMERA_CONTROLLER, parse_controller_overrides(["steer_input=wheel"]))
 
 
 def _circle_offset_m(pursuit_origin_m: float, radius_m: float, speed_mps: float = 4.0) -> float:

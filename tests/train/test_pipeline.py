@@ -229,3 +229,23 @@ def test_dagger_rollout_ends_an_episode_where_the_car_leaves_its_route(chain, tm
     assert stats["off_route"] >= 1 and stats["off_route"] == sum(m["end"] == "off_route" for m in metas)
     assert all(m["end"] == "off_route" for m in metas[:-1])  # the last one may be cut by the frame budget
     assert all(m["n_frames"] < 100 for m in metas)  # OFF_ROUTE_M off within 10 s
+
+
+def test_a_benchmark_drives_with_the_controller_it_was_told_and_records_it(chain, tmp_path):
+    from lbc.agents.control import CAMERA_CONTROLLER
+    from lbc.bench.runner import BenchmarkConfig, EpisodeRunner, run_benchmark
+
+    ckpt = str(chain["root"] / "dagger" / "model.pt")
+    cfg = BenchmarkConfig(suite="nocrash", town="town02", agent="camera", checkpoint=ckpt, tasks="empty", seeds=1,
+                          routes=1, weathers="train", weather_mode="cycle", max_steps=20,
+                          controller_overrides={"brake_below_mps": 0.25, "max_throttle": 0.5})
+    assert run_benchmark(cfg, tmp_path, progress=False)["episodes"] == 1
+    recorded = json.loads((tmp_path / "config.json").read_text())
+    assert recorded["controller_overrides"] == {"brake_below_mps": 0.25, "max_throttle": 0.5}
+    assert recorded["controller"]["brake_below_mps"] == 0.25 and recorded["controller"]["max_throttle"] == 0.5
+    assert recorded["controller"]["speed_window"] == CAMERA_CONTROLLER.speed_window
+    driven = EpisodeRunner(cfg).agent.controller.cfg
+    assert (driven.brake_below_mps, driven.max_throttle, driven.lateral) == (0.25, 0.5, CAMERA_CONTROLLER.lateral)
+    plain = dataclasses.replace(cfg, controller_overrides={})
+    with pytest.raises(LbcError, match="controller_overrides"):  # a resume must drive the same controller
+        run_benchmark(plain, tmp_path, progress=False)

@@ -1,0 +1,53 @@
+"""DAgger's rollout mixing: who drives, frame by frame or in turns."""
+
+import numpy as np
+import pytest
+
+from lbc.train.dagger import ControlMixer
+
+
+def _drives(mode: str, p: float, steps: int, seed: int = 0, segment_s: float = 8.0) -> np.ndarray:
+    mixer = ControlMixer(mode, p, segment_s)
+    mixer.reset(np.random.default_rng(seed))
+    return np.array([mixer.student_drives() for _ in range(steps)])
+
+
+def _runs(drives: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Lengths of the student's and of the teacher's turns (the last, cut, turn left out)."""
+    edges = np.flatnonzero(np.diff(drives.astype(int))) + 1
+    bounds = np.concatenate([[0], edges])
+    lengths = np.diff(np.concatenate([bounds, [len(drives)]]))[:-1]
+    who = drives[bounds][:-1]
+    return lengths[who], lengths[~who]
+
+
+def test_frame_mixing_draws_as_the_paper_did():
+    """Per-frame mixing is the rollout's old coin flip, draw for draw (the same episodes as before)."""
+    rng = np.random.default_rng(7)
+    expected = [rng.random() < 0.55 for _ in range(500)]
+    assert _drives("frame", 0.55, 500, seed=7).tolist() == expected
+
+
+@pytest.mark.parametrize("p", [0.5, 0.6])
+def test_segment_mixing_takes_turns_with_the_same_share(p):
+    drives = _drives("segment", p, 200_000)
+    assert abs(drives.mean() - p) < 0.02
+    student, teacher = _runs(drives)
+    assert abs(student.mean() - 80) < 5  # 8 s at 10 Hz
+    assert abs(teacher.mean() - 80 * (1 - p) / p) < 5
+    assert _runs(_drives("frame", p, 200_000))[0].mean() < 3  # per frame: turns of a step or two
+
+
+def test_segment_mixing_with_a_sure_share_never_hands_over():
+    assert _drives("segment", 1.0, 1000).all()
+    assert not _drives("segment", 0.0, 1000).any()
+
+
+def test_each_episode_starts_a_fresh_turn():
+    mixer = ControlMixer("segment", 0.5, 1e7)  # turns far longer than the episodes
+    firsts = []
+    for seed in range(200):
+        mixer.reset(np.random.default_rng(seed))
+        firsts.append(mixer.student_drives())
+        assert all(mixer.student_drives() == firsts[-1] for _ in range(50))
+    assert 0.35 < np.mean(firsts) < 0.65
