@@ -249,3 +249,27 @@ def test_a_benchmark_drives_with_the_controller_it_was_told_and_records_it(chain
     plain = dataclasses.replace(cfg, controller_overrides={})
     with pytest.raises(LbcError, match="controller_overrides"):  # a resume must drive the same controller
         run_benchmark(plain, tmp_path, progress=False)
+
+
+def test_segment_mixing_hands_the_wheel_over_in_turns(chain, tmp_path):
+    """With ``mixing="segment"`` the student's controls come in stretches, not scattered frame by frame."""
+    from lbc.agents.registry import make_agent
+    from lbc.data.episodes import Episode
+    from lbc.train.dagger import rollout
+
+    class Creep:  # a distinctive control: a brake of 0.77 is neither the teacher's full brake nor within its max_brake
+        def reset(self) -> None:
+            pass
+
+        def act(self, obs) -> list[float]:
+            return [0.0, 0.3, 0.77]
+
+    profile = dataclasses.replace(SMOKE, dagger=dataclasses.replace(SMOKE.dagger, frames_per_iteration=150,
+                                                                      mixing="segment", student_segment_s=1.5))
+    teacher = make_agent("privileged", chain["root"] / "priv" / "model.pt")
+    stats = rollout(Creep(), teacher, profile, tmp_path, 0, "town02", 0, False)  # p = 0.5
+    by_student = np.concatenate([Episode(e)["control"][:, 2] == np.float32(0.77)
+                                 for e in sorted((tmp_path / "episodes").glob("ep_000_*"))])
+    assert 0 < by_student.sum() <= stats["student_steps"] < stats["frames"] + 5 * stats["episodes"]
+    turns = np.flatnonzero(np.diff(by_student.astype(int))) + 1
+    assert len(turns) >= 1 and by_student.sum() / (len(turns) / 2 + 1) > 4  # stretches of ~15 frames, not 1-2
