@@ -46,21 +46,17 @@ MIXING = ("frame", "segment")
 
 
 class ControlMixer:
-    """Whose control a rollout applies, step by step: the student's with probability ``p`` each frame
+    """Whose control one rollout episode applies, step by step: the student's with probability ``p`` each frame
     (``"frame"``, the paper), or in turns of random length (``"segment"``): geometric, ``student_segment_s``
     long on average for the student and ``student_segment_s * (1 - p) / p`` for the teacher, so the student's
-    share of the time is still ``p``; an episode's first turn is the student's with probability ``p``.
-    Draws from the episode's ``rng``: call :meth:`reset` with it at each episode's start."""
+    share of the time is still ``p``; the episode's first turn is the student's with probability ``p``.
+    Draws from the episode's ``rng``."""
 
-    def __init__(self, mode: str, p: float, student_segment_s: float):
-        self.mode, self.p = mode, p
+    def __init__(self, mode: str, p: float, student_segment_s: float, rng: np.random.Generator):
+        self.mode, self.p, self.rng = mode, p, rng
         student_steps = student_segment_s / CONTROL_DT_S
         self.mean_steps = {True: student_steps, False: student_steps * (1.0 - p) / max(p, 1e-9)}
-        self.rng = np.random.default_rng(0)
-        self.student, self.left = True, None
-
-    def reset(self, rng: np.random.Generator) -> None:
-        self.rng, self.left = rng, None
+        self.student, self.left = True, None  # no turn yet
 
     def student_drives(self) -> bool:
         if self.mode == "frame" or not 0.0 < self.p < 1.0:
@@ -93,7 +89,6 @@ def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, bu
     counts = PassageCounts(env.world.roadmap, driven_metas) if cfg.rollout_routes == "rare_passages" else None
     accept = None if counts is None else (lambda r: counts.passes_rare_within(r, cfg.rare_within_m))
     frames, collisions, off_route, k, student_steps = 0, 0, 0, 0, 0
-    mixer = ControlMixer(cfg.mixing, p, cfg.student_segment_s)
     bar = tqdm(total=cfg.frames_per_iteration, disable=not progress, desc=f"dagger rollout {iteration + 1}")
     try:
         while frames < cfg.frames_per_iteration:
@@ -105,7 +100,7 @@ def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, bu
             obs, info = env.reset(seed=s, options={"route": route, "weather": weather})
             student.reset()
             teacher.reset()
-            mixer.reset(rng)
+            mixer = ControlMixer(cfg.mixing, p, cfg.student_segment_s, rng)
             writer = EpisodeWriter(ep_root, f"ep_{iteration:03d}_{k:03d}",
                                    {"kind": "dagger", "iteration": iteration, "seed": s, "weather": weather,
                                     "town": info["town"], "student_share": p, "route_edges": list(route.edges)})

@@ -7,8 +7,7 @@ from lbc.train.dagger import ControlMixer
 
 
 def _drives(mode: str, p: float, steps: int, seed: int = 0, segment_s: float = 8.0) -> np.ndarray:
-    mixer = ControlMixer(mode, p, segment_s)
-    mixer.reset(np.random.default_rng(seed))
+    mixer = ControlMixer(mode, p, segment_s, np.random.default_rng(seed))
     return np.array([mixer.student_drives() for _ in range(steps)])
 
 
@@ -44,10 +43,9 @@ def test_segment_mixing_with_a_sure_share_never_hands_over():
 
 
 def test_each_episode_starts_a_fresh_turn():
-    mixer = ControlMixer("segment", 0.5, 1e7)  # turns far longer than the episodes
     firsts = []
     for seed in range(200):
-        mixer.reset(np.random.default_rng(seed))
+        mixer = ControlMixer("segment", 0.5, 1e7, np.random.default_rng(seed))  # turns far longer than episodes
         firsts.append(mixer.student_drives())
         assert all(mixer.student_drives() == firsts[-1] for _ in range(50))
     assert 0.35 < np.mean(firsts) < 0.65
