@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from lbc.errors import LbcError, choose
+from lbc.geometry import CONTROL_DT_S
 from lbc.sim.ego import Control, VehicleModel
 from lbc.sim.routes import Command
 
@@ -24,6 +25,7 @@ STEER_INPUTS = ("pure_pursuit", "angle")
 N_WAYPOINTS = 5
 WAYPOINT_GAP_S = 0.5  # 5 frames at 10 Hz
 STRAIGHT_TOLERANCE = 0.01  # waypoints this close to their chord (share of its length) count as straight
+STANDING_MPS = 0.1  # slower than this counts as standing, for the creep
 
 
 @dataclass(frozen=True)
@@ -61,12 +63,25 @@ class ControllerConfig:
     pursuit_origin_m: float = 0.0
     wheelbase_m: float = VehicleModel().wheelbase_m
     max_steer_rad: float = VehicleModel().max_steer_rad
+    # Our third addition, off by default (0 = never): a car that has stood for ``creep_after_s`` seconds sets off at
+    # ``creep_mps`` or its target speed, whichever is higher, for ``creep_for_s`` seconds, steering as its waypoints
+    # say. TransFuser's CARLA agents creep the same way out of imitation learning's standstills (the "inertia
+    # problem"); theirs check a LiDAR box ahead first, ours looks at nothing but its own waypoints.
+    creep_after_s: float = 0.0
+    creep_for_s: float = 2.0
+    creep_mps: float = 2.0
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "steer_input", choose("controller steer input", self.steer_input, STEER_INPUTS))
         if min(self.lateral_window, self.speed_window) < 1:
             raise LbcError(f"controller windows must be >= 1 step, got lateral_window={self.lateral_window}, "
                            f"speed_window={self.speed_window}")
+        if min(self.creep_after_s, self.creep_for_s) < 0.0:
+            raise LbcError(f"controller creep times must be >= 0 s, got creep_after_s={self.creep_after_s}, "
+                           f"creep_for_s={self.creep_for_s}")
+        if self.creep_after_s > 0.0 and self.creep_mps <= self.brake_below_mps:
+            raise LbcError(f"creep_mps ({self.creep_mps}) must exceed brake_below_mps ({self.brake_below_mps}), "
+                           "or the creeping car brakes")
 
 
 # The privileged agent pursues from the rear axle, with the official turn gain and a raised lane gain (the teacher's
@@ -200,6 +215,23 @@ class WaypointController:
     def reset(self) -> None:
         self.lateral = {c: PID(g, self.cfg.lateral_window) for c, g in self.cfg.lateral.items()}
         self.speed = PID(self.cfg.speed, self.cfg.speed_window)
+        self.standing_steps = 0
+        self.creep_steps_left = 0
+        self.creeps = 0  # creeps begun this episode
+
+    def _creep_target(self, target_mps: float, speed_mps: float) -> float:
+        """The target speed, raised to ``creep_mps`` while a creep lasts (see :class:`ControllerConfig`)."""
+        self.standing_steps = self.standing_steps + 1 if speed_mps < STANDING_MPS else 0
+        cfg = self.cfg
+        if cfg.creep_after_s > 0.0 and not self.creep_steps_left and \
+                self.standing_steps * CONTROL_DT_S >= cfg.creep_after_s - 1e-9:
+            self.creep_steps_left = max(1, round(cfg.creep_for_s / CONTROL_DT_S))
+            self.standing_steps = 0  # a car that cannot move waits another creep_after_s before the next creep
+            self.creeps += 1
+        if not self.creep_steps_left:
+            return target_mps
+        self.creep_steps_left -= 1
+        return max(target_mps, cfg.creep_mps)
 
     def steer_target(self, waypoints: np.ndarray, command: int) -> np.ndarray:
         """The command's waypoint projected on the fitted arc (ego metres)."""
@@ -225,7 +257,7 @@ class WaypointController:
 
     def step(self, waypoints: np.ndarray, command: int, speed_mps: float) -> Control:
         command = int(command) if int(command) in self.cfg.lateral else int(Command.FOLLOW)
-        target = target_speed_mps(waypoints)
+        target = self._creep_target(target_speed_mps(waypoints), speed_mps)
         steer = self.lateral[command].step(self.lateral_error(waypoints, command))
         throttle = self.speed.step(target - speed_mps)
         if target < self.cfg.brake_below_mps:
