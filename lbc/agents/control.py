@@ -215,9 +215,10 @@ class WaypointController:
     def reset(self) -> None:
         self.lateral = {c: PID(g, self.cfg.lateral_window) for c, g in self.cfg.lateral.items()}
         self.speed = PID(self.cfg.speed, self.cfg.speed_window)
+        self.steps = 0  # steps since reset
         self.standing_steps = 0
         self.creep_steps_left = 0
-        self.creeps = 0  # creeps begun this episode
+        self.creep_start_steps: list[int] = []  # the steps (0-based, since reset) at which a creep began
 
     def _creep_target(self, target_mps: float, speed_mps: float) -> float:
         """The target speed, raised to ``creep_mps`` while a creep lasts (see :class:`ControllerConfig`)."""
@@ -227,7 +228,7 @@ class WaypointController:
                 self.standing_steps * CONTROL_DT_S >= cfg.creep_after_s - 1e-9:
             self.creep_steps_left = max(1, round(cfg.creep_for_s / CONTROL_DT_S))
             self.standing_steps = 0  # a car that cannot move waits another creep_after_s before the next creep
-            self.creeps += 1
+            self.creep_start_steps.append(self.steps)
         if not self.creep_steps_left:
             return target_mps
         self.creep_steps_left -= 1
@@ -258,6 +259,7 @@ class WaypointController:
     def step(self, waypoints: np.ndarray, command: int, speed_mps: float) -> Control:
         command = int(command) if int(command) in self.cfg.lateral else int(Command.FOLLOW)
         target = self._creep_target(target_speed_mps(waypoints), speed_mps)
+        self.steps += 1
         steer = self.lateral[command].step(self.lateral_error(waypoints, command))
         throttle = self.speed.step(target - speed_mps)
         if target < self.cfg.brake_below_mps:

@@ -51,6 +51,8 @@ class EpisodeRecord:
     error: str | None = None
     # distance of the ego from its route when the episode ended: a "stuck" episode far from it took a wrong turn
     end_off_route_m: float | None = None
+    # when a learned agent's controller began a creep (ControllerConfig.creep_after_s; None when creeping is off)
+    creep_times_s: list[float] | None = None
 
     @property
     def key(self) -> tuple:

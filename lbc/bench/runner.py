@@ -19,6 +19,7 @@ from lbc.bench.records import (CONFIG_FILE, EPISODES_FILE, EpisodeRecord, append
 from lbc.bench.suites import STUCK_S, Task, get_tasks, get_weathers, load_routes, route_from_entry
 from lbc.errors import LbcError
 from lbc.fileio import write_json_atomic
+from lbc.geometry import CONTROL_DT_S
 
 STUCK_PROGRESS_M = 1.0
 
@@ -152,7 +153,16 @@ class EpisodeRunner:
             distance_m=round(info["distance_m"], 2), route_length_m=round(route.length_m, 2),
             route_completion=round(info["route_completion"], 4), steps=steps,
             wall_s=round(time.perf_counter() - start, 2), collisions=collisions, red_lights=red_lights,
-            error="SUMO lost the ego" if failure == "error" else None, end_off_route_m=round(info["off_route_m"], 2))
+            error="SUMO lost the ego" if failure == "error" else None, end_off_route_m=round(info["off_route_m"], 2),
+            creep_times_s=_creep_times_s(agent))
+
+
+def _creep_times_s(agent) -> list[float] | None:
+    """When the agent's controller began a creep this episode; None for agents without one or with creeping off."""
+    controller = getattr(agent, "controller", None)
+    if controller is None or not controller.cfg.creep_after_s:
+        return None
+    return [round(step * CONTROL_DT_S, 1) for step in controller.creep_start_steps]
 
 
 _RUNNER: EpisodeRunner | None = None

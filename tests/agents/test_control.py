@@ -60,17 +60,17 @@ def test_creep_sets_off_after_standing_and_only_for_its_time():
     """Off by default; on, a car told to stand for creep_after_s drives creep_for_s, then brakes again."""
     stand = _straight(0.1)  # target 0.2 m/s: under the brake threshold
     plain = WaypointController(CAMERA_CONTROLLER)
-    assert all(plain.step(stand, Command.FOLLOW, 0.0).brake == 1.0 for _ in range(2000)) and plain.creeps == 0
+    assert all(plain.step(stand, Command.FOLLOW, 0.0).brake == 1.0 for _ in range(2000)) and plain.creep_start_steps == []
     cfg = with_overrides(CAMERA_CONTROLLER, {"creep_after_s": 3.0, "creep_for_s": 1.0, "creep_mps": 2.0})
     ctl = WaypointController(cfg)
     throttle = [ctl.step(stand, Command.FOLLOW, 0.0).throttle > 0.0 for _ in range(80)]
     # 30 steps (3 s at 10 Hz) standing, the 30th starts a 10-step creep; standing on, another 30 steps later
     assert throttle[:29] == [False] * 29 and throttle[29:39] == [True] * 10 and not any(throttle[39:59])
-    assert throttle[59] and ctl.creeps == 2
+    assert throttle[59] and ctl.creep_start_steps == [29, 59]
     moving = WaypointController(cfg)  # rolling resets the count: no creep
     assert not any(moving.step(stand, Command.FOLLOW, 0.1 * (k % 2)).throttle for k in range(100))
     moving.reset()
-    assert moving.creeps == 0 and moving.standing_steps == 0
+    assert moving.creep_start_steps == [] and moving.standing_steps == moving.steps == 0
 
 
 def test_a_creep_slower_than_the_brake_threshold_is_refused():
