@@ -60,7 +60,8 @@ def test_creep_sets_off_after_standing_and_only_for_its_time():
     """Off by default; on, a car told to stand for creep_after_s drives creep_for_s, then brakes again."""
     stand = _straight(0.1)  # target 0.2 m/s: under the brake threshold
     plain = WaypointController(CAMERA_CONTROLLER)
-    assert all(plain.step(stand, Command.FOLLOW, 0.0).brake == 1.0 for _ in range(2000)) and plain.creep_start_steps == []
+    assert all(plain.step(stand, Command.FOLLOW, 0.0).brake == 1.0 for _ in range(2000))
+    assert plain.creep_start_steps == []
     cfg = with_overrides(CAMERA_CONTROLLER, {"creep_after_s": 3.0, "creep_for_s": 1.0, "creep_mps": 2.0})
     ctl = WaypointController(cfg)
     throttle = [ctl.step(stand, Command.FOLLOW, 0.0).throttle > 0.0 for _ in range(80)]

@@ -251,6 +251,23 @@ def test_a_benchmark_drives_with_the_controller_it_was_told_and_records_it(chain
         run_benchmark(plain, tmp_path, progress=False)
 
 
+
+def test_a_benchmark_records_when_the_controller_creeps(chain, tmp_path):
+    """A student braked at every step (threshold 50 m/s) still sets off when its creep is due; the record says when."""
+    from lbc.bench.records import EPISODES_FILE, read_records
+    from lbc.bench.runner import BenchmarkConfig, run_benchmark
+
+    ckpt = str(chain["root"] / "dagger" / "model.pt")
+    cfg = BenchmarkConfig(suite="nocrash", town="town02", agent="camera", checkpoint=ckpt, tasks="empty", seeds=1,
+                          routes=1, weathers="train", weather_mode="cycle", max_steps=30,
+                          controller_overrides={"brake_below_mps": 50.0, "creep_after_s": 0.5, "creep_mps": 60.0})
+    run_benchmark(cfg, tmp_path / "creep", progress=False)
+    run_benchmark(dataclasses.replace(cfg, controller_overrides={"brake_below_mps": 50.0}), tmp_path / "plain",
+                  progress=False)
+    (creep,), (plain,) = (read_records(tmp_path / name / EPISODES_FILE) for name in ("creep", "plain"))
+    assert creep.creep_times_s and creep.creep_times_s[0] == 0.4  # standing from the first step: 5 steps = 0.5 s
+    assert creep.distance_m > 1.0 and plain.distance_m < 0.1 and plain.creep_times_s is None
+
 def test_segment_mixing_hands_the_wheel_over_in_turns(chain, tmp_path):
     """With ``mixing="segment"`` the student's controls come in stretches, not scattered frame by frame."""
     from lbc.agents.registry import make_agent
