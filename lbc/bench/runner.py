@@ -20,6 +20,7 @@ from lbc.bench.suites import STUCK_S, Task, get_tasks, get_weathers, load_routes
 from lbc.errors import LbcError
 from lbc.fileio import write_json_atomic
 from lbc.geometry import CONTROL_DT_S
+from lbc.runtime import runtime_environment
 
 STUCK_PROGRESS_M = 1.0
 
@@ -207,6 +208,8 @@ def prepare_folder(cfg: BenchmarkConfig, out: Path) -> tuple[dict, list[EpisodeR
         payload = load_checkpoint(Path(cfg.checkpoint))
         config["profile"] = payload["profile"]
         config["controller"] = controller_to_dict(agent_controller(cfg.agent, payload, cfg.controller_overrides))
+    # what this run drives on (not compared on resume; a resume records its own machine)
+    config["environment"] = runtime_environment(with_torch_cpu=bool(cfg.checkpoint))
     path = out / CONFIG_FILE
     if path.exists():
         old = json.loads(path.read_text())

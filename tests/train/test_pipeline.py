@@ -244,6 +244,7 @@ def test_a_benchmark_drives_with_the_controller_it_was_told_and_records_it(chain
     assert recorded["controller_overrides"] == {"brake_below_mps": 0.25, "max_throttle": 0.5}
     assert recorded["controller"]["brake_below_mps"] == 0.25 and recorded["controller"]["max_throttle"] == 0.5
     assert recorded["controller"]["speed_window"] == CAMERA_CONTROLLER.speed_window
+    assert recorded["environment"]["torch_cpu_capability"] and recorded["environment"]["eclipse-sumo"]
     driven = EpisodeRunner(cfg).agent.controller.cfg
     assert (driven.brake_below_mps, driven.max_throttle, driven.lateral) == (0.25, 0.5, CAMERA_CONTROLLER.lateral)
     plain = dataclasses.replace(cfg, controller_overrides={})
