@@ -81,7 +81,7 @@ class ControllerConfig:
                            f"creep_for_s={self.creep_for_s}")
         if self.creep_after_s > 0.0 and self.creep_mps <= self.brake_below_mps:
             raise LbcError(f"creep_mps ({self.creep_mps}) must exceed brake_below_mps ({self.brake_below_mps}), "
-                           "or the creeping car brakes")
+                           "or the creeping car brakes; raise creep_mps or turn the creep off (creep_after_s=0)")
 
 
 # The privileged agent pursues from the rear axle, with the official turn gain and a raised lane gain (the teacher's
@@ -107,6 +107,10 @@ CAMERA_CONTROLLER = ControllerConfig(
     # asked for 1-2 m/s to set off: on the 25 town01 NoCrash-regular routes the session-5 student completed
     # 5 / 25 (6 stuck) with 2.0, 6 / 25 (3 stuck) with 1.0 (docs/results/cpu-session5/camera_controller_sweep.*)
     brake_below_mps=1.0,
+    # creep after 45 s standing (longer than the longest red of the built-in towns' signals, 38 s): on the 25 town01
+    # NoCrash-regular routes x 4 seeds the shipped student completed 47 / 100 without (15 stuck), 59 / 100 with it
+    # (1 stuck); after 20 s, 32 / 50 on seeds 0-1 against 35 (it crossed reds: 1.8 / 10 km; docs/RESULTS.md, session 20)
+    creep_after_s=45.0,
 )
 
 

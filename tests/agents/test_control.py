@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from lbc.agents.control import (CAMERA_CONTROLLER, PRIVILEGED_CONTROLLER, WAYPOINT_GAP_S, PIDGains,
+from lbc.agents.control import (CAMERA_CONTROLLER, PRIVILEGED_CONTROLLER, WAYPOINT_GAP_S, ControllerConfig, PIDGains,
                                 WaypointController, controller_from_dict, controller_to_dict,
                                 fit_circle_through_origin, parse_controller_overrides, target_speed_mps,
                                 with_overrides)
@@ -57,9 +57,12 @@ def test_brakes_when_waypoints_bunch_up():
 
 
 def test_creep_sets_off_after_standing_and_only_for_its_time():
-    """Off by default; on, a car told to stand for creep_after_s drives creep_for_s, then brakes again."""
+    """Off by default (the paper's controller; the camera agent's creeps); on, a car told to stand for creep_after_s
+    drives creep_for_s, then brakes again."""
+    assert ControllerConfig().creep_after_s == PRIVILEGED_CONTROLLER.creep_after_s == 0.0
+    assert CAMERA_CONTROLLER.creep_after_s > 38.0  # the built-in towns' longest red
     stand = _straight(0.1)  # target 0.2 m/s: under the brake threshold
-    plain = WaypointController(CAMERA_CONTROLLER)
+    plain = WaypointController(with_overrides(CAMERA_CONTROLLER, {"creep_after_s": 0.0}))
     assert all(plain.step(stand, Command.FOLLOW, 0.0).brake == 1.0 for _ in range(2000))
     assert plain.creep_start_steps == []
     cfg = with_overrides(CAMERA_CONTROLLER, {"creep_after_s": 3.0, "creep_for_s": 1.0, "creep_mps": 2.0})

@@ -263,8 +263,8 @@ def test_a_benchmark_records_when_the_controller_creeps(chain, tmp_path):
                           routes=1, weathers="train", weather_mode="cycle", max_steps=30,
                           controller_overrides={"brake_below_mps": 50.0, "creep_after_s": 0.5, "creep_mps": 60.0})
     run_benchmark(cfg, tmp_path / "creep", progress=False)
-    run_benchmark(dataclasses.replace(cfg, controller_overrides={"brake_below_mps": 50.0}), tmp_path / "plain",
-                  progress=False)
+    plain = {"brake_below_mps": 50.0, "creep_after_s": 0.0}
+    run_benchmark(dataclasses.replace(cfg, controller_overrides=plain), tmp_path / "plain", progress=False)
     (creep,), (plain,) = (read_records(tmp_path / name / EPISODES_FILE) for name in ("creep", "plain"))
     assert creep.creep_times_s and creep.creep_times_s[0] == 0.4  # standing from the first step: 5 steps = 0.5 s
     assert creep.distance_m > 1.0 and plain.distance_m < 0.1 and plain.creep_times_s is None
