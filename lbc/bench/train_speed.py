@@ -10,7 +10,8 @@ import torch
 
 from lbc.data.dataset import DrivingFrames, load_episodes
 from lbc.profiles import Profile
-from lbc.train.common import build_net, epoch_batches, make_loader, pick_device, to_device
+from lbc.train import common
+from lbc.train.common import build_net, epoch_batches, make_loader, pick_device, to_device, to_train_layout
 from lbc.train.distill import CameraLoss
 from lbc.train.privileged import privileged_loss
 
@@ -47,19 +48,20 @@ def run_train_benchmark(profile: Profile, data: Path, batches: int = 20, workers
     priv_ds = DrivingFrames(episodes, profile, bev=True, rgb=False, need_future=True, augment_bev=True)
     cam_ds = DrivingFrames(episodes, profile, bev=True, rgb=True, need_future=False, augment_rgb=True)
     direct_ds = DrivingFrames(episodes, profile, bev=False, rgb=True, need_future=True, augment_rgb=True)
-    teacher = build_net("privileged", profile).to(device).eval()
+    teacher = to_train_layout(build_net("privileged", profile).to(device)).eval()  # as the stages hold them
     records = []
-    priv = build_net("privileged", profile).to(device)
+    priv = to_train_layout(build_net("privileged", profile).to(device))
     records.append({"stage": "privileged", "samples_per_s": round(_time_steps(
         priv, lambda b: privileged_loss(priv, b), priv_ds, bs, batches, workers), 1),
         "loader_frames_per_s": round(_time_loader(priv_ds, bs, batches, workers), 1)})
     for stage, ds, loss in (("distill", cam_ds, CameraLoss(profile, teacher, "all")),
                             ("direct", direct_ds, CameraLoss(profile, None, "taken"))):
-        cam = build_net("camera", profile).to(device)
+        cam = to_train_layout(build_net("camera", profile).to(device))
         bs_cam = profile.distill.batch_size
         records.append({"stage": stage, "samples_per_s": round(_time_steps(
             cam, lambda b: loss(cam, b, image_space=False), ds, bs_cam, batches, workers), 1),
             "loader_frames_per_s": round(_time_loader(ds, bs_cam, batches, workers), 1)})
     for r in records:
-        r.update(profile=profile.name, device=str(device), loader_workers=workers, torch_threads=torch.get_num_threads())
+        r.update(profile=profile.name, device=str(device), loader_workers=workers,
+                 torch_threads=torch.get_num_threads(), memory_format=str(common.TRAIN_MEMORY_FORMAT).removeprefix("torch."))
     return records

@@ -23,6 +23,9 @@ from lbc.sensors.bev import bev_record, check_bev_record
 
 CHECKPOINT_VERSION = 1
 NET_KINDS: dict[str, type] = {"privileged": PrivilegedNet, "camera": CameraNet}
+# Training keeps nets and image batches channels-last (NHWC): oneDNN's CPU convolutions run faster so
+# (docs/RESULTS.md, session 20). Driving agents keep PyTorch's default layout, which their benchmarks were run with.
+TRAIN_MEMORY_FORMAT = torch.channels_last
 
 
 def pick_device() -> torch.device:
@@ -181,7 +184,14 @@ def make_loader(ds: Dataset, batches: list[list[int]], workers: int) -> DataLoad
 
 
 def to_device(batch: dict[str, torch.Tensor], device: torch.device) -> dict[str, torch.Tensor]:
-    return {k: v.to(device, non_blocking=True) for k, v in batch.items()}
+    """A batch on ``device``, its images (4-D tensors) in the training layout."""
+    return {k: v.to(device, non_blocking=True, memory_format=TRAIN_MEMORY_FORMAT) if v.dim() == 4
+            else v.to(device, non_blocking=True) for k, v in batch.items()}
+
+
+def to_train_layout(net: torch.nn.Module) -> torch.nn.Module:
+    """``net`` with its weights in the training layout (in place; returned for chaining)."""
+    return net.to(memory_format=TRAIN_MEMORY_FORMAT)
 
 
 def tensorboard(out: Path):
@@ -216,6 +226,7 @@ def fit(net: torch.nn.Module, opt: torch.optim.Optimizer, ds: Any, cfg: Any, *, 
     (loss-weighted); ``record_losses(indices, losses)`` sees every sample's loss.
     """
     device = next(net.parameters()).device
+    to_train_layout(net)
     epochs = cfg.epochs if epochs is None else epochs
     epoch, batch_in_epoch, step = 0, 0, 0
     if resume is not None:

@@ -15,7 +15,8 @@ from lbc.data.dataset import DrivingFrames, load_episodes, split_by_episode
 from lbc.errors import LbcError, choose
 from lbc.profiles import Profile
 from lbc.train.common import (build_net, fit, load_checkpoint, load_init, model_payload, net_from_checkpoint,
-                              pick_device, prepare_out, save_checkpoint, seed_everything, tensorboard)
+                              pick_device, prepare_out, save_checkpoint, seed_everything, tensorboard,
+                              to_train_layout)
 from lbc.train.privileged import mean_loss
 from lbc.train.losses import waypoint_l1
 
@@ -30,7 +31,7 @@ def load_teacher(path: Path, profile: Profile, device: torch.device) -> torch.nn
     net, _ = net_from_checkpoint(payload)
     for p in net.parameters():
         p.requires_grad_(False)
-    return net.to(device).eval()
+    return to_train_layout(net.to(device)).eval()
 
 
 class CameraLoss:

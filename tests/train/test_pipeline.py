@@ -51,6 +51,20 @@ def test_every_stage_writes_model_and_config(chain):
     assert list((root / "dagger" / "buffer" / "episodes").glob("ep_000_*"))
 
 
+
+def test_stages_train_channels_last_and_the_train_benchmark_times_them(chain):
+    """Training holds nets and image batches channels-last (TRAIN_MEMORY_FORMAT); ``lbc bench train`` times the same."""
+    from lbc.bench.train_speed import run_train_benchmark
+
+    for stage, kind in (("priv", "privileged"), ("distill", "camera"), ("dagger", "camera")):
+        state = load_checkpoint(chain["root"] / stage / "model.pt", kind)["model"]
+        convs = [t for t in state.values() if t.dim() == 4 and t.shape[1] > 1 and t.shape[2] > 1]
+        assert convs and all(t.is_contiguous(memory_format=torch.channels_last) for t in convs)
+    records = run_train_benchmark(SMOKE, chain["data"], batches=2, workers=0)
+    assert [r["stage"] for r in records] == ["privileged", "distill", "direct"]
+    assert all(r["samples_per_s"] > 0 and r["loader_frames_per_s"] > 0 and r["memory_format"] == "channels_last"
+               for r in records)
+
 def test_dagger_rollouts_aim_at_rare_passages_when_asked(chain, tmp_path):
     from lbc.agents.learned import load_learned_agent
     from lbc.data.coverage import route_passages, town_passages
