@@ -61,7 +61,8 @@ def run_train_benchmark(profile: Profile, data: Path, batches: int = 20, workers
         records.append({"stage": stage, "samples_per_s": round(_time_steps(
             cam, lambda b: loss(cam, b, image_space=False), ds, bs_cam, batches, workers), 1),
             "loader_frames_per_s": round(_time_loader(ds, bs_cam, batches, workers), 1)})
+    layout = str(common.TRAIN_MEMORY_FORMAT).removeprefix("torch.")
     for r in records:
         r.update(profile=profile.name, device=str(device), loader_workers=workers,
-                 torch_threads=torch.get_num_threads(), memory_format=str(common.TRAIN_MEMORY_FORMAT).removeprefix("torch."))
+                 torch_threads=torch.get_num_threads(), memory_format=layout)
     return records
