@@ -55,7 +55,6 @@ def test_brakes_when_waypoints_bunch_up():
         assert c.brake == 1.0 and c.throttle == 0.0
 
 
-
 def test_creep_sets_off_after_standing_and_only_for_its_time():
     """Off by default (the paper's controller; the camera agent's creeps); on, a car told to stand for creep_after_s
     drives creep_for_s, then brakes again."""
@@ -82,6 +81,7 @@ def test_a_creep_slower_than_the_brake_threshold_is_refused():
         with_overrides(CAMERA_CONTROLLER, parse_controller_overrides(["creep_after_s=30", "creep_mps=0.5"]))
     with pytest.raises(LbcError, match="controller creep times must be >= 0 s"):
         with_overrides(CAMERA_CONTROLLER, {"creep_for_s": -1.0})
+
 
 def test_controller_config_round_trips_through_json():
     import json

@@ -51,7 +51,6 @@ def test_every_stage_writes_model_and_config(chain):
     assert list((root / "dagger" / "buffer" / "episodes").glob("ep_000_*"))
 
 
-
 def test_stages_train_channels_last_and_the_train_benchmark_times_them(chain):
     """Training holds nets and image batches channels-last (TRAIN_MEMORY_FORMAT); ``lbc bench train`` times the same."""
     from lbc.bench.train_speed import run_train_benchmark
@@ -64,6 +63,7 @@ def test_stages_train_channels_last_and_the_train_benchmark_times_them(chain):
     assert [r["stage"] for r in records] == ["privileged", "distill", "direct"]
     assert all(r["samples_per_s"] > 0 and r["loader_frames_per_s"] > 0 and r["memory_format"] == "channels_last"
                for r in records)
+
 
 def test_dagger_rollouts_aim_at_rare_passages_when_asked(chain, tmp_path):
     from lbc.agents.learned import load_learned_agent
@@ -266,7 +266,6 @@ def test_a_benchmark_drives_with_the_controller_it_was_told_and_records_it(chain
         run_benchmark(plain, tmp_path, progress=False)
 
 
-
 def test_a_benchmark_records_when_the_controller_creeps(chain, tmp_path):
     """A student braked at every step (threshold 50 m/s) still sets off when its creep is due; the record says when."""
     from lbc.bench.records import EPISODES_FILE, read_records
@@ -282,6 +281,7 @@ def test_a_benchmark_records_when_the_controller_creeps(chain, tmp_path):
     (creep,), (plain,) = (read_records(tmp_path / name / EPISODES_FILE) for name in ("creep", "plain"))
     assert creep.creep_times_s and creep.creep_times_s[0] == 0.4  # standing from the first step: 5 steps = 0.5 s
     assert creep.distance_m > 1.0 and plain.distance_m < 0.1 and plain.creep_times_s is None
+
 
 def test_segment_mixing_hands_the_wheel_over_in_turns(chain, tmp_path):
     """With ``mixing="segment"`` the student's controls come in stretches, not scattered frame by frame."""
