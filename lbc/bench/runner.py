@@ -143,14 +143,14 @@ class EpisodeRunner:
             if truncated:
                 failure = "timeout"
                 break
-            if (steps - best_step) * 0.1 >= STUCK_S:
+            if (steps - best_step) * CONTROL_DT_S >= STUCK_S:
                 failure = "stuck"
                 break
         return EpisodeRecord(
             suite=self.cfg.suite, task=task.name, town=env.world.town.name, weather=spec.weather,
             weather_split=spec.split, seed=spec.seed, route_id=spec.route_id, agent=self.cfg.agent,
             label=self.cfg.label or DEFAULT_LABELS.get(self.cfg.agent, self.cfg.agent), success=success,
-            failure=failure, time_s=round(steps * 0.1, 1), time_limit_s=round(limit * 0.1, 1),
+            failure=failure, time_s=round(steps * CONTROL_DT_S, 1), time_limit_s=round(limit * CONTROL_DT_S, 1),
             distance_m=round(info["distance_m"], 2), route_length_m=round(route.length_m, 2),
             route_completion=round(info["route_completion"], 4), steps=steps,
             wall_s=round(time.perf_counter() - start, 2), collisions=collisions, red_lights=red_lights,
