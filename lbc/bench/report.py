@@ -68,6 +68,17 @@ def md_table(header: list[str], rows: list[list]) -> list[str]:
     return lines + ["| " + " | ".join(cell(v) for v in row) + " |" for row in rows]
 
 
+def controller_note(config: dict) -> str:
+    """A result folder's controller in a few words (see :func:`header`)."""
+    controller = config.get("controller")
+    if not controller:
+        return DASH
+    creep_s = controller.get("creep_after_s", 0.0)
+    note = f"creep after {creep_s:g} s" if creep_s else "paper"
+    overrides = config.get("controller_overrides") or {}
+    return note + "".join(f", {k}={v}" for k, v in sorted(overrides.items()))
+
+
 def cond_name(cond: Condition) -> str:
     return f"{cond[0]} / {cond[1]}"
 
@@ -234,9 +245,15 @@ def header(results: list[Result]) -> list[str]:
              f"Every table, CSV file and figure below is computed from the `{EPISODES_FILE}` files of these "
              f"folders (and their `{CONFIG_FILE}`); the maps also draw each town's net from `net_path`.", ""]
     rows = [[f"`{r.path}`", r.suite, r.town, r.label, r.config.get("agent", DASH), r.config.get("profile", DASH),
-             ", ".join(r.config.get("weathers", [])) or DASH, r.config.get("seeds", DASH), len(r.records)]
+             ", ".join(r.config.get("weathers", [])) or DASH, r.config.get("seeds", DASH), len(r.records),
+             controller_note(r.config)]
             for r in results]
-    lines += md_table(["folder", "suite", "town", "label", "agent", "profile", "weathers", "seeds", "episodes"], rows)
+    lines += md_table(["folder", "suite", "town", "label", "agent", "profile", "weathers", "seeds", "episodes",
+                       "controller"], rows)
+    lines += ["", "_controller_: the waypoint controller a learned agent drove with, as its folder records it: "
+              "`paper` = the paper's PID controllers, `creep after S s` = ours with the creep (a car standing for S "
+              "seconds sets off slowly for a moment; `lbc/agents/control.py`), then any `--controller` overrides; "
+              f"{DASH} = none recorded (the autopilot, or a folder written before controllers were recorded)."]
     dups = sum(r.duplicates for r in results)
     if dups:
         lines += ["", f"_{dups} repeated episode line(s) were ignored (the last line of each episode counts)._"]

@@ -94,8 +94,9 @@ def _ablation(label: str, wins: dict[int, int]) -> list[EpisodeRecord]:
 def report(tmp_path_factory, town02_net):
     root = tmp_path_factory.mktemp("results")
     dirs = [_write(root, "at", _nocrash_at(), town02_net),
-            _write(root, "lbc", _nocrash_lbc(), town02_net),
-            _write(root, "corl01", _corl_town01(), "/no/such/town01.net.xml"),
+            _write(root, "lbc", _nocrash_lbc(), town02_net, controller={"creep_after_s": 45.0},
+                   controller_overrides={"brake_below_mps": 0.5}),
+            _write(root, "corl01", _corl_town01(), "/no/such/town01.net.xml", controller={"creep_after_s": 0.0}),
             _write(root, "both", _ablation("+both", {0: 2, 1: 2}), town02_net),
             _write(root, "direct", _ablation("direct", {0: 1, 1: 0}), town02_net),
             _write(root, "two", _ablation("two-stage", {0: 1, 1: 2}), town02_net)]
@@ -168,6 +169,7 @@ def test_report_tables_and_images(report):
     assert "![Infractions per 10 km](infractions.png)" in text
     assert "![Infraction locations in town02](map_town02.png)" in text
     assert "Map of town01 skipped: net file `/no/such/town01.net.xml` no longer exists" in text
+    assert text.count("| paper |") == 1 and "| creep after 45 s, brake_below_mps=0.5 |" in text
     for name in ("infractions.png", "map_town02.png"):
         img = cv2.imread(str(out / name))
         assert img is not None and img.shape[0] > 200 and img.shape[1] > 300
