@@ -1,11 +1,13 @@
 """Training throughput: samples/s of each stage's optimisation step with its real data loader,
-and the loader's own frames/s, on a collected dataset."""
+the loader's own frames/s, and the views/s at which the camera stages' teacher labels their frames before
+training, on a collected dataset."""
 
 from __future__ import annotations
 
 import time
 from pathlib import Path
 
+import numpy as np
 import torch
 
 from lbc.data.dataset import DrivingFrames, load_episodes
@@ -14,6 +16,25 @@ from lbc.train import common
 from lbc.train.common import build_net, epoch_batches, make_loader, pick_device, to_device, to_train_layout
 from lbc.train.distill import CameraLoss
 from lbc.train.privileged import privileged_loss
+from lbc.train.teacher_labels import label_frames
+
+
+def _drawn_indices(n: int, batch_size: int, batches: int) -> np.ndarray:
+    """The samples ``_time_loader`` and ``_time_steps`` draw from a dataset of ``n``."""
+    drawn = [i for epoch, k in ((0, batches), (1, batches + 2))
+             for b in epoch_batches(n, batch_size, 0, epoch)[:k] for i in b]
+    return np.unique(drawn)
+
+
+def _label_teacher(teacher, ds, profile: Profile, batch_size: int, batches: int, workers: int) -> float:
+    """Give ``ds`` the teacher's labels of the samples the benchmark draws, as the camera stages do before
+    training; returns the labelling's views/s."""
+    pairs = ds.index.pairs[_drawn_indices(len(ds), batch_size, batches)]
+    start = time.perf_counter()
+    ds.teacher_labels = label_frames(teacher, ds.episodes, pairs, profile, side_views=ds.side_view_share > 0,
+                                     workers=workers, progress=False)
+    views = sum(int(np.isfinite(a[:, :, 0, 0, 0]).sum()) for a in ds.teacher_labels)
+    return views / (time.perf_counter() - start)
 
 
 def _time_loader(ds, batch_size: int, batches: int, workers: int) -> float:
@@ -41,26 +62,34 @@ def _time_steps(net, loss_fn, ds, batch_size: int, batches: int, workers: int) -
 
 
 def run_train_benchmark(profile: Profile, data: Path, batches: int = 20, workers: int = 1) -> list[dict]:
-    """One record per stage: optimisation samples/s (loader included) and loader-only frames/s."""
+    """One record per stage: optimisation samples/s (loader included) and loader-only frames/s; distill's also
+    the views/s of its teacher's labelling before training (``lbc.train.teacher_labels``)."""
     episodes = load_episodes(data, profile)
     device = pick_device()
     bs = profile.privileged.batch_size
     priv_ds = DrivingFrames(episodes, profile, bev=True, rgb=False, need_future=True, augment_bev=True)
-    cam_ds = DrivingFrames(episodes, profile, bev=True, rgb=True, need_future=False, augment_rgb=True)
-    direct_ds = DrivingFrames(episodes, profile, bev=False, rgb=True, need_future=True, augment_rgb=True)
+    # the camera stages' datasets (side views at the stage's share; the teacher's labels given before training)
+    side = profile.distill.side_view_share
+    cam_ds = DrivingFrames(episodes, profile, bev=False, rgb=True, need_future=False, augment_rgb=True,
+                           side_view_share=side)
+    direct_ds = DrivingFrames(episodes, profile, bev=False, rgb=True, need_future=True, augment_rgb=True,
+                              side_view_share=side)
     teacher = to_train_layout(build_net("privileged", profile).to(device)).eval()  # as the stages hold them
     records = []
     priv = to_train_layout(build_net("privileged", profile).to(device))
     records.append({"stage": "privileged", "samples_per_s": round(_time_steps(
         priv, lambda b: privileged_loss(priv, b), priv_ds, bs, batches, workers), 1),
         "loader_frames_per_s": round(_time_loader(priv_ds, bs, batches, workers), 1)})
+    bs_cam = profile.distill.batch_size
+    labels_per_s = _label_teacher(teacher, cam_ds, profile, bs_cam, batches, workers)
     for stage, ds, loss in (("distill", cam_ds, CameraLoss(profile, teacher, "all")),
                             ("direct", direct_ds, CameraLoss(profile, None, "taken"))):
         cam = to_train_layout(build_net("camera", profile).to(device))
-        bs_cam = profile.distill.batch_size
         records.append({"stage": stage, "samples_per_s": round(_time_steps(
             cam, lambda b: loss(cam, b, image_space=False), ds, bs_cam, batches, workers), 1),
-            "loader_frames_per_s": round(_time_loader(ds, bs_cam, batches, workers), 1)})
+            "loader_frames_per_s": round(_time_loader(ds, bs_cam, batches, workers), 1),
+            "side_view_share": side})
+    records[1]["teacher_label_views_per_s"] = round(labels_per_s, 1)  # distill's (and dagger's) labelling
     layout = str(common.TRAIN_MEMORY_FORMAT).removeprefix("torch.")
     for r in records:
         r.update(profile=profile.name, device=str(device), loader_workers=workers,

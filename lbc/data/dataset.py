@@ -4,6 +4,7 @@ expert's future waypoints (ego frame, metres) for the frames that have a full fu
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Sequence
 
 import numpy as np
 import torch
@@ -72,7 +73,19 @@ def downsample(bev_crop: np.ndarray, size_px: int) -> np.ndarray:
 
 def bev_input(bev: np.ndarray, profile: Profile) -> np.ndarray:
     """The privileged net's input for a full (7, 320, 320) BEV."""
-    return downsample(crop(bev), profile.bev_crop_px)
+    return view_bev_input(bev, None, profile)
+
+
+def view_bev_input(bev: np.ndarray, view_m: np.ndarray | None, profile: Profile) -> np.ndarray:
+    """The privileged net's input for a full BEV seen from another ego pose (the ego-frame affine ``view_m``: an
+    augmentation or a side view) or from the frame's own (None)."""
+    cropped = transform_bev(bev, view_m, window=(*CROP_ROWS, *CROP_COLS)) if view_m is not None else crop(bev)
+    return downsample(cropped, profile.bev_crop_px)
+
+
+def side_view_transform(ep: Episode, t: int) -> np.ndarray:
+    """The ego-frame affine from frame t's own pose to its side view's (``lbc.data.side_views``)."""
+    return ego_transform(*ep["side_view"][t].astype(np.float64))
 
 
 def rgb_input(rgb: np.ndarray) -> np.ndarray:
@@ -171,11 +184,13 @@ class DrivingFrames(Dataset):
     """Samples with the inputs a stage needs: ``bev``, ``rgb``, ``speed``, ``command`` and, with
     ``need_future``, ``target_ego`` (K, 2) metres. Randomness is a function of (seed, epoch, index).
     ``side_view_share``: that share of the draws of frames with a side view (``lbc.data.side_views``) take
-    the side view's image, with the BEV and the targets moved to the view's ego frame alike."""
+    the side view's image, with the BEV and the targets moved to the view's ego frame alike.
+    ``teacher_labels`` (camera stages; ``lbc.train.teacher_labels``): per episode the frozen teacher's waypoints of
+    each frame's own view and side view, given as the samples' ``teacher`` instead of computing them per draw."""
 
     def __init__(self, episodes: list[Episode], profile: Profile, *, bev: bool, rgb: bool, need_future: bool,
                  augment_bev: bool = False, augment_rgb: bool = False, seed: int = 0, thin_waits: bool | None = None,
-                 side_view_share: float = 0.0):
+                 side_view_share: float = 0.0, teacher_labels: Sequence[np.ndarray] | None = None):
         if not 0.0 <= side_view_share <= 1.0:
             raise LbcError(f"side_view_share must be within [0, 1], got {side_view_share}")
         if side_view_share and (augment_bev or not rgb):
@@ -185,6 +200,7 @@ class DrivingFrames(Dataset):
         self.augment_bev, self.augment_rgb = augment_bev, augment_rgb
         self.side_view_share = side_view_share
         self.index = FrameIndex(episodes, need_future, thin_waits)
+        self.teacher_labels = teacher_labels
         self.seed = seed
         self.epoch = 0
 
@@ -203,14 +219,13 @@ class DrivingFrames(Dataset):
         target = target_waypoints(ep, t) if self.need_future else None
         side = self.side_view_share > 0 and ep.has_side_views and rng.random() < self.side_view_share
         # the ego-frame affine of this sample: a random one (BEV augmentation), the side view's, or none
-        m = (random_bev_transform(rng) if self.augment_bev else
-             ego_transform(*ep["side_view"][t].astype(np.float64)) if side else None)
+        m = random_bev_transform(rng) if self.augment_bev else side_view_transform(ep, t) if side else None
         if m is not None and target is not None:  # the map (or view) and its targets alike
             target = apply_affine(m, target).astype(np.float32)
         if self.use_bev:
-            bev = ep.bev(t)
-            cropped = transform_bev(bev, m, window=(*CROP_ROWS, *CROP_COLS)) if m is not None else crop(bev)
-            out["bev"] = torch.from_numpy(downsample(cropped, self.profile.bev_crop_px))
+            out["bev"] = torch.from_numpy(view_bev_input(ep.bev(t), m, self.profile))
+        if self.teacher_labels is not None:
+            out["teacher"] = torch.from_numpy(self.teacher_labels[e][t, int(side)])
         if self.use_rgb:
             net = self.profile.camera_net
             # a side view has no earlier views of its own pose: its stack repeats it (a still scene)

@@ -34,6 +34,7 @@ from lbc.train.common import (build_net, fit, group_share_weights, load_init, mo
                               prepare_out, save_checkpoint, seed_everything, tensorboard)
 from lbc.train.distill import CameraLoss, load_teacher
 from lbc.train.privileged import mean_loss
+from lbc.train.teacher_labels import label_frames
 
 
 def student_share(iteration: int) -> float:
@@ -223,6 +224,7 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
     teacher = PrivilegedAgent(teacher_net, profile)
     student = CameraAgent(student_net, profile)
     loss_fn = CameraLoss(profile, teacher_net, "all", train_cfg.speed_dropout, train_cfg.lateral_weight)
+    labels: dict[str, np.ndarray] = {}  # the teacher's labels by episode folder name (lbc.train.teacher_labels)
     log = tensorboard(out)
     for it in range(start_it, cfg.iterations):
         for stale in list((buffer / "episodes").glob(f"ep_{it:03d}_*")) + list((buffer / "episodes").glob(".tmp-*")):
@@ -237,10 +239,14 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
         stats["buffer_frames"] = bound_buffer(buffer, cfg.buffer_frames)
         student_net.train()
         episodes = expert + load_episodes(buffer, profile, need_future=False)
-        ds = DrivingFrames(episodes, profile, bev=True, rgb=True, need_future=False, augment_rgb=True, seed=seed,
+        ds = DrivingFrames(episodes, profile, bev=False, rgb=True, need_future=False, augment_rgb=True, seed=seed,
                            thin_waits=True,  # long standstills (the expert's and the student's) thinned
                            side_view_share=train_cfg.side_view_share)
         pairs = ds.index.pairs
+        # the frozen teacher labels each frame and view once (the expert's at the first iteration this run)
+        ds.teacher_labels = label_frames(teacher_net, episodes, pairs, profile,
+                                         side_views=train_cfg.side_view_share > 0, known=labels, workers=workers,
+                                         progress=progress)
         weights = losses.weights(episodes, pairs)
         if cfg.buffer_share is not None:
             weights = group_share_weights(weights, pairs[:, 0] >= len(expert), cfg.buffer_share)

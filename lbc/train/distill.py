@@ -19,6 +19,7 @@ from lbc.train.common import (build_net, fit, load_checkpoint, load_init, model_
                               to_train_layout)
 from lbc.train.privileged import mean_loss
 from lbc.train.losses import waypoint_l1
+from lbc.train.teacher_labels import label_frames
 
 BRANCH_MODES = ("all", "taken")
 
@@ -51,6 +52,8 @@ class CameraLoss:
 
     def targets_crop(self, batch) -> torch.Tensor:
         """(B, C, K, 2) teacher branches, or (B, K, 2) expert waypoints, in the crop frame."""
+        if "teacher" in batch:  # labelled before training (lbc.train.teacher_labels)
+            return batch["teacher"]
         if self.teacher is not None:
             with torch.no_grad():
                 return self.teacher(batch["bev"], batch["speed"])
@@ -89,10 +92,13 @@ def train_camera(profile: Profile, data: Path, out: Path, *, teacher_path: Path 
     expert = teacher is None
     episodes = load_episodes(data, profile)
     train_eps, val_eps = split_by_episode(episodes, cfg.val_fraction, seed)
-    kw = dict(bev=not expert, rgb=True, need_future=expert, thin_waits=True)  # long waits thinned as for the teacher
-    train_ds = DrivingFrames(train_eps, profile, augment_rgb=True, seed=seed, side_view_share=cfg.side_view_share,
-                             **kw)
-    val_ds = DrivingFrames(val_eps, profile, **kw)
+    kw = dict(rgb=True, need_future=expert, thin_waits=True)  # long waits thinned as for the teacher
+    train_ds = DrivingFrames(train_eps, profile, bev=False, augment_rgb=True, seed=seed,
+                             side_view_share=cfg.side_view_share, **kw)
+    if teacher is not None:  # the frozen teacher labels each training frame and view once
+        train_ds.teacher_labels = label_frames(teacher, train_eps, train_ds.index.pairs, profile,
+                                               side_views=cfg.side_view_share > 0, workers=workers, progress=progress)
+    val_ds = DrivingFrames(val_eps, profile, bev=not expert, **kw)
     student = build_net("camera", profile).to(device)
     if init is not None:
         load_init(student, init, "camera")

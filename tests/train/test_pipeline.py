@@ -63,6 +63,7 @@ def test_stages_train_channels_last_and_the_train_benchmark_times_them(chain):
     assert [r["stage"] for r in records] == ["privileged", "distill", "direct"]
     assert all(r["samples_per_s"] > 0 and r["loader_frames_per_s"] > 0 and r["memory_format"] == "channels_last"
                for r in records)
+    assert records[1]["teacher_label_views_per_s"] > 0 and records[1]["side_view_share"] == SMOKE.distill.side_view_share
 
 
 def test_dagger_rollouts_aim_at_rare_passages_when_asked(chain, tmp_path):

@@ -1,0 +1,83 @@
+"""The frozen teacher's waypoints for the frames a camera stage trains on, computed once per frame and view.
+
+The teacher of ``lbc train distill`` and ``lbc train dagger`` is frozen and sees each frame's BEV without
+augmentation, so its output for a frame is the same at every draw: the stages label every (frame, view) of their
+training set once, before training, and the loader then reads no BEV at all. Per draw that saves the teacher's
+forward pass and the BEV's decoding, about a quarter of a camera training step on 2 CPU cores (docs/RESULTS.md,
+session 21). Labels live in memory (320 bytes a frame); a resumed stage computes them again.
+"""
+
+from __future__ import annotations
+
+from typing import Sequence
+
+import numpy as np
+import torch
+from torch.utils.data import DataLoader, Dataset
+
+from lbc.data.dataset import side_view_transform, view_bev_input
+from lbc.data.episodes import Episode
+from lbc.profiles import Profile
+from lbc.train.common import to_device
+
+OWN_VIEW, SIDE_VIEW = 0, 1
+LABEL_BATCH = 128
+
+
+class _TeacherInputs(Dataset):
+    """(episode, frame, view) -> the teacher's BEV input and the frame's speed."""
+
+    def __init__(self, episodes: Sequence[Episode], items: np.ndarray, profile: Profile):
+        self.episodes, self.items, self.profile = episodes, items, profile
+
+    def __len__(self) -> int:
+        return len(self.items)
+
+    def __getitem__(self, i: int) -> dict[str, torch.Tensor]:
+        e, t, view = (int(v) for v in self.items[i])
+        ep = self.episodes[e]
+        m = side_view_transform(ep, t) if view == SIDE_VIEW else None
+        return {"bev": torch.from_numpy(view_bev_input(ep.bev(t), m, self.profile)),
+                "speed": torch.tensor(float(ep["speed_mps"][t]))}
+
+
+def label_frames(teacher: torch.nn.Module, episodes: Sequence[Episode], pairs: np.ndarray, profile: Profile, *,
+                 side_views: bool, known: dict[str, np.ndarray] | None = None, workers: int = 1,
+                 progress: bool = True) -> list[np.ndarray]:
+    """Per episode, an array (n_frames, 2, C, K, 2) float32 of the teacher's crop-frame waypoints on all branches,
+    ``[:, OWN_VIEW]`` from the frame's pose and ``[:, SIDE_VIEW]`` from its side view's (with ``side_views`` and
+    where the episode has them), for every (episode, frame) row of ``pairs``; NaN elsewhere. ``known`` (episode
+    folder name -> array) holds labels computed before: only what it lacks is computed; it is updated to hold
+    the labels of ``episodes`` alone."""
+    from tqdm import tqdm
+
+    known = {} if known is None else known
+    device = next(teacher.parameters()).device
+    n_cmd, n_wp = profile.privileged_net.n_commands, profile.privileged_net.n_waypoints
+    labels = []
+    for ep in episodes:
+        arr = known.get(ep.path.name)
+        if arr is None or len(arr) != len(ep):
+            arr = known[ep.path.name] = np.full((len(ep), 2, n_cmd, n_wp, 2), np.nan, np.float32)
+        labels.append(arr)
+    for name in set(known) - {ep.path.name for ep in episodes}:  # e.g. buffer episodes deleted since
+        del known[name]
+    todo = []
+    for e, t in np.asarray(pairs, np.int64).reshape(-1, 2):
+        views = (OWN_VIEW, SIDE_VIEW) if side_views and episodes[e].has_side_views else (OWN_VIEW,)
+        todo += [(e, t, v) for v in views if np.isnan(labels[e][t, v, 0, 0, 0])]
+    if not todo:
+        return labels
+    items = np.asarray(todo, np.int64)
+    loader = DataLoader(_TeacherInputs(episodes, items, profile), batch_size=LABEL_BATCH, num_workers=workers,
+                        prefetch_factor=4 if workers else None)
+    done = 0
+    with torch.no_grad(), tqdm(total=len(items), disable=not progress, desc="teacher labels", unit="view") as bar:
+        for batch in loader:
+            batch = to_device(batch, device)
+            out = teacher(batch["bev"], batch["speed"]).float().cpu().numpy()
+            for (e, t, v), y in zip(items[done:done + len(out)], out):
+                labels[e][t, v] = y
+            done += len(out)
+            bar.update(len(out))
+    return labels
