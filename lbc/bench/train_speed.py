@@ -31,9 +31,8 @@ def _label_teacher(teacher, ds, profile: Profile, batch_size: int, batches: int,
     training; returns the labelling's views/s."""
     pairs = ds.index.pairs[_drawn_indices(len(ds), batch_size, batches)]
     start = time.perf_counter()
-    ds.teacher_labels = label_frames(teacher, ds.episodes, pairs, profile, side_views=ds.side_view_share > 0,
-                                     workers=workers, progress=False)
-    views = sum(int(np.isfinite(a[:, :, 0, 0, 0]).sum()) for a in ds.teacher_labels)
+    ds.teacher_labels, views = label_frames(teacher, ds.episodes, pairs, profile, side_views=ds.side_view_share > 0,
+                                            workers=workers, progress=False)
     return views / (time.perf_counter() - start)
 
 

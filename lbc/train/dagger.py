@@ -34,7 +34,7 @@ from lbc.train.common import (build_net, fit, group_share_weights, load_init, mo
                               prepare_out, save_checkpoint, seed_everything, tensorboard)
 from lbc.train.distill import CameraLoss, load_teacher
 from lbc.train.privileged import mean_loss
-from lbc.train.teacher_labels import label_frames
+from lbc.train.teacher_labels import LABELS_FILE, label_frames, labels_key, load_labels, save_labels
 
 
 def student_share(iteration: int) -> float:
@@ -224,7 +224,10 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
     teacher = PrivilegedAgent(teacher_net, profile)
     student = CameraAgent(student_net, profile)
     loss_fn = CameraLoss(profile, teacher_net, "all", train_cfg.speed_dropout, train_cfg.lateral_weight)
-    labels: dict[str, np.ndarray] = {}  # the teacher's labels by episode folder name (lbc.train.teacher_labels)
+    # the teacher's labels by episode folder name (lbc.train.teacher_labels): the expert's as saved by this run or
+    # by the distillation of ``init``, the buffer's computed as its episodes come
+    key = labels_key(teacher_path, data, profile)
+    labels = load_labels(out / LABELS_FILE, key) or load_labels(Path(init).parent / LABELS_FILE, key)
     log = tensorboard(out)
     for it in range(start_it, cfg.iterations):
         for stale in list((buffer / "episodes").glob(f"ep_{it:03d}_*")) + list((buffer / "episodes").glob(".tmp-*")):
@@ -244,9 +247,11 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
                            side_view_share=train_cfg.side_view_share)
         pairs = ds.index.pairs
         # the frozen teacher labels each frame and view once (the expert's at the first iteration this run)
-        ds.teacher_labels = label_frames(teacher_net, episodes, pairs, profile,
-                                         side_views=train_cfg.side_view_share > 0, known=labels, workers=workers,
-                                         progress=progress)
+        ds.teacher_labels, computed = label_frames(teacher_net, episodes, pairs, profile,
+                                                   side_views=train_cfg.side_view_share > 0, known=labels,
+                                                   workers=workers, progress=progress)
+        if it == start_it and computed:  # the expert's labels, for a resume (a buffer episode redone keeps its name)
+            save_labels(out / LABELS_FILE, {ep.path.name: labels[ep.path.name] for ep in expert}, key)
         weights = losses.weights(episodes, pairs)
         if cfg.buffer_share is not None:
             weights = group_share_weights(weights, pairs[:, 0] >= len(expert), cfg.buffer_share)

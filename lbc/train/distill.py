@@ -19,7 +19,7 @@ from lbc.train.common import (build_net, fit, load_checkpoint, load_init, model_
                               to_train_layout)
 from lbc.train.privileged import mean_loss
 from lbc.train.losses import waypoint_l1
-from lbc.train.teacher_labels import label_frames
+from lbc.train.teacher_labels import LABELS_FILE, label_frames, labels_key, load_labels, save_labels
 
 BRANCH_MODES = ("all", "taken")
 
@@ -95,9 +95,14 @@ def train_camera(profile: Profile, data: Path, out: Path, *, teacher_path: Path 
     kw = dict(rgb=True, need_future=expert, thin_waits=True)  # long waits thinned as for the teacher
     train_ds = DrivingFrames(train_eps, profile, bev=False, augment_rgb=True, seed=seed,
                              side_view_share=cfg.side_view_share, **kw)
-    if teacher is not None:  # the frozen teacher labels each training frame and view once
-        train_ds.teacher_labels = label_frames(teacher, train_eps, train_ds.index.pairs, profile,
-                                               side_views=cfg.side_view_share > 0, workers=workers, progress=progress)
+    if teacher is not None:  # the frozen teacher labels each training frame and view once (kept for a resume, DAgger)
+        key, labels_path = labels_key(teacher_path, data, profile), Path(out) / LABELS_FILE
+        known = load_labels(labels_path, key)
+        train_ds.teacher_labels, computed = label_frames(teacher, train_eps, train_ds.index.pairs, profile,
+                                                         side_views=cfg.side_view_share > 0, known=known,
+                                                         workers=workers, progress=progress)
+        if computed:
+            save_labels(labels_path, known, key)
     val_ds = DrivingFrames(val_eps, profile, bev=not expert, **kw)
     student = build_net("camera", profile).to(device)
     if init is not None:

@@ -4,11 +4,19 @@ The teacher of ``lbc train distill`` and ``lbc train dagger`` is frozen and sees
 augmentation, so its output for a frame is the same at every draw: the stages label every (frame, view) of their
 training set once, before training, and the loader then reads no BEV at all. Per draw that saves the teacher's
 forward pass and the BEV's decoding, about a quarter of a camera training step on 2 CPU cores (docs/RESULTS.md,
-session 21). Labels live in memory (320 bytes a frame); a resumed stage computes them again.
+session 21). The expert frames' labels (320 bytes a frame) are saved beside the stage's checkpoint
+(``LABELS_FILE``), for its resumption and for a DAgger stage started (``--init``) from a distilled checkpoint
+with the same teacher and data; a saved file is used only where its key (the teacher file's SHA-256, the data
+folder, the profile) matches.
 """
 
 from __future__ import annotations
 
+import hashlib
+import json
+import os
+import zipfile
+from pathlib import Path
 from typing import Sequence
 
 import numpy as np
@@ -22,6 +30,37 @@ from lbc.train.common import to_device
 
 OWN_VIEW, SIDE_VIEW = 0, 1
 LABEL_BATCH = 128
+LABELS_FILE = "teacher_labels.npz"
+LABELS_FORMAT = 1  # raise when the teacher's input (lbc.data.dataset.view_bev_input) changes
+_KEY = "__key__"
+
+
+def labels_key(teacher_path: Path, data: Path, profile: Profile) -> dict[str, str | int]:
+    """What saved labels must have been computed from to be reused."""
+    digest = hashlib.sha256(Path(teacher_path).read_bytes()).hexdigest()
+    return {"format": LABELS_FORMAT, "teacher_sha256": digest, "data": str(Path(data).resolve()),
+            "profile": profile.name}
+
+
+def save_labels(path: Path, labels: dict[str, np.ndarray], key: dict) -> None:
+    """Write ``labels`` (episode folder name -> array) and their key to ``path`` atomically."""
+    path = Path(path)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    with open(tmp, "wb") as f:
+        np.savez(f, **labels, **{_KEY: np.array(json.dumps(key, sort_keys=True))})
+    os.replace(tmp, path)
+
+
+def load_labels(path: Path, key: dict) -> dict[str, np.ndarray]:
+    """The labels saved in ``path`` under ``key``; empty where the file is missing, unreadable or of another key
+    (they are then computed again)."""
+    try:
+        with np.load(path) as z:
+            if _KEY not in z.files or json.loads(str(z[_KEY])) != json.loads(json.dumps(key)):
+                return {}
+            return {name: z[name] for name in z.files if name != _KEY}
+    except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile):
+        return {}
 
 
 class _TeacherInputs(Dataset):
@@ -43,12 +82,12 @@ class _TeacherInputs(Dataset):
 
 def label_frames(teacher: torch.nn.Module, episodes: Sequence[Episode], pairs: np.ndarray, profile: Profile, *,
                  side_views: bool, known: dict[str, np.ndarray] | None = None, workers: int = 1,
-                 progress: bool = True) -> list[np.ndarray]:
+                 progress: bool = True) -> tuple[list[np.ndarray], int]:
     """Per episode, an array (n_frames, 2, C, K, 2) float32 of the teacher's crop-frame waypoints on all branches,
     ``[:, OWN_VIEW]`` from the frame's pose and ``[:, SIDE_VIEW]`` from its side view's (with ``side_views`` and
     where the episode has them), for every (episode, frame) row of ``pairs``; NaN elsewhere. ``known`` (episode
     folder name -> array) holds labels computed before: only what it lacks is computed; it is updated to hold
-    the labels of ``episodes`` alone."""
+    the labels of ``episodes`` alone. Returns the labels and how many views were computed."""
     from tqdm import tqdm
 
     known = {} if known is None else known
@@ -67,7 +106,7 @@ def label_frames(teacher: torch.nn.Module, episodes: Sequence[Episode], pairs: n
         views = (OWN_VIEW, SIDE_VIEW) if side_views and episodes[e].has_side_views else (OWN_VIEW,)
         todo += [(e, t, v) for v in views if np.isnan(labels[e][t, v, 0, 0, 0])]
     if not todo:
-        return labels
+        return labels, 0
     items = np.asarray(todo, np.int64)
     loader = DataLoader(_TeacherInputs(episodes, items, profile), batch_size=LABEL_BATCH, num_workers=workers,
                         prefetch_factor=4 if workers else None)
@@ -80,4 +119,4 @@ def label_frames(teacher: torch.nn.Module, episodes: Sequence[Episode], pairs: n
                 labels[e][t, v] = y
             done += len(out)
             bar.update(len(out))
-    return labels
+    return labels, len(items)

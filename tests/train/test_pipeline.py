@@ -51,6 +51,17 @@ def test_every_stage_writes_model_and_config(chain):
     assert list((root / "dagger" / "buffer" / "episodes").glob("ep_000_*"))
 
 
+def test_dagger_reuses_the_teacher_labels_of_its_distillation(chain):
+    from lbc.train.teacher_labels import LABELS_FILE, labels_key, load_labels
+
+    root = chain["root"]
+    key = labels_key(root / "priv" / "model.pt", root / "data", SMOKE)
+    distilled, dagger = load_labels(root / "distill" / LABELS_FILE, key), load_labels(root / "dagger" / LABELS_FILE, key)
+    assert distilled and set(dagger) == set(distilled)  # the expert's training episodes, no buffer episodes
+    for name, arr in distilled.items():
+        np.testing.assert_array_equal(dagger[name], arr)
+
+
 def test_stages_train_channels_last_and_the_train_benchmark_times_them(chain):
     """Training holds nets and image batches channels-last (TRAIN_MEMORY_FORMAT); ``lbc bench train`` times the same."""
     from lbc.bench.train_speed import run_train_benchmark

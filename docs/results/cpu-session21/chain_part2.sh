@@ -1,6 +1,8 @@
 #!/bin/bash
-# as run from the worktree of chain_part1.sh (6a562d1), right after it, alone on the machine: the camera stages of
-# the cpu chain by the documented commands, timed, then the acceptance benchmark of both agents
+# as run from the worktree of chain_part1.sh, right after it, alone on the machine: the camera stages of the cpu
+# chain by the documented commands, timed, then the acceptance benchmark of both agents. The worktree was moved to
+# 0a4f502 (the teacher labels each frame once) while chain_part1.sh's privileged stage ran, before this script's
+# first stage began (the privileged stage computes the same at both commits; its process had loaded 6a562d1)
 while pgrep -f chain_part1.sh > /dev/null; do sleep 5; done
 /usr/bin/time -f "distill %e s" -a -o runs/s21/times.txt \
 .venv/bin/python -m lbc.cli train distill --profile cpu --data runs/s21/data --teacher runs/s21/privileged/model.pt \
