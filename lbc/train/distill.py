@@ -95,6 +95,10 @@ def train_camera(profile: Profile, data: Path, out: Path, *, teacher_path: Path 
     kw = dict(rgb=True, need_future=expert, thin_waits=True)  # long waits thinned as for the teacher
     train_ds = DrivingFrames(train_eps, profile, bev=False, augment_rgb=True, seed=seed,
                              side_view_share=cfg.side_view_share, **kw)
+    val_ds = DrivingFrames(val_eps, profile, bev=not expert, **kw)
+    student = build_net("camera", profile).to(device)
+    if init is not None:
+        load_init(student, init, "camera")
     if teacher is not None:  # the frozen teacher labels each training frame and view once (kept for a resume, DAgger)
         key, labels_path = labels_key(teacher_path, data, profile), Path(out) / LABELS_FILE
         known = load_labels(labels_path, key)
@@ -103,10 +107,6 @@ def train_camera(profile: Profile, data: Path, out: Path, *, teacher_path: Path 
                                                          workers=workers, progress=progress)
         if computed:
             save_labels(labels_path, known, key)
-    val_ds = DrivingFrames(val_eps, profile, bev=not expert, **kw)
-    student = build_net("camera", profile).to(device)
-    if init is not None:
-        load_init(student, init, "camera")
     opt = torch.optim.Adam(student.parameters(), lr=cfg.lr)
     loss_fn = CameraLoss(profile, teacher, branches, cfg.speed_dropout, cfg.lateral_weight)
     warmup = 0 if init is not None else cfg.warmup_iters

@@ -3,11 +3,11 @@
 The teacher of ``lbc train distill`` and ``lbc train dagger`` is frozen and sees each frame's BEV without
 augmentation, so its output for a frame is the same at every draw: the stages label every (frame, view) of their
 training set once, before training, and the loader then reads no BEV at all. Per draw that saves the teacher's
-forward pass and the BEV's decoding, about a quarter of a camera training step on 2 CPU cores (docs/RESULTS.md,
+forward pass and the BEV's decoding, about a fifth of a camera training step on 2 CPU cores (docs/RESULTS.md,
 session 21). The expert frames' labels (320 bytes a frame) are saved beside the stage's checkpoint
 (``LABELS_FILE``), for its resumption and for a DAgger stage started (``--init``) from a distilled checkpoint
 with the same teacher and data; a saved file is used only where its key (the teacher file's SHA-256, the data
-folder, the profile) matches.
+folder, the profile and its BEV crop size) matches.
 """
 
 from __future__ import annotations
@@ -39,7 +39,7 @@ def labels_key(teacher_path: Path, data: Path, profile: Profile) -> dict[str, st
     """What saved labels must have been computed from to be reused."""
     digest = hashlib.sha256(Path(teacher_path).read_bytes()).hexdigest()
     return {"format": LABELS_FORMAT, "teacher_sha256": digest, "data": str(Path(data).resolve()),
-            "profile": profile.name}
+            "profile": profile.name, "bev_crop_px": profile.bev_crop_px}
 
 
 def save_labels(path: Path, labels: dict[str, np.ndarray], key: dict) -> None:
@@ -108,8 +108,9 @@ def label_frames(teacher: torch.nn.Module, episodes: Sequence[Episode], pairs: n
     if not todo:
         return labels, 0
     items = np.asarray(todo, np.int64)
+    # its own generator: labelling leaves the global random stream (the student's draws after it) untouched
     loader = DataLoader(_TeacherInputs(episodes, items, profile), batch_size=LABEL_BATCH, num_workers=workers,
-                        prefetch_factor=4 if workers else None)
+                        prefetch_factor=4 if workers else None, generator=torch.Generator().manual_seed(0))
     done = 0
     with torch.no_grad(), tqdm(total=len(items), disable=not progress, desc="teacher labels", unit="view") as bar:
         for batch in loader:

@@ -94,3 +94,13 @@ def test_saved_labels_are_reused_only_under_their_key(frames, tmp_path):
     assert load_labels(tmp_path / "missing.npz", key) == {}
     path.write_bytes(path.read_bytes()[:100])  # a file cut short by a kill
     assert load_labels(path, key) == {}
+
+
+def test_labelling_leaves_the_global_random_stream_alone(frames):
+    episodes, teacher = frames
+    pairs = DrivingFrames(episodes, SMOKE, bev=False, rgb=True, need_future=False, thin_waits=True).index.pairs
+    torch.manual_seed(5)
+    expected = torch.rand(3)
+    torch.manual_seed(5)
+    label_frames(teacher, episodes, pairs, SMOKE, side_views=True, workers=1, progress=False)
+    torch.testing.assert_close(torch.rand(3), expected)
