@@ -19,11 +19,23 @@ from lbc.train.privileged import privileged_loss
 from lbc.train.teacher_labels import label_frames
 
 
+WARMUP_BATCHES = 2  # untimed steps before ``_time_steps`` starts its clock
+
+
+def _loader_batches(n: int, batch_size: int, batches: int) -> list[list[int]]:
+    """The batches ``_time_loader`` reads from a dataset of ``n``."""
+    return epoch_batches(n, batch_size, 0, 0)[:batches]
+
+
+def _step_batches(n: int, batch_size: int, batches: int) -> list[list[int]]:
+    """The batches ``_time_steps`` trains on (the warm-up first)."""
+    return epoch_batches(n, batch_size, 0, 1)[:batches + WARMUP_BATCHES]
+
+
 def _drawn_indices(n: int, batch_size: int, batches: int) -> np.ndarray:
     """The samples ``_time_loader`` and ``_time_steps`` draw from a dataset of ``n``."""
-    drawn = [i for epoch, k in ((0, batches), (1, batches + 2))
-             for b in epoch_batches(n, batch_size, 0, epoch)[:k] for i in b]
-    return np.unique(drawn)
+    drawn = _loader_batches(n, batch_size, batches) + _step_batches(n, batch_size, batches)
+    return np.unique([i for b in drawn for i in b])
 
 
 def _label_teacher(teacher, ds, profile: Profile, batch_size: int, batches: int, workers: int) -> float:
@@ -37,7 +49,7 @@ def _label_teacher(teacher, ds, profile: Profile, batch_size: int, batches: int,
 
 
 def _time_loader(ds, batch_size: int, batches: int, workers: int) -> float:
-    loader = make_loader(ds, epoch_batches(len(ds), batch_size, 0, 0)[:batches], workers)
+    loader = make_loader(ds, _loader_batches(len(ds), batch_size, batches), workers)
     start, n = time.perf_counter(), 0
     for batch in loader:
         n += len(batch["speed"])
@@ -47,10 +59,10 @@ def _time_loader(ds, batch_size: int, batches: int, workers: int) -> float:
 def _time_steps(net, loss_fn, ds, batch_size: int, batches: int, workers: int) -> float:
     opt = torch.optim.Adam(net.parameters(), lr=1e-4)
     device = next(net.parameters()).device
-    loader = make_loader(ds, epoch_batches(len(ds), batch_size, 0, 1)[:batches + 2], workers)
+    loader = make_loader(ds, _step_batches(len(ds), batch_size, batches), workers)
     n, start = 0, None
     for i, batch in enumerate(loader):
-        if i == 2:  # warm-up done
+        if i == WARMUP_BATCHES:  # warm-up done
             start, n = time.perf_counter(), 0
         loss = loss_fn(to_device(batch, device)).mean()
         opt.zero_grad(set_to_none=True)
@@ -88,7 +100,8 @@ def run_train_benchmark(profile: Profile, data: Path, batches: int = 20, workers
             cam, lambda b: loss(cam, b, image_space=False), ds, bs_cam, batches, workers), 1),
             "loader_frames_per_s": round(_time_loader(ds, bs_cam, batches, workers), 1),
             "side_view_share": side})
-    records[1]["teacher_label_views_per_s"] = round(labels_per_s, 1)  # distill's (and dagger's) labelling
+        if stage == "distill":  # its (and DAgger's) labelling before training
+            records[-1]["teacher_label_views_per_s"] = round(labels_per_s, 1)
     layout = str(common.TRAIN_MEMORY_FORMAT).removeprefix("torch.")
     for r in records:
         r.update(profile=profile.name, device=str(device), loader_workers=workers,

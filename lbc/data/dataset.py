@@ -185,12 +185,12 @@ class DrivingFrames(Dataset):
     ``need_future``, ``target_ego`` (K, 2) metres. Randomness is a function of (seed, epoch, index).
     ``side_view_share``: that share of the draws of frames with a side view (``lbc.data.side_views``) take
     the side view's image, with the BEV and the targets moved to the view's ego frame alike.
-    ``teacher_labels`` (camera stages; ``lbc.train.teacher_labels``): per episode the frozen teacher's waypoints of
-    each frame's own view and side view, given as the samples' ``teacher`` instead of computing them per draw."""
+    ``teacher_labels`` (None, or set by the camera stages from this index: ``lbc.train.teacher_labels``): per episode
+    the frozen teacher's waypoints of each frame's own view and side view, given as the samples' ``teacher``."""
 
     def __init__(self, episodes: list[Episode], profile: Profile, *, bev: bool, rgb: bool, need_future: bool,
                  augment_bev: bool = False, augment_rgb: bool = False, seed: int = 0, thin_waits: bool | None = None,
-                 side_view_share: float = 0.0, teacher_labels: Sequence[np.ndarray] | None = None):
+                 side_view_share: float = 0.0):
         if not 0.0 <= side_view_share <= 1.0:
             raise LbcError(f"side_view_share must be within [0, 1], got {side_view_share}")
         if side_view_share and (augment_bev or not rgb):
@@ -200,7 +200,7 @@ class DrivingFrames(Dataset):
         self.augment_bev, self.augment_rgb = augment_bev, augment_rgb
         self.side_view_share = side_view_share
         self.index = FrameIndex(episodes, need_future, thin_waits)
-        self.teacher_labels = teacher_labels
+        self.teacher_labels: Sequence[np.ndarray] | None = None
         self.seed = seed
         self.epoch = 0
 

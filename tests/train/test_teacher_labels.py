@@ -23,10 +23,11 @@ def frames(tmp_path_factory):
     return load_episodes(root / "data", SMOKE, need_future=False), teacher
 
 
-def _datasets(episodes, **kw):
+def _datasets(episodes, teacher_labels=None):
     common = dict(rgb=True, need_future=False, augment_rgb=True, seed=3, thin_waits=True, side_view_share=0.5)
-    return (DrivingFrames(episodes, SMOKE, bev=True, **common),
-            DrivingFrames(episodes, SMOKE, bev=False, **common, **kw))
+    labelled = DrivingFrames(episodes, SMOKE, bev=False, **common)
+    labelled.teacher_labels = teacher_labels
+    return DrivingFrames(episodes, SMOKE, bev=True, **common), labelled
 
 
 def test_labels_are_the_teachers_waypoints_of_the_view_each_draw_takes(frames):
