@@ -246,6 +246,10 @@ def fit(net: torch.nn.Module, opt: torch.optim.Optimizer, ds: Any, cfg: Any, *, 
             save_checkpoint(state_path, {"model": net.state_dict(), "optimizer": opt.state_dict(), "epoch": epoch,
                                          "batch_in_epoch": batch_in_epoch, "step": step})
 
+    finished = not (epoch < epochs and (cfg.max_iters is None or step < cfg.max_iters))
+    if finished:  # a finished run resumed, perhaps killed between its last state and its model: publish it again
+        val_loss = validate()
+        publish(val_loss, step)
     while epoch < epochs and (cfg.max_iters is None or step < cfg.max_iters):
         ds.epoch = epoch_offset + epoch
         batches = epoch_batches(len(ds), cfg.batch_size, seed, epoch_offset + epoch, batch_in_epoch, weights)

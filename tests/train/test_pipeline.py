@@ -151,6 +151,21 @@ def test_rerun_resumes_instead_of_restarting(chain):
     assert again["steps"] == chain["privileged"]["steps"]  # already finished: no new steps
 
 
+def test_a_finished_stage_rerun_publishes_its_model_again(chain, tmp_path):
+    """Killed after its last resume state but before its model (here: the model deleted), a rerun writes it."""
+    import shutil
+
+    out = tmp_path / "distill"
+    shutil.copytree(chain["root"] / "distill", out)
+    before = load_checkpoint(out / "model.pt", "camera")["model"]
+    (out / "model.pt").unlink()
+    again = train_camera(SMOKE, chain["data"], out, teacher_path=chain["root"] / "priv" / "model.pt", workers=0,
+                         progress=False)
+    assert again["steps"] == chain["distill"]["steps"] and np.isfinite(again["val_loss"])
+    after = load_checkpoint(out / "model.pt", "camera")["model"]
+    assert all(torch.equal(before[k], after[k]) for k in before)
+
+
 def test_privileged_stage_trains_with_junction_slowing_and_pedestrian_weights(chain, tmp_path):
     import dataclasses
 
