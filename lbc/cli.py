@@ -152,7 +152,9 @@ def cmd_train(args: argparse.Namespace) -> int:
             raise LbcError("`lbc train dagger` needs --init (the distilled camera model.pt)")
         result = train_dagger(profile, args.data, args.out, teacher_path=args.teacher, init=args.init,
                               town=args.town, **common)
-    print(json.dumps(result))
+    from lbc.train.common import write_stage_result
+
+    print(json.dumps(write_stage_result(args.out, result)))
     return 0
 
 
@@ -231,7 +233,8 @@ def build_parser() -> argparse.ArgumentParser:
                         "iterations; direct: the camera baseline imitating the expert directly")
     t.add_argument("--profile", default="cpu", help="run profile: paper, cpu, smoke")
     t.add_argument("--data", type=Path, required=True, help="expert dataset folder written by `lbc collect`")
-    t.add_argument("--out", type=Path, required=True, help="output folder: model.pt, config.json, last.pt, tb/")
+    t.add_argument("--out", type=Path, required=True,
+                   help="output folder: model.pt, config.json, last.pt, tb/, result.json")
     t.add_argument("--teacher", type=Path, default=None, help="privileged model.pt (distill, dagger)")
     t.add_argument("--init", type=Path, default=None,
                    help="model.pt to start from (dagger: the distilled camera model; recover: the privileged one)")

@@ -19,6 +19,7 @@ from lbc.agents.models import CameraNet, PrivilegedNet
 from lbc.errors import LbcError
 from lbc.fileio import write_json_atomic
 from lbc.profiles import NetConfig, Profile, config_from_dict, get_profile
+from lbc.runtime import runtime_environment
 from lbc.sensors.bev import bev_record, check_bev_record
 
 CHECKPOINT_VERSION = 1
@@ -26,6 +27,13 @@ NET_KINDS: dict[str, type] = {"privileged": PrivilegedNet, "camera": CameraNet}
 # Training keeps nets and image batches channels-last (NHWC): oneDNN's CPU convolutions run faster so
 # (docs/RESULTS.md, session 20). Driving agents keep PyTorch's default layout, which their benchmarks were run with.
 TRAIN_MEMORY_FORMAT = torch.channels_last
+
+
+def write_stage_result(out: Path, result: dict[str, Any]) -> dict[str, Any]:
+    """``result`` with the environment it ran in (CPU model, cores, versions), written to ``out/result.json``."""
+    result = {**result, "environment": runtime_environment(with_torch_cpu=True)}
+    write_json_atomic(Path(out) / "result.json", result)
+    return result
 
 
 def pick_device() -> torch.device:

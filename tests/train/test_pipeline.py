@@ -178,6 +178,19 @@ def test_privileged_stage_trains_with_junction_slowing_and_pedestrian_weights(ch
     assert config["profile"]["privileged"]["pedestrian_weight"] == 4.0
 
 
+def test_a_train_command_writes_its_result_with_the_machine_it_ran_on(chain, tmp_path):
+    out = tmp_path / "priv"
+    r = subprocess.run([sys.executable, "-m", "lbc.cli", "train", "privileged", "--profile", "smoke", "--data",
+                        str(chain["data"]), "--out", str(out), "--workers", "0", "--quiet"],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    printed = json.loads(r.stdout)
+    assert json.loads((out / "result.json").read_text()) == printed
+    assert printed["steps"] == chain["privileged"]["steps"] and printed["wall_s"] > 0
+    env = printed["environment"]
+    assert env["cpus"] >= 1 and env["cpu_model"] and env["torch_cpu_capability"]
+
+
 def test_learned_agents_drive(chain):
     root = chain["root"]
     for agent, ckpt in (("privileged", root / "priv" / "model.pt"), ("camera", root / "dagger" / "model.pt")):
