@@ -15,7 +15,10 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-FAILURE_REASONS: tuple[str, ...] = ("timeout", "collision", "stuck", "error")
+FAILURE_REASONS: tuple[str, ...] = ("timeout", "collision", "stuck", "off_route", "error")
+# an episode that made no route progress for ``lbc.bench.suites.STUCK_S`` ends "off_route" where the ego is farther
+# than this from its route (it took a wrong turn and drives elsewhere), else "stuck" (it stands or crawls on it)
+OFF_ROUTE_M = 20.0
 EPISODES_FILE = "episodes.jsonl"
 CONFIG_FILE = "config.json"
 
@@ -49,10 +52,17 @@ class EpisodeRecord:
     collisions: list[dict[str, Any]] = field(default_factory=list)
     red_lights: list[dict[str, Any]] = field(default_factory=list)
     error: str | None = None
-    # distance of the ego from its route when the episode ended: a "stuck" episode far from it took a wrong turn
+    # distance of the ego from its route when the episode ended (records before "off_route" existed called an
+    # episode that took a wrong turn and found no way back "stuck"; ``failure_reason`` reads them as "off_route")
     end_off_route_m: float | None = None
     # when a learned agent's controller began a creep (ControllerConfig.creep_after_s; None when creeping is off)
     creep_times_s: list[float] | None = None
+
+    @property
+    def failure_reason(self) -> str | None:
+        """``failure``, with a "stuck" episode of a record written before "off_route" existed read as "off_route"
+        where it ended off its route."""
+        return no_progress_failure(self.end_off_route_m) if self.failure == "stuck" else self.failure
 
     @property
     def key(self) -> tuple:
@@ -60,6 +70,11 @@ class EpisodeRecord:
 
     def to_json(self) -> str:
         return json.dumps(asdict(self), sort_keys=True)
+
+
+def no_progress_failure(end_off_route_m: float | None) -> str:
+    """The failure of an episode without route progress: "off_route" beyond ``OFF_ROUTE_M`` from it, else "stuck"."""
+    return "off_route" if end_off_route_m is not None and end_off_route_m > OFF_ROUTE_M else "stuck"
 
 
 def episode_key(task: str, weather: str, seed: int, route_id: int) -> tuple:

@@ -15,7 +15,8 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from lbc.bench.records import (CONFIG_FILE, EPISODES_FILE, EpisodeRecord, append_record, episode_key, read_records)
+from lbc.bench.records import (CONFIG_FILE, EPISODES_FILE, EpisodeRecord, append_record, episode_key,
+                               no_progress_failure, read_records)
 from lbc.bench.suites import STUCK_S, Task, get_tasks, get_weathers, load_routes, route_from_entry
 from lbc.errors import LbcError
 from lbc.fileio import write_json_atomic
@@ -144,7 +145,7 @@ class EpisodeRunner:
                 failure = "timeout"
                 break
             if (steps - best_step) * CONTROL_DT_S >= STUCK_S:
-                failure = "stuck"
+                failure = no_progress_failure(info["off_route_m"])
                 break
         return EpisodeRecord(
             suite=self.cfg.suite, task=task.name, town=env.world.town.name, weather=spec.weather,
