@@ -100,6 +100,9 @@ class TrainConfig:
     # the closed loop's success, the overall error less; a 5th DAgger iteration of the shipped student with 2 left the
     # road once in 50 episodes (32 / 50 against 31; docs/RESULTS.md, session 18), no profile uses it yet
     lateral_weight: float = 1.0
+    # the stage publishes the uniform average of its weights (and batch-norm statistics) after every step of its last
+    # ``average_last_epochs`` epochs (0 = its last weights, as the paper's code; our addition)
+    average_last_epochs: int = 0
     log_every: int = 50
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import json
 import math
@@ -12,6 +13,7 @@ from typing import Any
 
 import numpy as np
 import torch
+from torch.optim.swa_utils import AveragedModel
 from torch.utils.data import DataLoader, Dataset
 from tqdm import tqdm
 
@@ -222,6 +224,21 @@ def lr_factor(cfg: Any, step: int, total_steps: int) -> float:
     return floor + (1.0 - floor) * 0.5 * (1.0 + math.cos(math.pi * progress))
 
 
+@contextlib.contextmanager
+def averaged_weights(net: torch.nn.Module, average: AveragedModel | None):
+    """Within the block ``net`` holds the average's weights (``average`` None or not begun: its own), afterwards its
+    own again."""
+    if average is None or not int(average.n_averaged):
+        yield
+        return
+    own = {k: v.detach().clone() for k, v in net.state_dict().items()}
+    net.load_state_dict(average.module.state_dict())
+    try:
+        yield
+    finally:
+        net.load_state_dict(own)
+
+
 def fit(net: torch.nn.Module, opt: torch.optim.Optimizer, ds: Any, cfg: Any, *, seed: int, workers: int,
         progress: bool, desc: str, sample_loss, validate, publish, log, state_path: Path | None,
         resume: dict[str, Any] | None = None, epochs: int | None = None, epoch_offset: int = 0,
@@ -231,7 +248,10 @@ def fit(net: torch.nn.Module, opt: torch.optim.Optimizer, ds: Any, cfg: Any, *, 
     ``sample_loss(batch, step)`` -> per-sample losses; ``validate()`` -> validation loss;
     ``publish(val_loss, step)`` writes the stage's model; ``state_path`` (when given) receives a
     resumable state every few hundred batches and at each epoch end; ``weights`` resample the data
-    (loss-weighted); ``record_losses(indices, losses)`` sees every sample's loss.
+    (loss-weighted); ``record_losses(indices, losses)`` sees every sample's loss. With
+    ``cfg.average_last_epochs`` = n the steps of the last n epochs also update a uniform average of the weights and
+    batch-norm statistics, which the validation and the published model use from then on; the training itself runs
+    on the net's own weights, as without it.
     """
     device = next(net.parameters()).device
     to_train_layout(net)
@@ -241,6 +261,10 @@ def fit(net: torch.nn.Module, opt: torch.optim.Optimizer, ds: Any, cfg: Any, *, 
         net.load_state_dict(resume["model"])
         opt.load_state_dict(resume["optimizer"])
         epoch, batch_in_epoch, step = resume["epoch"], resume["batch_in_epoch"], resume["step"]
+    average_from_epoch = epochs - getattr(cfg, "average_last_epochs", 0)
+    average = AveragedModel(net, use_buffers=True) if average_from_epoch < epochs else None
+    if average is not None and resume is not None and "average" in resume:
+        average.load_state_dict(resume["average"])
     start, samples, val_loss = time.perf_counter(), 0, float("nan")
     base_lrs = [g.get("initial_lr", g["lr"]) for g in opt.param_groups]
     for g, lr in zip(opt.param_groups, base_lrs):
@@ -251,13 +275,21 @@ def fit(net: torch.nn.Module, opt: torch.optim.Optimizer, ds: Any, cfg: Any, *, 
 
     def save_state() -> None:
         if state_path is not None:
-            save_checkpoint(state_path, {"model": net.state_dict(), "optimizer": opt.state_dict(), "epoch": epoch,
-                                         "batch_in_epoch": batch_in_epoch, "step": step})
+            state = {"model": net.state_dict(), "optimizer": opt.state_dict(), "epoch": epoch,
+                     "batch_in_epoch": batch_in_epoch, "step": step}
+            if average is not None:
+                state["average"] = average.state_dict()
+            save_checkpoint(state_path, state)
+
+    def validate_and_publish() -> float:
+        with averaged_weights(net, average):
+            loss = validate()
+            publish(loss, step)
+        return loss
 
     finished = not (epoch < epochs and (cfg.max_iters is None or step < cfg.max_iters))
     if finished:  # a finished run resumed, perhaps killed between its last state and its model: publish it again
-        val_loss = validate()
-        publish(val_loss, step)
+        val_loss = validate_and_publish()
     while epoch < epochs and (cfg.max_iters is None or step < cfg.max_iters):
         ds.epoch = epoch_offset + epoch
         batches = epoch_batches(len(ds), cfg.batch_size, seed, epoch_offset + epoch, batch_in_epoch, weights)
@@ -272,6 +304,8 @@ def fit(net: torch.nn.Module, opt: torch.optim.Optimizer, ds: Any, cfg: Any, *, 
             opt.zero_grad(set_to_none=True)
             loss.backward()
             opt.step()
+            if average is not None and epoch >= average_from_epoch:
+                average.update_parameters(net)
             if record_losses is not None:
                 record_losses(batch["index"].cpu().numpy(), per_sample.detach().cpu().numpy())
             step += 1
@@ -287,10 +321,9 @@ def fit(net: torch.nn.Module, opt: torch.optim.Optimizer, ds: Any, cfg: Any, *, 
                 break
         else:
             epoch, batch_in_epoch = epoch + 1, 0
-        val_loss = validate()
-        log.add_scalar("val/loss", val_loss, step)
         save_state()
-        publish(val_loss, step)
+        val_loss = validate_and_publish()
+        log.add_scalar("val/loss", val_loss, step)
     wall = time.perf_counter() - start
     return {"steps": step, "val_loss": round(val_loss, 5), "wall_s": round(wall, 1),
             "samples_per_s": round(samples / wall, 1) if wall > 0 and samples else None}

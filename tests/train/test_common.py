@@ -7,7 +7,8 @@ import torch
 
 from lbc.errors import LbcError
 from lbc.profiles import TrainConfig, get_profile
-from lbc.train.common import group_share_weights, lr_factor, prepare_out
+from lbc.train import common
+from lbc.train.common import fit, group_share_weights, lr_factor, prepare_out
 
 
 def test_constant_schedule_keeps_the_base_rate():
@@ -90,3 +91,73 @@ def test_an_init_checkpoint_of_another_net_is_one_clear_error(tmp_path):
     load_init(net, path, "camera")  # the same net loads
     same = torch.load(path, weights_only=False)["model"]
     assert all(torch.equal(v, same[k]) for k, v in net.state_dict().items())
+
+
+class _Points(torch.utils.data.Dataset):
+    """32 fixed (x, y) pairs of a noisy linear map."""
+
+    def __init__(self):
+        g = torch.Generator().manual_seed(0)
+        self.x = torch.randn(32, 3, generator=g)
+        self.y = self.x @ torch.tensor([[1.0], [-2.0], [0.5]]) + 0.1 * torch.randn(32, 1, generator=g)
+        self.epoch = 0
+
+    def __len__(self) -> int:
+        return len(self.x)
+
+    def __getitem__(self, i: int) -> dict:
+        return {"x": self.x[i], "y": self.y[i]}
+
+
+class _NoLog:
+    def add_scalar(self, *args) -> None:
+        pass
+
+
+def _fit_points(cfg: TrainConfig, state_path=None, fail_at_step=None):
+    """``fit`` on ``_Points`` with a small net with batch norm; returns the net, the published weights, and the
+    net's weights (parameters and buffers) as each training step began."""
+    torch.manual_seed(0)
+    net = torch.nn.Sequential(torch.nn.Linear(3, 8), torch.nn.BatchNorm1d(8), torch.nn.ReLU(), torch.nn.Linear(8, 1))
+    opt = torch.optim.Adam(net.parameters(), lr=cfg.lr)
+    seen, published = [], []
+    resume = torch.load(state_path, weights_only=False) if state_path is not None and state_path.exists() else None
+
+    def sample_loss(batch, step):
+        if step == fail_at_step:
+            raise KeyboardInterrupt
+        seen.append({k: v.detach().clone() for k, v in net.state_dict().items()})
+        return (net(batch["x"]) - batch["y"]).abs().mean(dim=1)
+
+    fit(net, opt, _Points(), cfg, seed=0, workers=0, progress=False, desc="points", sample_loss=sample_loss,
+        validate=lambda: 0.0, publish=lambda loss, step: published.append(
+            {k: v.detach().clone() for k, v in net.state_dict().items()}), log=_NoLog(), state_path=state_path,
+        resume=resume)
+    return net, published, seen
+
+
+def test_the_published_model_averages_the_weights_after_each_step_of_the_last_epoch():
+    cfg = TrainConfig(epochs=2, batch_size=8, lr=1e-2, average_last_epochs=1, log_every=1000)
+    net, published, seen = _fit_points(cfg)
+    after_steps = seen[1:] + [net.state_dict()]  # the weights after step 1, 2, ... 8
+    last_epoch = after_steps[4:]
+    for key, value in published[-1].items():
+        if value.is_floating_point():
+            expected = torch.stack([w[key] for w in last_epoch]).mean(dim=0)
+            assert torch.allclose(value, expected, atol=1e-6), key
+    assert not torch.equal(published[-1]["0.weight"], net.state_dict()["0.weight"])  # the net keeps its own
+    # the first epoch's end published the own weights (the average had not begun); the training ran as without it
+    assert torch.equal(published[0]["0.weight"], after_steps[3]["0.weight"])
+    plain_net, plain_published, _ = _fit_points(dataclasses.replace(cfg, average_last_epochs=0))
+    assert all(torch.equal(plain_net.state_dict()[k], v) for k, v in net.state_dict().items())
+    assert torch.equal(plain_published[-1]["0.weight"], net.state_dict()["0.weight"])
+
+
+def test_a_resumed_run_publishes_the_same_average(tmp_path, monkeypatch):
+    monkeypatch.setattr(common, "CHECKPOINT_EVERY_BATCHES", 1)  # a resume state after every step
+    cfg = TrainConfig(epochs=2, batch_size=8, lr=1e-2, average_last_epochs=1, log_every=1000)
+    _, whole, _ = _fit_points(cfg, tmp_path / "whole.pt")
+    with pytest.raises(KeyboardInterrupt):
+        _fit_points(cfg, tmp_path / "killed.pt", fail_at_step=6)  # killed in the last epoch, 2 of its steps done
+    _, resumed, _ = _fit_points(cfg, tmp_path / "killed.pt")
+    assert all(torch.equal(resumed[-1][k], v) for k, v in whole[-1].items())
