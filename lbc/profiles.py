@@ -1,6 +1,6 @@
 """Run profiles: one frozen config per component, nested. ``paper`` = the paper's sizes (GPU);
-``cpu`` = same geometry, lower resolution and slimmer backbones (sized for 2 CPU cores; the issue's 1 h for
-collect -> privileged -> distill -> DAgger is not met: 87 min here, session 21 of docs/RESULTS.md);
+``cpu`` = same geometry, lower resolution and slimmer backbones (sized for 2 CPU cores; collect -> privileged ->
+distill -> DAgger took 53 min on session 22's machine and 87 min on session 21's, the issue asks 1 h: docs/RESULTS.md);
 ``smoke`` = seconds, for tests."""
 
 from __future__ import annotations
@@ -190,8 +190,8 @@ PROFILES: dict[str, Profile] = {
         privileged=TrainConfig(epochs=3, batch_size=32, lr=1e-3, lr_schedule="cosine", junction_weight=2.0),
         distill=TrainConfig(epochs=2, batch_size=32, lr=5e-4, warmup_iters=300, lr_schedule="cosine",
                             side_view_share=0.5, speed_dropout=0.25),
-        # four DAgger iterations (about 9 min each here alone, session 21): on the session-12 teacher's student
-        # 8 / 50 routes after distillation, then 18 / 26 / 31 of 50 after 1 / 3 / 4 iterations (docs/RESULTS.md,
+        # four DAgger iterations (about 10 min each alone on session 21's machine, 6.4 on session 22's): on the
+        # session-12 teacher's student 8 / 50 routes after distillation, then 18 / 26 / 31 of 50 after 1 / 3 / 4 iterations (docs/RESULTS.md,
         # session 14; session 5's second iteration on an older student, 15 / 50 against 17 / 50, had suggested one)
         dagger=DaggerConfig(iterations=4, frames_per_iteration=2000, epochs_per_iteration=1, buffer_frames=20_000),
         # no recovery stage: the teacher of sessions 4-5 (19 / 25 routes) was trained without it, and its ~23 min
