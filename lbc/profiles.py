@@ -101,7 +101,9 @@ class TrainConfig:
     # road once in 50 episodes (32 / 50 against 31; docs/RESULTS.md, session 18), no profile uses it yet
     lateral_weight: float = 1.0
     # the stage publishes the uniform average of its weights (and batch-norm statistics) after every step of its last
-    # ``average_last_epochs`` epochs (0 = its last weights, as the paper's code; our addition)
+    # ``average_last_epochs`` epochs (0 = its last weights, as the paper's code; our addition). On two trainings of the
+    # cpu teacher, 1 drove 59 / 75 against their own weights' 53 and 58 (docs/RESULTS.md, session 22): within the
+    # draw any small change of the weights makes, so no profile uses it
     average_last_epochs: int = 0
     log_every: int = 50
 
@@ -191,8 +193,9 @@ PROFILES: dict[str, Profile] = {
         distill=TrainConfig(epochs=2, batch_size=32, lr=5e-4, warmup_iters=300, lr_schedule="cosine",
                             side_view_share=0.5, speed_dropout=0.25),
         # four DAgger iterations (about 10 min each alone on session 21's machine, 6.4 on session 22's): on the
-        # session-12 teacher's student 8 / 50 routes after distillation, then 18 / 26 / 31 of 50 after 1 / 3 / 4 iterations (docs/RESULTS.md,
-        # session 14; session 5's second iteration on an older student, 15 / 50 against 17 / 50, had suggested one)
+        # session-12 teacher's student 8 / 50 routes after distillation, then 18 / 26 / 31 of 50 after 1 / 3 / 4
+        # iterations (docs/RESULTS.md, session 14; session 5's second iteration on an older student, 15 / 50 against
+        # 17 / 50, had suggested one)
         dagger=DaggerConfig(iterations=4, frames_per_iteration=2000, epochs_per_iteration=1, buffer_frames=20_000),
         # no recovery stage: the teacher of sessions 4-5 (19 / 25 routes) was trained without it, and its ~23 min
         # were never measured to help that teacher (docs/RESULTS.md, session 6); the privileged net teaches
