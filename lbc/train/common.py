@@ -6,7 +6,6 @@ import contextlib
 import dataclasses
 import json
 import math
-import os
 import time
 from pathlib import Path
 from typing import Any
@@ -19,7 +18,7 @@ from tqdm import tqdm
 
 from lbc.agents.models import CameraNet, PrivilegedNet
 from lbc.errors import LbcError
-from lbc.fileio import write_json_atomic
+from lbc.fileio import atomic_path, write_json_atomic
 from lbc.profiles import NetConfig, Profile, config_from_dict, get_profile
 from lbc.runtime import runtime_environment
 from lbc.sensors.bev import bev_record, check_bev_record
@@ -50,11 +49,8 @@ def seed_everything(seed: int) -> None:
 
 def save_checkpoint(path: Path, payload: dict[str, Any]) -> None:
     """torch.save through a temp file + rename (a kill never leaves a half checkpoint)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    torch.save(payload, tmp)
-    os.replace(tmp, path)
+    with atomic_path(path) as tmp:
+        torch.save(payload, tmp)
 
 
 def load_checkpoint(path: Path, kind: str | None = None) -> dict[str, Any]:

@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 import zipfile
 from pathlib import Path
 from typing import Sequence
@@ -25,6 +24,7 @@ from torch.utils.data import DataLoader, Dataset
 
 from lbc.data.dataset import side_view_transform, view_bev_input
 from lbc.data.episodes import Episode
+from lbc.fileio import atomic_path
 from lbc.profiles import Profile
 from lbc.train.common import to_device
 
@@ -44,11 +44,8 @@ def labels_key(teacher_path: Path, data: Path, profile: Profile) -> dict[str, st
 
 def save_labels(path: Path, labels: dict[str, np.ndarray], key: dict) -> None:
     """Write ``labels`` (episode folder name -> array) and their key to ``path`` atomically."""
-    path = Path(path)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    with open(tmp, "wb") as f:
+    with atomic_path(path) as tmp, open(tmp, "wb") as f:
         np.savez(f, **labels, **{_KEY: np.array(json.dumps(key, sort_keys=True))})
-    os.replace(tmp, path)
 
 
 def load_labels(path: Path, key: dict) -> dict[str, np.ndarray]:
