@@ -20,6 +20,7 @@ from lbc.errors import LbcError, choose
 from lbc.geometry import CONTROL_DT_S
 from lbc.sim.ego import Control, VehicleModel
 from lbc.sim.routes import Command
+from lbc.sim.towns import LONGEST_RED_S
 
 STEER_INPUTS = ("pure_pursuit", "angle")
 N_WAYPOINTS = 5
@@ -107,10 +108,11 @@ CAMERA_CONTROLLER = ControllerConfig(
     # asked for 1-2 m/s to set off: on the 25 town01 NoCrash-regular routes the session-5 student completed
     # 5 / 25 (6 stuck) with 2.0, 6 / 25 (3 stuck) with 1.0 (docs/results/cpu-session5/camera_controller_sweep.*)
     brake_below_mps=1.0,
-    # creep after 45 s standing (longer than the longest red of the built-in towns' signals, 38 s): on the 25 town01
-    # NoCrash-regular routes x 4 seeds the shipped student completed 47 / 100 without (15 stuck), 59 / 100 with it
-    # (1 stuck); after 20 s, 32 / 50 on seeds 0-1 against 35 (it crossed reds: 1.8 / 10 km; docs/RESULTS.md, session 20)
-    creep_after_s=45.0,
+    # creep after 50 s standing (longer than the longest red of the built-in towns' signals, LONGEST_RED_S = 45 s;
+    # 45 s before session 23's signal programs, whose longest red was 38 s): on the 25 town01 NoCrash-regular routes
+    # x 4 seeds the shipped student completed 47 / 100 without (15 stuck), 59 / 100 with a creep after 45 s (1 stuck);
+    # after 20 s, 32 / 50 on seeds 0-1 against 35 (it crossed reds: 1.8 / 10 km; docs/RESULTS.md, session 20)
+    creep_after_s=LONGEST_RED_S + 5.0,
 )
 
 

@@ -26,6 +26,7 @@ from lbc.profiles import Profile
 from lbc.sensors.bev import bev_record
 from lbc.sensors.camera import CameraConfig
 from lbc.sensors.weather import TRAIN_WEATHERS, WEATHERS
+from lbc.sim.towns import SIGNAL_PROGRAMS
 
 DROP_BEFORE_COLLISION = 5  # frames kept out of the data before a collision
 SIDE_VIEW_STREAM = 7  # the side views' random stream of an episode: (episode seed, this)
@@ -140,7 +141,7 @@ def _dataset_manifest(profile: Profile, town: str, weathers: tuple[str, ...], tr
     return {"format_version": FORMAT_VERSION, "kind": "expert", "profile": profile.name,
             "camera": dataclasses.asdict(profile.camera), "town": town, "weathers": list(weathers),
             "traffic": traffic, "seed": seed, "side_views": profile.collect.side_views, "bev": bev_record(),
-            "straight_routes": _straight_routes_record(profile)}
+            "straight_routes": _straight_routes_record(profile), "signals": dict(SIGNAL_PROGRAMS)}
 
 
 def _straight_routes_record(profile: Profile) -> dict:
@@ -148,8 +149,10 @@ def _straight_routes_record(profile: Profile) -> dict:
     return {"share": c.straight_route_share, "within_m": c.straight_within_m if c.straight_route_share > 0 else None}
 
 
-# the values of keys that manifests written before the key existed lack (lbc then had only plain random routes)
-_MANIFEST_BEFORE = {"straight_routes": {"share": 0.0, "within_m": None}}
+# the values of keys that manifests written before the key existed lack (lbc then had only plain random routes, and
+# its signals gave opposite roads green together)
+_MANIFEST_BEFORE = {"straight_routes": {"share": 0.0, "within_m": None},
+                    "signals": {"layout": "opposites", "cycle_s": 60, "yellow_s": 3}}
 
 
 def check_manifest(out: Path, manifest: dict) -> None:

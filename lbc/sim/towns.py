@@ -26,17 +26,27 @@ BUILTIN_TOWNS: tuple[str, ...] = tuple(TOWN_DEFS)
 TRAIN_TOWN = "town01"
 TEST_TOWN = "town02"
 
+# The signal programs netconvert writes where a net has none: fixed time, one incoming road green at a time
+# ("incoming" layout), as CARLA's junction groups cycle their lights (the paper's towns). SUMO's default
+# ("opposites") gives opposite roads green together and their left turns a yielding minor green: a left turn then
+# waits for a gap in oncoming traffic, which neither agent can judge (the BEV and the camera show no velocities);
+# such turns were among the teachers' vehicle collisions at junctions (docs/RESULTS.md, session 23). With a 60 s
+# cycle an approach has 7 s green, 5 s green with its crossings closed and 3 s yellow at four legs (red 45 s), 12, 5
+# and 3 s at three (red 40 s); shorter cycles do not fit a four-leg junction's crossings (netconvert then falls back
+# to its 31 s greens).
+SIGNAL_PROGRAMS: dict[str, str | int] = {"layout": "incoming", "cycle_s": 60, "yellow_s": 3}  # datasets record it
+SIGNAL_PROGRAM_OPTIONS: tuple[str, ...] = (
+    "--tls.default-type", "static", "--tls.layout", str(SIGNAL_PROGRAMS["layout"]),
+    "--tls.cycle.time", str(SIGNAL_PROGRAMS["cycle_s"]), "--tls.yellow.time", str(SIGNAL_PROGRAMS["yellow_s"]),
+)
+LONGEST_RED_S = 45.0  # of the programs above, in the built-in towns (tests/sim/test_towns.py)
 NETCONVERT_BUILTIN_OPTIONS: tuple[str, ...] = (
     "--sidewalks.guess", "--crossings.guess", "--walkingareas",
     "--default.sidewalk-width", str(SIDEWALK_WIDTH_M), "--default.lanewidth", str(LANE_WIDTH_M),
     "--junctions.corner-detail", "5", "--default.junctions.radius", "7", "--no-turnarounds.except-deadend",
-    "--tls.default-type", "static", "--tls.cycle.time", "60", "--tls.yellow.time", "3",
-    "--no-warnings",
+    *SIGNAL_PROGRAM_OPTIONS, "--no-warnings",
 )
-NETCONVERT_SIGNAL_OPTIONS: tuple[str, ...] = (
-    "--tls.default-type", "static", "--tls.cycle.time", "60", "--tls.yellow.time", "3",
-    "--no-warnings",
-)
+NETCONVERT_SIGNAL_OPTIONS: tuple[str, ...] = (*SIGNAL_PROGRAM_OPTIONS, "--no-warnings")
 
 
 @dataclass(frozen=True)

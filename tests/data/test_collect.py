@@ -71,6 +71,15 @@ def test_a_dataset_from_before_the_straight_routes_record_still_resumes(tmp_path
     assert collect(tmp_path, SMOKE, episodes=1, progress=False)["episodes"] == 1
 
 
+def test_a_dataset_collected_under_the_earlier_signal_programs_is_not_resumed(tmp_path):
+    collect(tmp_path, SMOKE, episodes=1, progress=False)
+    manifest = json.loads((tmp_path / "dataset.json").read_text())
+    del manifest["signals"]  # as lbc wrote it before session 23: opposite roads green together
+    (tmp_path / "dataset.json").write_text(json.dumps(manifest))
+    with pytest.raises(LbcError, match="signals: {'layout': 'opposites'"):
+        collect(tmp_path, SMOKE, episodes=2, progress=False)
+
+
 def test_a_share_of_the_episodes_asks_for_a_straight_route():
     seeds = [episode_seed(0, i) for i in range(400)]
     assert not any(wants_straight_route(s, 0.0) for s in seeds)

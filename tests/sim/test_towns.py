@@ -5,7 +5,7 @@ from lbc.errors import LbcError
 from lbc.sim.roadmap import CAR_CLASS, load_roadmap
 from lbc.sim.town_defs import CROSSING_SETBACK_M
 from lbc.sim.routes import junction_legs
-from lbc.sim.towns import resolve_town
+from lbc.sim.towns import LONGEST_RED_S, resolve_town
 from tests.conftest import carla_net
 
 
@@ -19,6 +19,40 @@ def test_builtin_towns_have_signals_sidewalks_crossings(name, min_junctions):
     assert set(legs) == tls  # every 3+-leg junction is signalised, bends are not
     assert rm.has_sidewalks and rm.crossings
     assert len(rm.buildings) > 50
+
+
+def _signal_programs(net_path):
+    """Per signal: its phases (duration s, state) and, per link index, the incoming car lane it leads from."""
+    import xml.etree.ElementTree as ET
+    root = ET.parse(net_path).getroot()
+    car_lanes = {lane.get("id") for edge in root.iter("edge") if not edge.get("function") for lane in edge.iter("lane")
+                 if "pedestrian" not in (lane.get("allow") or "")}
+    links: dict[str, dict[int, str]] = {}
+    for c in root.iter("connection"):
+        if c.get("tl") and f"{c.get('from')}_{c.get('fromLane')}" in car_lanes:
+            links.setdefault(c.get("tl"), {})[int(c.get("linkIndex"))] = c.get("from")
+    return {tl.get("id"): ([(float(p.get("duration")), p.get("state")) for p in tl.iter("phase")], links[tl.get("id")])
+            for tl in root.iter("tlLogic")}
+
+
+@pytest.mark.parametrize("town", ["town01", "town02", "carla:Town01"])
+def test_signals_give_one_road_green_at_a_time_as_carla_does(town):
+    """No left turn meets oncoming traffic on green (CARLA's junction groups cycle their lights one by one), and no
+    approach stands longer at red than LONGEST_RED_S, which the camera controller's creep waits out."""
+    net = resolve_town(str(carla_net("Town01")) if town.startswith("carla:") else town).net_path
+    programs = _signal_programs(net)
+    assert programs
+    for tls_id, (phases, links) in programs.items():
+        for _, state in phases:
+            green_roads = {road for i, road in links.items() if state[i] in "Gg"}
+            assert len(green_roads) <= 1, (tls_id, state)
+        for road in set(links.values()):
+            per_phase = [any(state[i] != "r" for i, r in links.items() if r == road) for _, state in phases]
+            red_s, longest = 0.0, 0.0
+            for (duration, _), go in zip(phases * 2, per_phase * 2):  # twice round: a red across the cycle's end
+                red_s = 0.0 if go else red_s + duration
+                longest = max(longest, red_s)
+            assert any(per_phase) and longest <= LONGEST_RED_S, (tls_id, road, longest)
 
 
 def test_crossings_start_behind_the_kerb_and_are_painted_up_to_it():
