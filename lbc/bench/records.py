@@ -18,7 +18,7 @@ from typing import Any
 FAILURE_REASONS: tuple[str, ...] = ("timeout", "collision", "stuck", "off_route", "error")
 # an episode that made no route progress for ``lbc.bench.suites.STUCK_S`` ends "off_route" where the ego is farther
 # than this from its route (it took a wrong turn and drives elsewhere), else "stuck" (it stands or crawls on it)
-OFF_ROUTE_M = 20.0
+OFF_ROUTE_FAILURE_M = 20.0
 EPISODES_FILE = "episodes.jsonl"
 CONFIG_FILE = "config.json"
 
@@ -73,8 +73,8 @@ class EpisodeRecord:
 
 
 def no_progress_failure(end_off_route_m: float | None) -> str:
-    """The failure of an episode without route progress: "off_route" beyond ``OFF_ROUTE_M`` from it, else "stuck"."""
-    return "off_route" if end_off_route_m is not None and end_off_route_m > OFF_ROUTE_M else "stuck"
+    """The failure of an episode without route progress: "off_route" beyond ``OFF_ROUTE_FAILURE_M`` from it, else "stuck"."""
+    return "off_route" if end_off_route_m is not None and end_off_route_m > OFF_ROUTE_FAILURE_M else "stuck"
 
 
 def episode_key(task: str, weather: str, seed: int, route_id: int) -> tuple:

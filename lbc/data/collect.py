@@ -188,8 +188,9 @@ def collect(out: Path, profile: Profile, *, town: str | None = None, weathers: s
         raise LbcError("--episodes and --workers must be positive")
     out = Path(out)
     ep_dir = out / "episodes"
-    ep_dir.mkdir(parents=True, exist_ok=True)
-    check_manifest(out, _dataset_manifest(profile, town, weather_list, traffic, seed))
+    out.mkdir(parents=True, exist_ok=True)
+    check_manifest(out, _dataset_manifest(profile, town, weather_list, traffic, seed))  # before anything is made
+    ep_dir.mkdir(exist_ok=True)
     for stale in ep_dir.glob(".tmp-*"):  # left by a killed run
         import shutil
 

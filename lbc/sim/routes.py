@@ -29,6 +29,7 @@ COMMAND_LOOKAHEAD_M = 15.0  # a junction's command is given from this far before
 # (docs/RESULTS.md, session 10)
 COMMAND_HOLD_M = 8.0
 OFF_ROUTE_M = 4.0  # further than this from its route, a car took a wrong way: its route's commands no longer apply
+REJOIN_HEADING_RAD = math.radians(45.0)  # a car back on its route heads along it within this (RouteTracker)
 _DIRECTION_COMMANDS = {"s": Command.STRAIGHT, "l": Command.LEFT, "L": Command.LEFT, "t": Command.LEFT,
                        "r": Command.RIGHT, "R": Command.RIGHT}
 
@@ -278,28 +279,45 @@ def random_route(roadmap: RoadMap, rng: np.random.Generator, min_length_m: float
 
 
 class RouteTracker:
-    """Projects positions onto a route, searching near the last match (routes may cross themselves)."""
+    """Projects positions onto a route, searching near the last match (routes may cross themselves).
+
+    A car further than :data:`OFF_ROUTE_M` from the route near its last match took a wrong way: its route position
+    stays where it left (no progress, no red lights or commands of junctions it never entered) until it is back on
+    the route, near where it left or further on (a detour that rejoins it), heading along it
+    (within :data:`REJOIN_HEADING_RAD`, so crossing the route at a later junction is no rejoin)."""
 
     def __init__(self, route: Route, window_m: float = 30.0):
         self.route = route
         self.window_m = window_m
         self.s_m = 0.0
 
-    def project(self, xy: tuple[float, float], lookahead_m: float | None = None) -> tuple[float, float]:
-        """(arc length s, lateral distance) of the closest route point within the search window."""
+    def _closest(self, xy: np.ndarray, s_lo_m: float, s_hi_m: float) -> tuple[float, float, int]:
+        """(arc length, distance, segment index) of the closest route point between s_lo and s_hi."""
         r = self.route
-        win = self.window_m if lookahead_m is None else lookahead_m
-        lo = max(int(np.searchsorted(r.s_m, self.s_m - 5.0)) - 1, 0)
-        hi = min(int(np.searchsorted(r.s_m, self.s_m + win)) + 1, len(r.s_m) - 1)
+        lo = max(int(np.searchsorted(r.s_m, s_lo_m)) - 1, 0)
+        hi = min(int(np.searchsorted(r.s_m, s_hi_m)) + 1, len(r.s_m) - 1)
         a, b = r.xy[lo:hi], r.xy[lo + 1:hi + 1]
         if len(a) == 0:
-            return self.s_m, 0.0
+            return self.s_m, 0.0, -1
         d = b - a
         L2 = np.maximum((d * d).sum(1), 1e-12)
-        t = np.clip(((np.asarray(xy) - a) * d).sum(1) / L2, 0.0, 1.0)
-        proj = a + t[:, None] * d
-        dist = np.linalg.norm(proj - xy, axis=1)
+        t = np.clip(((xy - a) * d).sum(1) / L2, 0.0, 1.0)
+        dist = np.linalg.norm(a + t[:, None] * d - xy, axis=1)
         k = int(np.argmin(dist))
-        s = float(r.s_m[lo + k] + t[k] * math.sqrt(L2[k]))
+        return float(r.s_m[lo + k] + t[k] * math.sqrt(L2[k])), float(dist[k]), lo + k
+
+    def project(self, xy: tuple[float, float], lookahead_m: float | None = None,
+                yaw_rad: float | None = None) -> tuple[float, float]:
+        """(arc length s, lateral distance) of the closest route point within the search window; off the route,
+        the position where the car left it and its distance from the route there (see the class)."""
+        p = np.asarray(xy, dtype=np.float64)
+        win = self.window_m if lookahead_m is None else lookahead_m
+        s, dist, _ = self._closest(p, self.s_m - 5.0, self.s_m + win)
+        if dist > OFF_ROUTE_M:
+            s_back, dist_back, k = self._closest(p, self.s_m - 5.0, self.route.length_m)
+            if dist_back > OFF_ROUTE_M or (yaw_rad is not None and k >= 0 and abs(wrap_angle(
+                    yaw_rad - math.atan2(*(self.route.xy[k + 1] - self.route.xy[k])[::-1]))) > REJOIN_HEADING_RAD):
+                return self.s_m, dist
+            s, dist = s_back, dist_back
         self.s_m = max(self.s_m, s) if s >= self.s_m - 5.0 else s
-        return s, float(dist[k])
+        return s, dist

@@ -253,7 +253,7 @@ class World:
         self.step_count += 1
         lost = self._read_state()
         prev_s = self.tracker.s_m
-        s_now, off_route_m = self.tracker.project(self._pose[:2])  # once per step: events and the guard share it
+        s_now, off_route_m = self.tracker.project(self._pose[:2], yaw_rad=self._pose[2])  # once per step: events, guard
         if self.ego_driver == "autopilot" and not lost:
             self._limit_autopilot_speed(s_now)
             if self.step_count % GUARD_EVERY_STEPS == 0:

@@ -3,7 +3,7 @@
 import json
 from dataclasses import asdict
 
-from lbc.bench.records import FAILURE_REASONS, OFF_ROUTE_M, EpisodeRecord, no_progress_failure
+from lbc.bench.records import FAILURE_REASONS, OFF_ROUTE_FAILURE_M, EpisodeRecord, no_progress_failure
 from lbc.bench.report_data import outcomes
 
 
@@ -15,8 +15,8 @@ def _record(failure, end_off_route_m, success=False):
 
 
 def test_no_progress_far_from_the_route_is_off_route_near_it_stuck():
-    assert no_progress_failure(OFF_ROUTE_M + 58.7) == "off_route"
-    assert no_progress_failure(0.3) == no_progress_failure(OFF_ROUTE_M) == "stuck"
+    assert no_progress_failure(OFF_ROUTE_FAILURE_M + 58.7) == "off_route"
+    assert no_progress_failure(0.3) == no_progress_failure(OFF_ROUTE_FAILURE_M) == "stuck"
     assert no_progress_failure(None) == "stuck"  # records before the distance was kept
     assert {"stuck", "off_route"} <= set(FAILURE_REASONS)
 

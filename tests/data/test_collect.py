@@ -63,6 +63,15 @@ def test_refuses_to_mix_settings(tmp_path):
         collect(tmp_path, straight, episodes=1, progress=False)
 
 
+def test_a_refused_folder_is_left_as_it_was(tmp_path):
+    collect(tmp_path / "a", SMOKE, episodes=1, progress=False)
+    (tmp_path / "b").mkdir()
+    (tmp_path / "b" / "dataset.json").write_text((tmp_path / "a" / "dataset.json").read_text())
+    with pytest.raises(LbcError, match="collected with other settings"):
+        collect(tmp_path / "b", SMOKE, episodes=1, traffic="dense", progress=False)
+    assert [p.name for p in (tmp_path / "b").iterdir()] == ["dataset.json"]  # no episodes/ made before the refusal
+
+
 def test_a_dataset_from_before_the_straight_routes_record_still_resumes(tmp_path):
     collect(tmp_path, SMOKE, episodes=1, progress=False)
     manifest = json.loads((tmp_path / "dataset.json").read_text())

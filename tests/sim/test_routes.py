@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from lbc.errors import LbcError
-from lbc.sim.routes import (COMMAND_HOLD_M, Command, RouteTracker, passes_straight_within, random_route,
+from lbc.sim.routes import (COMMAND_HOLD_M, OFF_ROUTE_M, Command, RouteTracker, passes_straight_within, random_route,
                             shortest_route)
 
 
@@ -62,6 +62,37 @@ def test_tracker_projects_progress(town01_map):
         x, y, _ = route.point_at(s)
         s_hat, lateral = tracker.project((x, y + 0.5))
         assert abs(s_hat - s) < 1.0 and lateral < 1.0
+
+
+def _beside(route, s_m: float, left_m: float) -> tuple[np.ndarray, float]:
+    """A point ``left_m`` to the left of the route at ``s_m``, and the route's heading there."""
+    x, y, yaw = route.point_at(s_m)
+    return np.array([x - left_m * np.sin(yaw), y + left_m * np.cos(yaw)]), yaw
+
+
+def test_tracker_holds_a_car_off_its_route_where_it_left(town01_map):
+    route = shortest_route(town01_map, "a0a1", "c3c4")
+    tracker = RouteTracker(route)
+    for s in np.arange(0.0, 60.0, 2.0):
+        tracker.project(route.point_at(s)[:2])
+    left_at = tracker.s_m
+    for s in np.arange(60.0, 200.0, 2.0):  # drives on 12 m beside the route: a wrong way, however far it goes
+        xy, yaw = _beside(route, s, 12.0)
+        s_hat, off_m = tracker.project(xy, yaw_rad=yaw)
+        assert s_hat == left_at and off_m > OFF_ROUTE_M
+    assert tracker.s_m == left_at
+
+
+def test_tracker_takes_a_car_back_where_it_rejoins_its_route(town01_map):
+    route = shortest_route(town01_map, "a0a1", "c3c4")
+    tracker = RouteTracker(route)
+    tracker.project(route.point_at(50.0)[:2])
+    assert tracker.project(_beside(route, 60.0, 12.0)[0])[0] < 60.0  # left the route at s ~ 50
+    xy, yaw = _beside(route, 250.0, 0.5)
+    crossing_s, _ = tracker.project(xy, yaw_rad=yaw + np.pi / 2)
+    assert crossing_s < 60.0 and tracker.s_m < 60.0  # crossing the route further on is no rejoin
+    s_hat, off_m = tracker.project(xy, yaw_rad=yaw)  # driving along it there is
+    assert abs(s_hat - 250.0) < 1.0 and off_m < 1.0 and abs(tracker.s_m - 250.0) < 1.0
 
 
 def test_unreachable_and_unknown_edges(town01_map):
