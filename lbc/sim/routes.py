@@ -306,13 +306,11 @@ class RouteTracker:
         k = int(np.argmin(dist))
         return float(r.s_m[lo + k] + t[k] * math.sqrt(L2[k])), float(dist[k]), lo + k
 
-    def project(self, xy: tuple[float, float], lookahead_m: float | None = None,
-                yaw_rad: float | None = None) -> tuple[float, float]:
+    def project(self, xy: tuple[float, float], yaw_rad: float | None = None) -> tuple[float, float]:
         """(arc length s, lateral distance) of the closest route point within the search window; off the route,
         the position where the car left it and its distance from the route there (see the class)."""
         p = np.asarray(xy, dtype=np.float64)
-        win = self.window_m if lookahead_m is None else lookahead_m
-        s, dist, _ = self._closest(p, self.s_m - 5.0, self.s_m + win)
+        s, dist, _ = self._closest(p, self.s_m - 5.0, self.s_m + self.window_m)
         if dist > OFF_ROUTE_M:
             s_back, dist_back, k = self._closest(p, self.s_m - 5.0, self.route.length_m)
             if dist_back > OFF_ROUTE_M or (yaw_rad is not None and k >= 0 and abs(wrap_angle(
