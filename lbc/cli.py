@@ -40,9 +40,10 @@ def _add_world_args(p: argparse.ArgumentParser) -> None:
 
 def _add_controller_arg(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--controller", action="append", default=None, metavar="KEY=VALUE",
-                        help="learned agents: replace one scalar field of the waypoint controller, e.g. "
-                             "brake_below_mps=0.5 (repeatable; a wrong key lists the valid ones; recorded in the "
-                             "benchmark's config.json)")
+                        help="learned agents: replace one field of the waypoint controller, e.g. brake_below_mps=0.5, "
+                             "or one per-command entry, the command by number (1 LEFT, 2 RIGHT, 3 STRAIGHT, "
+                             "4 FOLLOW): waypoint_index.2=2, lateral.2.kp=1.0, speed.ki=0.1 (repeatable; a wrong "
+                             "key lists the valid ones; recorded in the benchmark's config.json)")
 
 
 def _world_config(args: argparse.Namespace):

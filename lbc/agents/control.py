@@ -77,6 +77,9 @@ class ControllerConfig:
         if min(self.lateral_window, self.speed_window) < 1:
             raise LbcError(f"controller windows must be >= 1 step, got lateral_window={self.lateral_window}, "
                            f"speed_window={self.speed_window}")
+        if any(not 1 <= i <= N_WAYPOINTS for i in self.waypoint_index.values()):
+            raise LbcError(f"controller waypoint_index entries must be waypoints 1 to {N_WAYPOINTS}, "
+                           f"got {self.waypoint_index}")
         if min(self.creep_after_s, self.creep_for_s) < 0.0:
             raise LbcError(f"controller creep times must be >= 0 s, got creep_after_s={self.creep_after_s}, "
                            f"creep_for_s={self.creep_for_s}")
@@ -116,21 +119,42 @@ CAMERA_CONTROLLER = ControllerConfig(
 )
 
 
-# the fields ``--controller KEY=VALUE`` may set, with their types (the per-command tables and gains are not among them)
+# the scalar fields ``--controller KEY=VALUE`` may set, with their types
 OVERRIDABLE_FIELDS: dict[str, type] = {f.name: {"float": float, "int": int, "str": str}[f.type]
                                        for f in dataclasses.fields(ControllerConfig) if f.type in ("float", "int", "str")}
+COMMAND_KEYS = tuple(str(int(c)) for c in Command if int(c) in ControllerConfig().lateral)  # "1".."4"
+GAIN_NAMES = tuple(f.name for f in dataclasses.fields(PIDGains))  # kp, ki, kd
+# ... and the per-command entries: waypoint_index.C (1-based index, an integer), lateral.C.G and speed.G (numbers)
+OVERRIDE_PATTERNS = ("waypoint_index.C", "lateral.C.G", "speed.G")
+
+
+def _override_kind(key: str) -> type | None:
+    """The type a ``--controller`` key takes, None for an unknown key."""
+    if key in OVERRIDABLE_FIELDS:
+        return OVERRIDABLE_FIELDS[key]
+    parts = key.split(".")
+    if len(parts) == 2 and parts[0] == "waypoint_index" and parts[1] in COMMAND_KEYS:
+        return int
+    if (len(parts) == 3 and parts[0] == "lateral" and parts[1] in COMMAND_KEYS and parts[2] in GAIN_NAMES) or \
+            (len(parts) == 2 and parts[0] == "speed" and parts[1] in GAIN_NAMES):
+        return float
+    return None
 
 
 def parse_controller_overrides(items: Sequence[str]) -> dict[str, float | int | str]:
-    """``["brake_below_mps=0.5", ...]`` (the CLI's ``--controller``) -> ``{"brake_below_mps": 0.5, ...}``."""
+    """``["brake_below_mps=0.5", "lateral.2.kp=1.0", ...]`` (the CLI's ``--controller``) -> ``{"brake_below_mps":
+    0.5, "lateral.2.kp": 1.0, ...}``; per-command keys name the command by number (1 LEFT, 2 RIGHT, 3 STRAIGHT,
+    4 FOLLOW) and a gain by kp / ki / kd."""
     out: dict[str, float | int | str] = {}
     for item in items:
         key, sep, value = (part.strip() for part in item.partition("="))
         if not sep or not key:
             raise LbcError(f"--controller takes KEY=VALUE (e.g. brake_below_mps=0.5), got {item!r}")
-        if key not in OVERRIDABLE_FIELDS:
-            raise LbcError(f"unknown controller field {key!r}; valid: {', '.join(OVERRIDABLE_FIELDS)}")
-        kind = OVERRIDABLE_FIELDS[key]
+        kind = _override_kind(key)
+        if kind is None:
+            raise LbcError(f"unknown controller field {key!r}; valid: {', '.join(OVERRIDABLE_FIELDS)}, "
+                           f"{', '.join(OVERRIDE_PATTERNS)} (C a command {COMMAND_KEYS[0]}-{COMMAND_KEYS[-1]}, "
+                           f"G one of {' / '.join(GAIN_NAMES)})")
         try:
             out[key] = kind(value)
         except ValueError:
@@ -141,7 +165,19 @@ def parse_controller_overrides(items: Sequence[str]) -> dict[str, float | int | 
 
 def with_overrides(cfg: ControllerConfig, overrides: Mapping[str, float | int | str] | None) -> ControllerConfig:
     """``cfg`` with the given fields replaced (``overrides`` as :func:`parse_controller_overrides` returns)."""
-    return dataclasses.replace(cfg, **overrides) if overrides else cfg
+    if not overrides:
+        return cfg
+    scalars = {k: v for k, v in overrides.items() if "." not in k}
+    waypoint_index, lateral, speed = dict(cfg.waypoint_index), dict(cfg.lateral), cfg.speed
+    for key, value in overrides.items():
+        parts = key.split(".")
+        if parts[0] == "waypoint_index":
+            waypoint_index[int(parts[1])] = int(value)
+        elif parts[0] == "lateral":
+            lateral[int(parts[1])] = dataclasses.replace(lateral[int(parts[1])], **{parts[2]: float(value)})
+        elif parts[0] == "speed":
+            speed = dataclasses.replace(speed, **{parts[1]: float(value)})
+    return dataclasses.replace(cfg, **scalars, waypoint_index=waypoint_index, lateral=lateral, speed=speed)
 
 
 def controller_to_dict(cfg: ControllerConfig) -> dict:

@@ -56,7 +56,7 @@ def score(cfg: ControllerConfig, routes: Iterable[Route], world, cruise_mps: flo
             snap = world.snapshot()
             wp = ideal_waypoints(route, world.tracker.s_m, snap.ego.pose, cruise_mps, profile)
             ev = world.step(ctl.step(wp, snap.command, snap.ego.speed_mps))
-            lateral.append(abs(world.tracker.project(world.snapshot().ego.pose[:2])[1]))
+            lateral.append(ev.off_route_m)  # the step's distance from the route, as the world measured it
             if any(c.other == "off_road" for c in ev.collisions):
                 off_road += 1
                 break

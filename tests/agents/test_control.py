@@ -105,11 +105,33 @@ def test_controller_overrides_replace_single_fields():
     assert c.brake == 0.0 and c.throttle > 0.0
 
 
+def test_controller_overrides_replace_per_command_entries():
+    overrides = parse_controller_overrides(["lateral.2.kp=1.0", "waypoint_index.2=2", "speed.ki=0.2"])
+    assert overrides == {"lateral.2.kp": 1.0, "waypoint_index.2": 2, "speed.ki": 0.2}
+    cfg = with_overrides(CAMERA_CONTROLLER, overrides)
+    assert cfg.lateral[2] == dataclasses.replace(CAMERA_CONTROLLER.lateral[2], kp=1.0)
+    assert cfg.waypoint_index == {**CAMERA_CONTROLLER.waypoint_index, 2: 2}
+    assert cfg.speed == dataclasses.replace(CAMERA_CONTROLLER.speed, ki=0.2)
+    assert {c: cfg.lateral[c] for c in (1, 3, 4)} == {c: CAMERA_CONTROLLER.lateral[c] for c in (1, 3, 4)}
+    assert CAMERA_CONTROLLER.lateral[2].kp == 1.4 and CAMERA_CONTROLLER.waypoint_index[2] == 3  # not changed
+    # the RIGHT turn steers toward waypoint 2 with the new table, toward 3 with the default
+    bend = np.array([[1.0, -0.05], [2.0, -0.3], [3.0, -0.8], [3.8, -1.6], [4.3, -2.6]])
+    assert np.allclose(WaypointController(cfg).steer_target(bend, Command.RIGHT),
+                       WaypointController(dataclasses.replace(CAMERA_CONTROLLER, waypoint_index={
+                           **CAMERA_CONTROLLER.waypoint_index, 2: 2})).steer_target(bend, Command.RIGHT))
+    assert not np.allclose(WaypointController(cfg).steer_target(bend, Command.RIGHT),
+                           WaypointController(CAMERA_CONTROLLER).steer_target(bend, Command.RIGHT))
+
+
 @pytest.mark.parametrize("items, message", [
     (["brake_below_mps"], "--controller takes KEY=VALUE (e.g. brake_below_mps=0.5), got 'brake_below_mps'"),
     (["brake=1"], "unknown controller field 'brake'; valid: brake_below_mps, lateral_window"),
     (["brake_below_mps=fast"], "--controller brake_below_mps takes a number, got 'fast'"),
     (["speed_window=2.5"], "--controller speed_window takes an integer, got '2.5'"),
+    (["lateral.5.kp=1"], "unknown controller field 'lateral.5.kp'; valid: brake_below_mps"),
+    (["lateral.2.kq=1"], "unknown controller field 'lateral.2.kq'"),
+    (["waypoint_index.2=2.5"], "--controller waypoint_index.2 takes an integer, got '2.5'"),
+    (["lateral.2.kp=big"], "--controller lateral.2.kp takes a number, got 'big'"),
 ])
 def test_bad_controller_overrides_are_one_clear_line(items, message):
     with pytest.raises(LbcError) as err:
@@ -122,6 +144,8 @@ def test_an_override_that_breaks_the_controller_is_refused():
         with_overrides(CAMERA_CONTROLLER, parse_controller_overrides(["lateral_window=0"]))
     with pytest.raises(LbcError, match="unknown controller steer input 'wheel'"):
         with_overrides(CAMERA_CONTROLLER, parse_controller_overrides(["steer_input=wheel"]))
+    with pytest.raises(LbcError, match="controller waypoint_index entries must be waypoints 1 to 5"):
+        with_overrides(CAMERA_CONTROLLER, parse_controller_overrides(["waypoint_index.2=6"]))
 
 
 def _circle_offset_m(pursuit_origin_m: float, radius_m: float, speed_mps: float = 4.0) -> float:

@@ -1,0 +1,89 @@
+"""Session 24: where an agent drives in the route's turns — its signed offset from the route centre line
+(+ toward the inside of the turn), per command, over the acceptance episodes (the benchmark's own runner,
+specs and seeds; one process).
+
+    .venv/bin/python docs/results/cpu-session24/turn_offsets.py --agent camera \
+        --checkpoint docs/results/cpu-session14/dagger4/model.pt --seeds 1 --out runs/s24/offsets_camera.json
+
+Counted: every step whose route point (at the tracker's s) bends more than 1/30 m^-1 (heading change over
++-2 m of route) and whose distance from the route is under 4 m (off-route steps are not a turn's line).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from lbc.agents.control import parse_controller_overrides
+from lbc.bench.runner import BenchmarkConfig, EpisodeRunner, plan
+from lbc.bench.suites import load_routes
+from lbc.geometry import wrap_angle
+from lbc.sim.roadmap import load_roadmap
+from lbc.sim.towns import resolve_town
+
+CURVE_PER_M = 1.0 / 30.0
+HALF_SPAN_M = 2.0
+MAX_OFFSET_M = 4.0
+
+
+def signed_inside_offset_m(route, s_m: float, xy) -> tuple[float, float]:
+    """(offset toward the turn's inside in metres, curvature 1/m, + left) at route position ``s_m``."""
+    x, y, yaw = route.point_at(s_m)
+    _, _, yaw_a = route.point_at(max(s_m - HALF_SPAN_M, 0.0))
+    _, _, yaw_b = route.point_at(min(s_m + HALF_SPAN_M, route.length_m))
+    curvature = wrap_angle(yaw_b - yaw_a) / (2.0 * HALF_SPAN_M)
+    left_m = -math.sin(yaw) * (xy[0] - x) + math.cos(yaw) * (xy[1] - y)
+    return left_m * math.copysign(1.0, curvature), curvature
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--agent", required=True, choices=("autopilot", "privileged", "camera"))
+    ap.add_argument("--checkpoint", default=None)
+    ap.add_argument("--controller", action="append", default=None, metavar="KEY=VALUE")
+    ap.add_argument("--seeds", type=int, default=1)
+    ap.add_argument("--routes", type=int, default=None, help="first N routes (default: all 25)")
+    ap.add_argument("--out", required=True)
+    args = ap.parse_args()
+    cfg = BenchmarkConfig(suite="nocrash", town="town01", agent=args.agent, checkpoint=args.checkpoint,
+                          tasks="regular", weathers="train", seeds=args.seeds, weather_mode="cycle",
+                          routes=args.routes, controller_overrides=parse_controller_overrides(args.controller or ()))
+    town = resolve_town(cfg.town, cfg.add_signals)
+    specs = plan(cfg, load_routes(town.name, town.builtin, load_roadmap(town.net_path)))
+    runner = EpisodeRunner(cfg)
+    env_step = runner.env.step
+    offsets: dict[str, list[float]] = {}
+
+    def step(action):
+        out = env_step(action)
+        world = runner.env.world  # the env makes its world anew on reset
+        route, s_m = world.route, world.tracker.s_m
+        off_m, curvature = signed_inside_offset_m(route, s_m, world.snapshot().ego.pose[:2])
+        if abs(curvature) > CURVE_PER_M and abs(off_m) < MAX_OFFSET_M:
+            offsets.setdefault(route.command_at(s_m).name, []).append(off_m)
+        return out
+
+    runner.env.step = step
+    episodes = []
+    for i, spec in enumerate(specs):
+        rec = runner.run(spec)
+        episodes.append({"seed": spec.seed, "route_id": spec.route_id, "success": rec.success, "failure": rec.failure})
+        print(f"{i + 1}/{len(specs)} route {spec.route_id} seed {spec.seed}: {rec.failure or 'ok'}", file=sys.stderr)
+    summary = {cmd: {"steps": len(v), "mean_inside_m": round(float(np.mean(v)), 3),
+                     "p10_inside_m": round(float(np.percentile(v, 10)), 3),
+                     "p90_inside_m": round(float(np.percentile(v, 90)), 3)} for cmd, v in sorted(offsets.items())}
+    result = {"command": " ".join(sys.argv), "config": {k: v for k, v in vars(args).items()}, "turns": summary,
+              "episodes": episodes}
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    Path(args.out).write_text(json.dumps(result, indent=2) + "\n")
+    print(json.dumps(summary))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
