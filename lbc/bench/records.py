@@ -17,7 +17,8 @@ from typing import Any
 
 FAILURE_REASONS: tuple[str, ...] = ("timeout", "collision", "stuck", "off_route", "error")
 # an episode that made no route progress for ``lbc.bench.suites.STUCK_S`` ends "off_route" where the ego is farther
-# than this from its route (it took a wrong turn and drives elsewhere), else "stuck" (it stands or crawls on it)
+# than this from its route or drove farther than this since its last progress (it took a wrong turn and drives
+# elsewhere: on its route, driving is progress), else "stuck" (it stands or crawls)
 OFF_ROUTE_FAILURE_M = 20.0
 EPISODES_FILE = "episodes.jsonl"
 CONFIG_FILE = "config.json"
@@ -55,6 +56,8 @@ class EpisodeRecord:
     # distance of the ego from its route when the episode ended (records before "off_route" existed called an
     # episode that took a wrong turn and found no way back "stuck"; ``failure_reason`` reads them as "off_route")
     end_off_route_m: float | None = None
+    # distance the ego drove after its last route progress (None in records before session 24)
+    no_progress_driven_m: float | None = None
     # when a learned agent's controller began a creep (ControllerConfig.creep_after_s; None when creeping is off)
     creep_times_s: list[float] | None = None
 
@@ -62,7 +65,8 @@ class EpisodeRecord:
     def failure_reason(self) -> str | None:
         """``failure``, with a "stuck" episode of a record written before "off_route" existed read as "off_route"
         where it ended off its route."""
-        return no_progress_failure(self.end_off_route_m) if self.failure == "stuck" else self.failure
+        return no_progress_failure(self.end_off_route_m, self.no_progress_driven_m) if self.failure == "stuck" \
+            else self.failure
 
     @property
     def key(self) -> tuple:
@@ -72,9 +76,11 @@ class EpisodeRecord:
         return json.dumps(asdict(self), sort_keys=True)
 
 
-def no_progress_failure(end_off_route_m: float | None) -> str:
-    """The failure of an episode without route progress: "off_route" beyond ``OFF_ROUTE_FAILURE_M`` from it, else "stuck"."""
-    return "off_route" if end_off_route_m is not None and end_off_route_m > OFF_ROUTE_FAILURE_M else "stuck"
+def no_progress_failure(end_off_route_m: float | None, no_progress_driven_m: float | None = None) -> str:
+    """The failure of an episode without route progress: "off_route" where it ended beyond ``OFF_ROUTE_FAILURE_M``
+    from its route or drove farther than that without progress, else "stuck"."""
+    return "off_route" if any(m is not None and m > OFF_ROUTE_FAILURE_M
+                              for m in (end_off_route_m, no_progress_driven_m)) else "stuck"
 
 
 def episode_key(task: str, weather: str, seed: int, route_id: int) -> tuple:

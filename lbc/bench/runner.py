@@ -122,7 +122,7 @@ class EpisodeRunner:
                                        "max_steps": limit})
         agent.reset()
         collisions, red_lights = [], []
-        best_s, best_step, steps = 0.0, 0, 0
+        best_s, best_step, best_distance_m, steps = 0.0, 0, 0.0, 0
         failure, success = None, False
         while True:
             obs, _, terminated, truncated, info = env.step(agent.act(obs))
@@ -131,7 +131,7 @@ class EpisodeRunner:
             red_lights += info["red_lights"]
             progress_m = info["route_completion"] * route.length_m
             if progress_m > best_s + STUCK_PROGRESS_M:
-                best_s, best_step = progress_m, steps
+                best_s, best_step, best_distance_m = progress_m, steps, info["distance_m"]
             if terminated and info["arrived"]:
                 success = True
                 break
@@ -145,7 +145,7 @@ class EpisodeRunner:
                 failure = "timeout"
                 break
             if (steps - best_step) * CONTROL_DT_S >= STUCK_S:
-                failure = no_progress_failure(info["off_route_m"])
+                failure = no_progress_failure(info["off_route_m"], info["distance_m"] - best_distance_m)
                 break
         return EpisodeRecord(
             suite=self.cfg.suite, task=task.name, town=env.world.town.name, weather=spec.weather,
@@ -156,7 +156,7 @@ class EpisodeRunner:
             route_completion=round(info["route_completion"], 4), steps=steps,
             wall_s=round(time.perf_counter() - start, 2), collisions=collisions, red_lights=red_lights,
             error="SUMO lost the ego" if failure == "error" else None, end_off_route_m=round(info["off_route_m"], 2),
-            creep_times_s=_creep_times_s(agent))
+            no_progress_driven_m=round(info["distance_m"] - best_distance_m, 2), creep_times_s=_creep_times_s(agent))
 
 
 def _creep_times_s(agent) -> list[float] | None:

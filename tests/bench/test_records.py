@@ -18,6 +18,9 @@ def test_no_progress_far_from_the_route_is_off_route_near_it_stuck():
     assert no_progress_failure(OFF_ROUTE_FAILURE_M + 58.7) == "off_route"
     assert no_progress_failure(0.3) == no_progress_failure(OFF_ROUTE_FAILURE_M) == "stuck"
     assert no_progress_failure(None) == "stuck"  # records before the distance was kept
+    # a car that drove on without progress left its route, wherever it ended; one that stood or crawled is stuck
+    assert no_progress_failure(5.7, OFF_ROUTE_FAILURE_M + 280.0) == "off_route"
+    assert no_progress_failure(0.3, 2.5) == no_progress_failure(0.3, None) == "stuck"
     assert {"stuck", "off_route"} <= set(FAILURE_REASONS)
 
 

@@ -11,7 +11,7 @@ import libsumo
 import numpy as np
 import pytest
 
-from lbc.bench.records import read_records
+from lbc.bench.records import OFF_ROUTE_FAILURE_M, read_records
 from lbc.bench.runner import BenchmarkConfig, EpisodeRunner, plan, run_benchmark
 from lbc.bench.suites import load_routes
 from lbc.errors import LbcError
@@ -81,6 +81,18 @@ def test_a_car_that_leaves_its_route_ends_far_from_it():
     runner = EpisodeRunner(dataclasses.replace(cfg, max_steps=80), agent=Scripted([0.15, 0.5, 0.0]))
     record = runner.run(spec)
     assert not record.success and record.end_off_route_m > 3.0
+
+
+def test_a_car_that_drives_on_without_progress_is_off_route_not_stuck():
+    """Circling at full lock makes no route progress: after STUCK_S it ends "off_route" by the distance it drove,
+    wherever it ends; standing still without progress is "stuck"."""
+    cfg, spec = _spec("corl2017", "navigation")  # collisions do not end it; the limit (115 s) is over STUCK_S
+    circling = EpisodeRunner(cfg, agent=Scripted([1.0, 0.3, 0.0])).run(spec)
+    assert circling.failure == "off_route" and circling.no_progress_driven_m > OFF_ROUTE_FAILURE_M
+    assert circling.time_s < circling.time_limit_s
+    cfg, spec = _spec("nocrash", "empty")
+    standing = EpisodeRunner(cfg, agent=Scripted([0.0, 0.0, 1.0])).run(spec)
+    assert standing.failure == "stuck" and standing.no_progress_driven_m < 1.0
 
 
 def test_same_seed_same_results(tmp_path):
