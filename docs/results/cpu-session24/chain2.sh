@@ -1,0 +1,20 @@
+#!/bin/bash
+# Session 24 (fourth try), after chain.sh: where each agent drives in the route's turns (turn_offsets.py, 1 seed,
+# two processes at a time), and whether the tracker change moved the expert data (6 episodes collected by the code
+# before 3705fe4 and after, compared file by file)
+set -e
+PY=/work/main/.venv/bin/python
+OUT=/work/main/runs/s24
+S=docs/results/cpu-session24/turn_offsets.py
+cd /work/main
+t0=$(date +%s)
+$PY $S --agent camera --checkpoint docs/results/cpu-session14/dagger4/model.pt --seeds 1 --out $OUT/offsets_camera.json > $OUT/offsets_camera.log 2>&1 &
+$PY $S --agent privileged --checkpoint docs/results/cpu-session23/privileged/model.pt --seeds 1 --out $OUT/offsets_privileged.json > $OUT/offsets_privileged.log 2>&1
+wait
+$PY $S --agent autopilot --seeds 1 --out $OUT/offsets_autopilot.json > $OUT/offsets_autopilot.log 2>&1
+echo "offsets $(( $(date +%s)-t0 )) s" >> $OUT/times.txt
+t0=$(date +%s)
+$PY -m lbc.cli collect --episodes 6 --workers 2 --quiet --out $OUT/collect_new
+cd /tmp/wt23 && $PY -m lbc.cli collect --episodes 6 --workers 2 --quiet --out $OUT/collect_old
+echo "collect_new_old $(( $(date +%s)-t0 )) s" >> $OUT/times.txt
+echo done2 >> $OUT/times.txt
