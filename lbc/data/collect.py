@@ -18,7 +18,7 @@ import numpy as np
 from tqdm import tqdm
 
 from lbc.data.augment import random_rotation_shift
-from lbc.data.episodes import FORMAT_VERSION, EpisodeWriter
+from lbc.data.episodes import FORMAT_VERSION, EpisodeWriter, remove_partial_episodes
 from lbc.data.side_views import view_snapshot
 from lbc.errors import LbcError, choose
 from lbc.fileio import read_json, write_json_atomic
@@ -191,10 +191,7 @@ def collect(out: Path, profile: Profile, *, town: str | None = None, weathers: s
     out.mkdir(parents=True, exist_ok=True)
     check_manifest(out, _dataset_manifest(profile, town, weather_list, traffic, seed))  # before anything is made
     ep_dir.mkdir(exist_ok=True)
-    for stale in ep_dir.glob(".tmp-*"):  # left by a killed run
-        import shutil
-
-        shutil.rmtree(stale, ignore_errors=True)
+    remove_partial_episodes(ep_dir)  # left by a killed run
 
     def done(i: int) -> str | None:
         if (ep_dir / f"ep_{i:05d}" / "meta.json").exists():
@@ -240,6 +237,7 @@ def collect(out: Path, profile: Profile, *, town: str | None = None, weathers: s
         if pool is not None:
             pool.terminate()
             pool.join()
+            remove_partial_episodes(ep_dir)  # the episodes the stopped workers were recording
     wall = time.perf_counter() - start
     stats = dataset_stats(out)
     stats.update(new_frames=frames, wall_s=round(wall, 1), frames_per_s=round(frames / wall, 1) if wall > 0 else None,

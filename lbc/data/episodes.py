@@ -88,12 +88,21 @@ class _BlobFile:
             self._file.close()
 
 
+PARTIAL_PREFIX = ".tmp-"  # an episode being recorded lives in PARTIAL_PREFIX + name + "-" + pid until ``finish``
+
+
+def remove_partial_episodes(episodes_dir: Path) -> None:
+    """Delete the folders of episodes whose recording never finished (a killed or stopped writer's)."""
+    for partial in Path(episodes_dir).glob(PARTIAL_PREFIX + "*"):
+        shutil.rmtree(partial, ignore_errors=True)
+
+
 class EpisodeWriter:
     """Accumulates frames of one episode; ``finish`` publishes it atomically."""
 
     def __init__(self, root: Path, name: str, meta: dict[str, Any]):
         self.root, self.name, self.meta = Path(root), name, dict(meta)
-        self.tmp = self.root / f".tmp-{name}-{os.getpid()}"
+        self.tmp = self.root / f"{PARTIAL_PREFIX}{name}-{os.getpid()}"
         shutil.rmtree(self.tmp, ignore_errors=True)
         self.tmp.mkdir(parents=True)
         self._bev = _BlobFile(self.tmp / "bev.bin")

@@ -25,7 +25,7 @@ import torch
 from lbc.agents.learned import CameraAgent, PrivilegedAgent
 from lbc.data.collect import episode_seed
 from lbc.data.dataset import DrivingFrames, episode_dirs, load_episodes, split_by_episode
-from lbc.data.episodes import Episode, EpisodeWriter
+from lbc.data.episodes import Episode, EpisodeWriter, remove_partial_episodes
 from lbc.errors import LbcError
 from lbc.geometry import CONTROL_DT_S
 from lbc.profiles import DaggerConfig, Profile, TrainConfig
@@ -230,7 +230,8 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
     labels = load_labels(out / LABELS_FILE, key) or load_labels(Path(init).parent / LABELS_FILE, key)
     log = tensorboard(out)
     for it in range(start_it, cfg.iterations):
-        for stale in list((buffer / "episodes").glob(f"ep_{it:03d}_*")) + list((buffer / "episodes").glob(".tmp-*")):
+        remove_partial_episodes(buffer / "episodes")
+        for stale in (buffer / "episodes").glob(f"ep_{it:03d}_*"):
             shutil.rmtree(stale, ignore_errors=True)  # a killed rollout of this iteration is redone whole
         student_net.eval()
         driven = []  # rare_passages routes only: the metas of what the expert and the buffer drove so far

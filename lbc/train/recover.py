@@ -28,7 +28,7 @@ from lbc.agents.control import N_WAYPOINTS
 from lbc.agents.learned import PrivilegedAgent
 from lbc.data.collect import episode_seed
 from lbc.data.dataset import FUTURE_FRAMES, DrivingFrames, full_expert_future, load_episodes, split_by_episode
-from lbc.data.episodes import EpisodeWriter
+from lbc.data.episodes import EpisodeWriter, remove_partial_episodes
 from lbc.errors import LbcError
 from lbc.geometry import CONTROL_DT_S, world_to_ego, wrap_angle
 from lbc.profiles import Profile
@@ -216,8 +216,7 @@ def rollout(checkpoint: Path, profile: Profile, buffer: Path, iteration: int, to
         if pool is not None:
             pool.terminate()
             pool.join()
-        for stale in ep_dir.glob(".tmp-*"):  # episodes cut short by the pool's end
-            shutil.rmtree(stale, ignore_errors=True)
+        remove_partial_episodes(ep_dir)  # episodes cut short by the pool's end
     return stats
 
 
@@ -259,7 +258,8 @@ def train_recover(profile: Profile, data: Path, out: Path, *, init: Path, town: 
     driving = out / "driving.pt"  # the model the rollout workers load
     log = tensorboard(out)
     for it in range(start_it, cfg.iterations):
-        for stale in list((buffer / "episodes").glob(f"ep_{it:03d}_*")) + list((buffer / "episodes").glob(".tmp-*")):
+        remove_partial_episodes(buffer / "episodes")
+        for stale in (buffer / "episodes").glob(f"ep_{it:03d}_*"):
             shutil.rmtree(stale, ignore_errors=True)  # a killed rollout of this iteration is redone whole
         save_checkpoint(driving, model_payload("privileged", profile, net, "recover", {"iteration": it}))
         started = time.perf_counter()

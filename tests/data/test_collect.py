@@ -54,6 +54,14 @@ def test_kill_then_resume_leaves_a_valid_dataset(tmp_path):
     assert json.loads(r.stdout.strip().splitlines()[-1])["episodes"] == 4
 
 
+def test_parallel_workers_leave_no_partial_episode(tmp_path):
+    """The pool stops the workers still recording once enough episodes are kept: their folders go with them."""
+    stats = collect(tmp_path, SMOKE, episodes=1, workers=2, progress=False)
+    assert stats["episodes"] >= 1
+    assert not list((tmp_path / "episodes").glob(".tmp-*"))
+    assert len(load_episodes(tmp_path, SMOKE)) == stats["episodes"]
+
+
 def test_refuses_to_mix_settings(tmp_path):
     collect(tmp_path, SMOKE, episodes=1, progress=False)
     with pytest.raises(LbcError, match="collected with other settings"):
