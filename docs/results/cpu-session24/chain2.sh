@@ -18,3 +18,8 @@ $PY -m lbc.cli collect --episodes 6 --workers 2 --quiet --out $OUT/collect_new
 cd /tmp/wt23 && $PY -m lbc.cli collect --episodes 6 --workers 2 --quiet --out $OUT/collect_old
 echo "collect_new_old $(( $(date +%s)-t0 )) s" >> $OUT/times.txt
 echo done2 >> $OUT/times.txt
+# added after the runs above: the student's waypoints against its teacher's on the states the student drives
+cd /work/main
+t0=$(date +%s)
+$PY $S --agent camera --checkpoint docs/results/cpu-session14/dagger4/model.pt --teacher docs/results/cpu-session23/privileged/model.pt --seeds 1 --out $OUT/waypoints_camera_vs_teacher.json > $OUT/waypoints_camera_vs_teacher.log 2>&1
+echo "waypoints_camera_vs_teacher $(( $(date +%s)-t0 )) s" >> $OUT/times.txt

@@ -7,6 +7,10 @@ specs and seeds; one process).
 
 Counted: every step whose route point (at the tracker's s) bends more than 1/30 m^-1 (heading change over
 +-2 m of route) and whose distance from the route is under 4 m (off-route steps are not a turn's line).
+
+With ``--teacher CKPT`` (camera agent only), the teacher also labels every such state the student drives (from the
+ground-truth BEV, as DAgger's labels): for each command and each waypoint k, the mean of the student's waypoint
+minus the teacher's, toward the turn's inside (metres, ego frame), is recorded as ``waypoints_inside_of_teacher_m``.
 """
 
 from __future__ import annotations
@@ -20,10 +24,13 @@ from pathlib import Path
 import numpy as np
 
 from lbc.agents.control import parse_controller_overrides
+from lbc.agents.learned import load_learned_agent
+from lbc.agents.registry import make_agent
 from lbc.bench.runner import BenchmarkConfig, EpisodeRunner, plan
 from lbc.bench.suites import load_routes
 from lbc.geometry import wrap_angle
 from lbc.sim.roadmap import load_roadmap
+from lbc.sim.routes import Command
 from lbc.sim.towns import resolve_town
 
 CURVE_PER_M = 1.0 / 30.0
@@ -48,24 +55,52 @@ def main() -> int:
     ap.add_argument("--controller", action="append", default=None, metavar="KEY=VALUE")
     ap.add_argument("--seeds", type=int, default=1)
     ap.add_argument("--routes", type=int, default=None, help="first N routes (default: all 25)")
+    ap.add_argument("--teacher", default=None, help="privileged checkpoint that labels the camera agent's states")
     ap.add_argument("--out", required=True)
     args = ap.parse_args()
+    if args.teacher and args.agent != "camera":
+        ap.error("--teacher compares a camera agent's waypoints with its teacher's")
     cfg = BenchmarkConfig(suite="nocrash", town="town01", agent=args.agent, checkpoint=args.checkpoint,
                           tasks="regular", weathers="train", seeds=args.seeds, weather_mode="cycle",
                           routes=args.routes, controller_overrides=parse_controller_overrides(args.controller or ()))
     town = resolve_town(cfg.town, cfg.add_signals)
     specs = plan(cfg, load_routes(town.name, town.builtin, load_roadmap(town.net_path)))
-    runner = EpisodeRunner(cfg)
+    agent = make_agent(cfg.agent, Path(cfg.checkpoint) if cfg.checkpoint else None, cfg.controller_overrides)
+    teacher = load_learned_agent("privileged", Path(args.teacher)) if args.teacher else None
+    if teacher is not None:
+        agent.sensors = (*agent.sensors, "bev")  # the teacher's input; the student reads only its camera
+    runner = EpisodeRunner(cfg, agent=agent)
     env_step = runner.env.step
     offsets: dict[str, list[float]] = {}
+    waypoint_gaps: dict[str, list[np.ndarray]] = {}
 
-    def step(action):
-        out = env_step(action)
+    def in_turn() -> tuple[str, float, float] | None:
+        """(the route's command, curvature, inside offset) where the ego is in a turn of its route and on it."""
         world = runner.env.world  # the env makes its world anew on reset
         route, s_m = world.route, world.tracker.s_m
         off_m, curvature = signed_inside_offset_m(route, s_m, world.snapshot().ego.pose[:2])
         if abs(curvature) > CURVE_PER_M and abs(off_m) < MAX_OFFSET_M:
-            offsets.setdefault(route.command_at(s_m).name, []).append(off_m)
+            return route.command_at(s_m).name, curvature, off_m
+        return None
+
+    if teacher is not None:
+        agent_act = agent.act
+
+        def act(obs):
+            action = agent_act(obs)
+            turn = in_turn()
+            if turn is not None:
+                gap = (agent.waypoints_ego - teacher.waypoints(obs))[:, 1] * math.copysign(1.0, turn[1])
+                waypoint_gaps.setdefault(Command(int(obs["command"])).name, []).append(gap)  # both nets' branch
+            return action
+
+        agent.act = act
+
+    def step(action):
+        out = env_step(action)
+        turn = in_turn()
+        if turn is not None:
+            offsets.setdefault(turn[0], []).append(turn[2])
         return out
 
     runner.env.step = step
@@ -79,6 +114,11 @@ def main() -> int:
                      "p90_inside_m": round(float(np.percentile(v, 90)), 3)} for cmd, v in sorted(offsets.items())}
     result = {"command": " ".join(sys.argv), "config": {k: v for k, v in vars(args).items()}, "turns": summary,
               "episodes": episodes}
+    if teacher is not None:
+        result["waypoints_inside_of_teacher_m"] = {
+            cmd: {"steps": len(v), "mean_by_waypoint": [round(float(m), 3) for m in np.mean(v, axis=0)]}
+            for cmd, v in sorted(waypoint_gaps.items())}
+        summary["waypoints_inside_of_teacher_m"] = result["waypoints_inside_of_teacher_m"]
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(result, indent=2) + "\n")
     print(json.dumps(summary))
