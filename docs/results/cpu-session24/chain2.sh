@@ -23,3 +23,9 @@ cd /work/main
 t0=$(date +%s)
 $PY $S --agent camera --checkpoint docs/results/cpu-session14/dagger4/model.pt --teacher docs/results/cpu-session23/privileged/model.pt --seeds 1 --out $OUT/waypoints_camera_vs_teacher.json > $OUT/waypoints_camera_vs_teacher.log 2>&1
 echo "waypoints_camera_vs_teacher $(( $(date +%s)-t0 )) s" >> $OUT/times.txt
+# added last: 30 held-out expert episodes (base seed 24; the training data's is 0), the student's waypoints against
+# the teacher's on the expert's own turn frames
+t0=$(date +%s)
+$PY -m lbc.cli collect --episodes 30 --workers 2 --seed 24 --quiet --out $OUT/heldout
+$PY docs/results/cpu-session24/expert_frame_turns.py --data $OUT/heldout --student docs/results/cpu-session14/dagger4/model.pt --teacher docs/results/cpu-session23/privileged/model.pt --out $OUT/expert_frame_turns.json
+echo "heldout_expert_frame_turns $(( $(date +%s)-t0 )) s" >> $OUT/times.txt
