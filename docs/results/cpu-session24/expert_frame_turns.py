@@ -1,6 +1,7 @@
 """Session 24: the student's waypoints against its teacher's on the expert's own frames in the route's turns
-(off-policy: the frames distillation trains on), per command and waypoint, toward the turn's inside (metres,
-ego frame). Compare with ``turn_offsets.py --teacher`` (the same on the states the student drives).
+(off-policy: the frames distillation trains on), per command and waypoint: the signed distance of the student's
+waypoint from the teacher's path toward the turn's inside (metres; ``turn_offsets.cross_track_m``, frames where the
+teacher's path goes on). Compare with ``turn_offsets.py --teacher`` (the same on the states the student drives).
 
     .venv/bin/python docs/results/cpu-session24/expert_frame_turns.py --data runs/s24/heldout \
         --student docs/results/cpu-session14/dagger4/model.pt \
@@ -20,7 +21,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from turn_offsets import CURVE_PER_M, MAX_OFFSET_M, signed_inside_offset_m  # noqa: E402
+from turn_offsets import CURVE_PER_M, MAX_OFFSET_M, MOVING_PATH_M, cross_track_m, signed_inside_offset_m  # noqa: E402
 
 from lbc.agents.learned import load_learned_agent  # noqa: E402
 from lbc.data.dataset import load_episodes  # noqa: E402
@@ -60,8 +61,10 @@ def main() -> int:
             branch = student.predict_all(image, speed)[command - 1]
             student_ego = student.projection.image_norm_to_ego(branch).numpy()
             teacher_ego = teacher.waypoints({"bev": ep.bev(i), "speed_mps": np.array([speed]), "command": command})
+            if teacher_ego[-1, 0] < MOVING_PATH_M:
+                continue
             name = Command(command).name
-            gaps.setdefault(name, []).append((student_ego - teacher_ego)[:, 1] * math.copysign(1.0, curvature))
+            gaps.setdefault(name, []).append(cross_track_m(student_ego, teacher_ego) * math.copysign(1.0, curvature))
             expert_inside.setdefault(name, []).append(off_m)
         print(f"{ep.meta['index']}: {sum(len(v) for v in gaps.values())} turn frames so far", file=sys.stderr)
     result = {"command": " ".join(sys.argv), "config": vars(args), "episodes": len(episodes),

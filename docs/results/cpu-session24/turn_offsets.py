@@ -9,8 +9,11 @@ Counted: every step whose route point (at the tracker's s) bends more than 1/30 
 +-2 m of route) and whose distance from the route is under 4 m (off-route steps are not a turn's line).
 
 With ``--teacher CKPT`` (camera agent only), the teacher also labels every such state the student drives (from the
-ground-truth BEV, as DAgger's labels): for each command and each waypoint k, the mean of the student's waypoint
-minus the teacher's, toward the turn's inside (metres, ego frame), is recorded as ``waypoints_inside_of_teacher_m``.
+ground-truth BEV, as DAgger's labels): where the teacher's path goes on (its last waypoint at least
+``MOVING_PATH_M`` ahead), for each command and each waypoint k the mean signed distance of the student's waypoint
+from the teacher's path (the polyline from the car through the teacher's waypoints, its last segment extended),
+toward the turn's inside, is recorded as ``waypoints_inside_of_teacher_m``: a cross-track measure, so a waypoint
+that is only nearer or farther along the path (slower or faster) counts nothing.
 """
 
 from __future__ import annotations
@@ -36,6 +39,23 @@ from lbc.sim.towns import resolve_town
 CURVE_PER_M = 1.0 / 30.0
 HALF_SPAN_M = 2.0
 MAX_OFFSET_M = 4.0
+MOVING_PATH_M = 2.0
+
+
+def cross_track_m(points: np.ndarray, path: np.ndarray) -> np.ndarray:
+    """Signed distance (+ left) of each ego-frame point (N, 2) from the polyline through the ego's origin and
+    ``path`` (K, 2), its last segment extended beyond its end."""
+    poly = np.vstack([np.zeros((1, 2)), path])
+    a, d = poly[:-1], np.diff(poly, axis=0)
+    length2 = np.maximum((d * d).sum(1), 1e-9)
+    out = np.empty(len(points))
+    for n, p in enumerate(points):
+        t = np.clip(((p - a) * d).sum(1) / length2, 0.0, None)
+        t[:-1] = np.minimum(t[:-1], 1.0)
+        gap = p - (a + t[:, None] * d)
+        k = int(np.argmin((gap * gap).sum(1)))
+        out[n] = math.copysign(math.hypot(*gap[k]), d[k, 0] * gap[k, 1] - d[k, 1] * gap[k, 0])
+    return out
 
 
 def signed_inside_offset_m(route, s_m: float, xy) -> tuple[float, float]:
@@ -90,8 +110,10 @@ def main() -> int:
             action = agent_act(obs)
             turn = in_turn()
             if turn is not None:
-                gap = (agent.waypoints_ego - teacher.waypoints(obs))[:, 1] * math.copysign(1.0, turn[1])
-                waypoint_gaps.setdefault(Command(int(obs["command"])).name, []).append(gap)  # both nets' branch
+                path = teacher.waypoints(obs)
+                if path[-1, 0] >= MOVING_PATH_M:
+                    gap = cross_track_m(agent.waypoints_ego, path) * math.copysign(1.0, turn[1])
+                    waypoint_gaps.setdefault(Command(int(obs["command"])).name, []).append(gap)  # both nets' branch
             return action
 
         agent.act = act
