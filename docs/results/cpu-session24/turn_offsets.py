@@ -140,10 +140,9 @@ def main() -> int:
         result["waypoints_inside_of_teacher_m"] = {
             cmd: {"steps": len(v), "mean_by_waypoint": [round(float(m), 3) for m in np.mean(v, axis=0)]}
             for cmd, v in sorted(waypoint_gaps.items())}
-        summary["waypoints_inside_of_teacher_m"] = result["waypoints_inside_of_teacher_m"]
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(result, indent=2) + "\n")
-    print(json.dumps(summary))
+    print(json.dumps({k: v for k, v in result.items() if k in ("turns", "waypoints_inside_of_teacher_m")}))
     return 0
 
 
