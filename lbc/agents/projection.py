@@ -4,14 +4,15 @@
   the BEV crop's pixel i has its centre at coordinate i (OpenCV drawing), the camera's at
   u = i + 0.5 (see ``lbc.sensors.camera.PIXEL_CENTRE_OFFSET``);
 - BEV crop pixels <-> ego metres (through the BEV sensor's convention);
-- camera pixels <-> ego ground plane (pinhole at the camera mount, pitch 0) with LBC's 4 m
-  offset: the camera is treated as 4 m further back, so waypoints close to the car stay in view.
+- camera pixels <-> ego ground plane (pinhole at the camera mount, any pitch; the paper's is 0) with LBC's
+  4 m offset: the camera is treated as 4 m further back, so waypoints close to the car stay in view.
 """
 
 from __future__ import annotations
 
 import torch
 
+from lbc.sensors import camera_geometry as cg
 from lbc.sensors.bev import CROP_COLS, CROP_ROWS, BevConfig
 from lbc.sensors.camera import PIXEL_CENTRE_OFFSET, CameraConfig, camera_intrinsics
 
@@ -47,32 +48,41 @@ def ego_to_crop_norm(xy: torch.Tensor, bev: BevConfig = BevConfig()) -> torch.Te
 
 
 class GroundProjection:
-    """Camera pixel (u, v) <-> ego ground point (x, y) for one camera config."""
+    """Camera pixel (u, v) <-> ego ground point (x, y) for one camera config, in closed form.
+
+    A pixel's ray, scaled so its camera-frame depth is ``f``, is ``du * right + dv * down + f * forward`` (ego frame,
+    the renderer's axes: ``lbc.sensors.camera_geometry.camera_axes``); it meets the ground at ``h / (dv cos p - f sin
+    p)`` times itself (p the pitch). At pitch 0 this is the paper's ``x = f h / dv``, ``y = -du h / dv``, bit for bit
+    (the terms in sin p vanish exactly), so nets trained before pitch was supported see the same waypoints."""
 
     def __init__(self, camera: CameraConfig, offset_m: float = PROJECTION_OFFSET_M):
-        if camera.pitch_deg != 0.0:
-            raise ValueError("the closed-form ground projection assumes pitch 0")
         self.camera = camera
         self.f_px, self.cx, self.cy = camera_intrinsics(camera)
         self.h_m = camera.mount_z_m
         self.offset_m = offset_m
+        axes = cg.camera_axes(camera.pitch_deg)  # rows: right, down, forward in the ego frame
+        self.cos_p, self.sin_p = float(axes[2, 0]), float(axes[2, 2])
 
     @property
     def size(self) -> tuple[int, int]:
         return (self.camera.width_px, self.camera.height_px)
 
     def image_to_ego(self, uv: torch.Tensor) -> torch.Tensor:
-        """Pixels (..., 2) below the horizon -> ego ground metres (..., 2)."""
-        dv = (uv[..., 1] - self.cy).clamp(min=self.f_px * self.h_m / 1e3)
-        depth = self.f_px * self.h_m / dv
-        lateral = -(uv[..., 0] - self.cx) * self.h_m / dv
+        """Pixels (..., 2) below the horizon -> ego ground metres (..., 2); pixels at or above it are clamped to a
+        point 1 km away."""
+        du, dv = uv[..., 0] - self.cx, uv[..., 1] - self.cy
+        below = (dv * self.cos_p - self.f_px * self.sin_p).clamp(min=self.f_px * self.h_m / 1e3)
+        depth = self.f_px * self.h_m * self.cos_p / below + self.h_m * self.sin_p * dv / below
+        lateral = -du * self.h_m / below
         return torch.stack([depth + self.camera.mount_x_m - self.offset_m, lateral + self.camera.mount_y_m], dim=-1)
 
     def ego_to_image(self, xy: torch.Tensor) -> torch.Tensor:
         """Ego ground metres (..., 2) -> pixels (..., 2); inverse of :meth:`image_to_ego`."""
-        depth = (xy[..., 0] - self.camera.mount_x_m + self.offset_m).clamp(min=_MIN_DEPTH_M)
-        u = self.cx - (xy[..., 1] - self.camera.mount_y_m) * self.f_px / depth
-        v = self.cy + self.f_px * self.h_m / depth
+        ahead = xy[..., 0] - self.camera.mount_x_m + self.offset_m
+        left = xy[..., 1] - self.camera.mount_y_m
+        depth = (ahead * self.cos_p - self.h_m * self.sin_p).clamp(min=_MIN_DEPTH_M)
+        u = self.cx - left * self.f_px / depth
+        v = self.cy + self.f_px * self.h_m * self.cos_p / depth + self.f_px * self.sin_p * ahead / depth
         return torch.stack([u, v], dim=-1)
 
     def image_norm_to_ego(self, n: torch.Tensor) -> torch.Tensor:

@@ -1,9 +1,10 @@
 import numpy as np
+import pytest
 import torch
 
 from lbc.agents.projection import GroundProjection, crop_norm_to_ego, ego_to_crop_norm
 from lbc.sensors.bev import crop_pixel_to_ego
-from lbc.sensors.camera import CameraConfig, ego_to_pixel
+from lbc.sensors.camera import CameraConfig, ego_to_pixel, pixel_to_ground
 
 GROUND = torch.tensor([[6.0, 0.0], [10.0, 2.0], [25.0, -3.5], [40.0, 6.0]], dtype=torch.float64)
 
@@ -13,6 +14,22 @@ def test_projection_agrees_with_the_renderers_camera():
         proj = GroundProjection(cam, offset_m=0.0)
         xyz = np.column_stack([GROUND.numpy(), np.zeros(len(GROUND))])
         assert np.allclose(proj.ego_to_image(GROUND).numpy(), ego_to_pixel(xyz, cam), atol=1e-6)
+
+
+@pytest.mark.parametrize("pitch_deg", [-12.0, -5.0, 4.0])
+def test_pitched_projection_agrees_with_the_renderers_camera(pitch_deg):
+    cam = CameraConfig(width_px=192, height_px=96, pitch_deg=pitch_deg)
+    proj = GroundProjection(cam, offset_m=0.0)
+    xyz = np.column_stack([GROUND.numpy(), np.zeros(len(GROUND))])
+    uv = ego_to_pixel(xyz, cam)
+    assert np.allclose(proj.ego_to_image(GROUND).numpy(), uv, atol=1e-6)
+    assert np.allclose(proj.image_to_ego(torch.from_numpy(uv)).numpy(), pixel_to_ground(uv, cam), atol=1e-6)
+
+
+def test_pitched_projection_round_trip_with_offset():
+    proj = GroundProjection(CameraConfig(width_px=192, height_px=96, pitch_deg=-10.0))
+    back = proj.image_norm_to_ego(proj.ego_to_image_norm(GROUND))
+    assert torch.allclose(back, GROUND, atol=1e-6)
 
 
 def test_projection_round_trip_with_offset():
