@@ -51,6 +51,10 @@ def main() -> int:
     saved = json.loads((Path(args.folder) / "config.json").read_text())
     hits = [r for r in read_records(Path(args.folder) / EPISODES_FILE)
             if r.failure == "collision" and r.collisions and r.collisions[0]["kind"] == "pedestrian"]
+    if not hits:
+        print(f"ped_view: {args.folder} holds no episode ending in a pedestrian collision; nothing to drive again",
+              file=sys.stderr)
+        return 1
     seeds = max(r.seed for r in hits) + 1
     cfg = BenchmarkConfig(suite="nocrash", town="town01", agent="camera", checkpoint=args.checkpoint, tasks="regular",
                           weathers="train", seeds=seeds, weather_mode="cycle")
