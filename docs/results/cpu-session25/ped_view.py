@@ -22,6 +22,7 @@ from lbc.agents.registry import make_agent
 from lbc.bench.records import EPISODES_FILE, read_records
 from lbc.bench.runner import BenchmarkConfig, EpisodeRunner, plan
 from lbc.bench.suites import load_routes
+from lbc.errors import LbcError
 from lbc.sensors.camera import ego_to_pixel
 from lbc.sim.roadmap import load_roadmap
 from lbc.sim.towns import resolve_town
@@ -48,6 +49,8 @@ def main() -> int:
     ap.add_argument("--checkpoint", required=True)
     ap.add_argument("--out", required=True)
     args = ap.parse_args()
+    if not (Path(args.folder) / "config.json").is_file() or not (Path(args.folder) / EPISODES_FILE).is_file():
+        raise LbcError(f"{args.folder} is not a benchmark folder (it lacks config.json or {EPISODES_FILE})")
     saved = json.loads((Path(args.folder) / "config.json").read_text())
     hits = [r for r in read_records(Path(args.folder) / EPISODES_FILE)
             if r.failure == "collision" and r.collisions and r.collisions[0]["kind"] == "pedestrian"]
@@ -112,4 +115,7 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    try:
+        raise SystemExit(main())
+    except LbcError as err:  # a missing or wrong checkpoint, a folder of another plan: one line
+        raise SystemExit(f"ped_view: {err}") from None
