@@ -229,6 +229,13 @@ def config_from_dict(cls: type, values: dict[str, Any]) -> Any:
     return cls(**kwargs)
 
 
+def config_difference(theirs: Any, ours: Any) -> str:
+    """The fields where two configs of one dataclass differ, as ``name theirs (this profile: ours)``, comma
+    separated; empty when they agree."""
+    return ", ".join(f"{f.name} {getattr(theirs, f.name)!r} (this profile: {getattr(ours, f.name)!r})"
+                     for f in dataclasses.fields(theirs) if getattr(theirs, f.name) != getattr(ours, f.name))
+
+
 def get_profile(name: str) -> Profile:
     """The named profile, or one clear error listing the valid names."""
     return PROFILES[choose("profile", name, tuple(PROFILES))]

@@ -19,9 +19,10 @@ from tqdm import tqdm
 from lbc.agents.models import CameraNet, PrivilegedNet
 from lbc.errors import LbcError
 from lbc.fileio import atomic_path, write_json_atomic
-from lbc.profiles import NetConfig, Profile, config_from_dict, get_profile
+from lbc.profiles import NetConfig, Profile, config_difference, config_from_dict, get_profile
 from lbc.runtime import runtime_environment
 from lbc.sensors.bev import bev_record, check_bev_record
+from lbc.sensors.camera import CameraConfig
 
 CHECKPOINT_VERSION = 1
 NET_KINDS: dict[str, type] = {"privileged": PrivilegedNet, "camera": CameraNet}
@@ -81,22 +82,37 @@ def saved_net_config(payload: dict[str, Any]) -> NetConfig:
     return NetConfig(**payload["net"])
 
 
-def load_init(net: torch.nn.Module, path: Path, kind: str) -> None:
+def checkpoint_camera(payload: dict[str, Any]) -> CameraConfig:
+    """The camera a camera-kind checkpoint's images came from: its record; a checkpoint written before the record
+    has its profile's camera, level (no profile pitched its camera then)."""
+    record = payload.get("camera")
+    if record is None:
+        return dataclasses.replace(get_profile(payload["profile"]).camera, pitch_deg=0.0)
+    return config_from_dict(CameraConfig, record)
+
+
+def load_init(net: torch.nn.Module, path: Path, kind: str, camera: CameraConfig | None = None) -> None:
     """Start ``net`` from the weights of checkpoint ``path`` (``--init``); one clear error when that net was
-    built otherwise (another width, up-sampling or image stack) than this profile's."""
+    built otherwise (another width, up-sampling or image stack) than this profile's, or (``camera`` given, for
+    the camera stages) trained on the images of another camera."""
     payload = load_checkpoint(path, kind)
+    if camera is not None and (trained_camera := checkpoint_camera(payload)) != camera:
+        raise LbcError(f"--init {str(path)!r} was trained on the images of another camera: "
+                       f"{config_difference(trained_camera, camera)}; start from a checkpoint trained with "
+                       "this profile's camera")
     theirs, ours = saved_net_config(payload), net.cfg
     if theirs != ours:
-        diff = ", ".join(f"{f.name} {getattr(theirs, f.name)!r} (this profile: {getattr(ours, f.name)!r})"
-                         for f in dataclasses.fields(NetConfig) if getattr(theirs, f.name) != getattr(ours, f.name))
-        raise LbcError(f"--init {str(path)!r} holds a {kind} net that differs from this profile's: {diff}; "
-                       "start from a checkpoint trained with this profile's net")
+        raise LbcError(f"--init {str(path)!r} holds a {kind} net that differs from this profile's: "
+                       f"{config_difference(theirs, ours)}; start from a checkpoint trained with this profile's net")
     net.load_state_dict(payload["model"])
 
 
 def net_from_checkpoint(payload: dict[str, Any]) -> tuple[torch.nn.Module, Profile]:
-    """The model (eval mode, CPU) and profile of a loaded checkpoint."""
+    """The model (eval mode, CPU) and profile of a loaded checkpoint; a camera net's profile carries the camera it
+    was trained with (its record), whatever the profile's camera is now."""
     profile = get_profile(payload["profile"])
+    if payload["kind"] == "camera":
+        profile = dataclasses.replace(profile, camera=checkpoint_camera(payload))
     net = NET_KINDS[payload["kind"]](saved_net_config(payload))
     net.load_state_dict(payload["model"])
     net.eval()
@@ -106,7 +122,8 @@ def net_from_checkpoint(payload: dict[str, Any]) -> tuple[torch.nn.Module, Profi
 def model_payload(kind: str, profile: Profile, net: torch.nn.Module, stage: str, extra: dict | None = None) -> dict:
     return {"lbc_checkpoint": CHECKPOINT_VERSION, "kind": kind, "profile": profile.name, "stage": stage,
             "net": dataclasses.asdict(net.cfg), "model": {k: v.detach().cpu() for k, v in net.state_dict().items()},
-            "bev": bev_record(), **(extra or {})}
+            "bev": bev_record(), **({"camera": dataclasses.asdict(profile.camera)} if kind == "camera" else {}),
+            **(extra or {})}
 
 
 def _with_new_defaults(config: dict[str, Any]) -> dict[str, Any]:

@@ -217,7 +217,7 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
         opt.load_state_dict(resume["optimizer"])
         start_it, losses, history = resume["iteration"], LossTable(resume["losses"]), resume["history"]
     else:
-        load_init(student_net, init, "camera")
+        load_init(student_net, init, "camera", profile.camera)
     expert, expert_val = split_by_episode(load_episodes(data, profile, need_future=False), train_cfg.val_fraction, seed)
     val_ds = DrivingFrames(expert_val, profile, bev=True, rgb=True, need_future=False, thin_waits=True)
     buffer = out / "buffer"

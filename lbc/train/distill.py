@@ -98,7 +98,7 @@ def train_camera(profile: Profile, data: Path, out: Path, *, teacher_path: Path 
     val_ds = DrivingFrames(val_eps, profile, bev=not expert, **kw)
     student = build_net("camera", profile).to(device)
     if init is not None:
-        load_init(student, init, "camera")
+        load_init(student, init, "camera", profile.camera)
     if teacher is not None:  # the frozen teacher labels each training frame and view once (kept for a resume, DAgger)
         key, labels_path = labels_key(teacher_path, data, profile), Path(out) / LABELS_FILE
         known = load_labels(labels_path, key)

@@ -161,3 +161,23 @@ def test_a_resumed_run_publishes_the_same_average(tmp_path, monkeypatch):
         _fit_points(cfg, tmp_path / "killed.pt", fail_at_step=6)  # killed in the last epoch, 2 of its steps done
     _, resumed, _ = _fit_points(cfg, tmp_path / "killed.pt")
     assert all(torch.equal(resumed[-1][k], v) for k, v in whole[-1].items())
+
+
+def test_a_camera_checkpoint_keeps_the_camera_it_was_trained_with(tmp_path):
+    from lbc.agents.learned import load_learned_agent
+    from lbc.profiles import PROFILES
+    from lbc.train.common import build_net, checkpoint_camera, load_init, model_payload, save_checkpoint
+
+    smoke = PROFILES["smoke"]
+    pitched = dataclasses.replace(smoke, camera=dataclasses.replace(smoke.camera, pitch_deg=-10.0))
+    payload = model_payload("camera", pitched, build_net("camera", pitched), "distill")
+    assert payload["camera"]["pitch_deg"] == -10.0 and "camera" not in model_payload(
+        "privileged", smoke, build_net("privileged", smoke), "privileged")
+    save_checkpoint(tmp_path / "pitched.pt", payload)
+    agent = load_learned_agent("camera", tmp_path / "pitched.pt")  # the smoke profile's camera is level
+    assert agent.camera_config == pitched.camera and agent.projection.camera == pitched.camera
+    with pytest.raises(LbcError, match=r"trained on the images of another camera: pitch_deg -10.0 \(this profile: 0.0\)"):
+        load_init(build_net("camera", smoke), tmp_path / "pitched.pt", "camera", smoke.camera)
+    load_init(build_net("camera", pitched), tmp_path / "pitched.pt", "camera", pitched.camera)
+    del payload["camera"]  # written before the record: every profile's camera was level then
+    assert checkpoint_camera(payload) == smoke.camera

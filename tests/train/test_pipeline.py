@@ -240,6 +240,18 @@ def test_bad_inputs_are_clear(chain, tmp_path):
     assert len(r.stderr.strip().splitlines()) == 1
 
 
+def test_a_dataset_of_another_camera_is_one_clear_error(chain, tmp_path):
+    from lbc.data.dataset import load_episodes
+
+    pitched = dataclasses.replace(SMOKE, camera=dataclasses.replace(SMOKE.camera, pitch_deg=-10.0))
+    with pytest.raises(LbcError, match=r"recorded by another camera than profile 'smoke''s: pitch_deg 0.0 "
+                                       r"\(this profile: -10.0\); collect it again"):
+        load_episodes(chain["data"], pitched)
+    with pytest.raises(LbcError, match="trained on the images of another camera"):
+        train_dagger(pitched, chain["data"], tmp_path / "dagger", teacher_path=chain["root"] / "priv" / "model.pt",
+                     init=chain["root"] / "distill" / "model.pt", workers=0, progress=False)
+
+
 def test_student_share_schedule():
     assert student_share(0) == 0.5
     assert abs(student_share(19) - (0.5 + 0.5 * (1 - 0.95 ** 19))) < 1e-12
