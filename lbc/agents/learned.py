@@ -75,7 +75,7 @@ class CameraAgent(_WaypointAgent):
     def __init__(self, net: torch.nn.Module, profile: Profile, controller: ControllerConfig | None = None):
         super().__init__(net, profile, controller)
         self.camera_config = profile.camera
-        self.projection = GroundProjection(profile.camera)
+        self.projection = GroundProjection.for_net(profile.camera, net.cfg)
         cfg = net.cfg
         # this episode's latest images, the newest last: as many as the net's stack reaches back
         self.images: deque[np.ndarray] = deque(maxlen=(cfg.frames - 1) * cfg.frame_gap + 1)

@@ -5,18 +5,20 @@
   u = i + 0.5 (see ``lbc.sensors.camera.PIXEL_CENTRE_OFFSET``);
 - BEV crop pixels <-> ego metres (through the BEV sensor's convention);
 - camera pixels <-> ego ground plane (pinhole at the camera mount, any pitch; the paper's is 0) with LBC's
-  4 m offset: the camera is treated as 4 m further back, so waypoints close to the car stay in view.
+  4 m offset: the camera is treated as further back, so waypoints close to the car stay in view
+  (``GroundProjection.for_net``: where the camera net's config puts it).
 """
 
 from __future__ import annotations
 
 import torch
 
+from lbc.profiles import NetConfig
 from lbc.sensors import camera_geometry as cg
 from lbc.sensors.bev import CROP_COLS, CROP_ROWS, BevConfig
 from lbc.sensors.camera import PIXEL_CENTRE_OFFSET, CameraConfig, camera_intrinsics
 
-PROJECTION_OFFSET_M = 4.0
+PROJECTION_OFFSET_M = 4.0  # LBC's: the virtual camera's distance behind the ego origin (lbc until session 26: the mount)
 _MIN_DEPTH_M = 0.5  # clamp so a point at/above the horizon does not project to infinity
 CROP_SIZE_PX = CROP_ROWS[1] - CROP_ROWS[0]
 
@@ -56,12 +58,21 @@ class GroundProjection:
     (the terms in sin p vanish exactly), so nets trained before pitch was supported see the same waypoints."""
 
     def __init__(self, camera: CameraConfig, offset_m: float = PROJECTION_OFFSET_M):
+        """``offset_m``: how far behind the camera mount the virtual camera stands."""
         self.camera = camera
         self.f_px, self.cx, self.cy = camera_intrinsics(camera)
         self.h_m = camera.mount_z_m
         self.offset_m = offset_m
         axes = cg.camera_axes(camera.pitch_deg)  # rows: right, down, forward in the ego frame
         self.cos_p, self.sin_p = float(axes[2, 0]), float(axes[2, 2])
+
+    @classmethod
+    def for_net(cls, camera: CameraConfig, net: NetConfig) -> GroundProjection:
+        """The projection a camera net of config ``net`` was trained with: its virtual camera
+        ``net.projection_behind_ego_m`` behind the ego origin, or (None) ``PROJECTION_OFFSET_M`` behind the mount."""
+        if net.projection_behind_ego_m is None:
+            return cls(camera, PROJECTION_OFFSET_M)
+        return cls(camera, camera.mount_x_m + net.projection_behind_ego_m)
 
     @property
     def size(self) -> tuple[int, int]:

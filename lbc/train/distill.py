@@ -45,7 +45,7 @@ class CameraLoss:
         if not lateral_weight > 0.0:
             raise LbcError(f"lateral_weight must be positive, got {lateral_weight}")
         self.lateral_weight = lateral_weight
-        self.proj = GroundProjection(profile.camera)
+        self.proj = GroundProjection.for_net(profile.camera, profile.camera_net)
         self.teacher = teacher
         self.branches = branches
         self.speed_dropout = speed_dropout

@@ -4,7 +4,7 @@ import torch
 
 from lbc.agents.projection import GroundProjection, crop_norm_to_ego, ego_to_crop_norm
 from lbc.sensors.bev import crop_pixel_to_ego
-from lbc.sensors.camera import CameraConfig, ego_to_pixel, pixel_to_ground
+from lbc.sensors.camera import CameraConfig, camera_intrinsics, ego_to_pixel, pixel_to_ground
 
 GROUND = torch.tensor([[6.0, 0.0], [10.0, 2.0], [25.0, -3.5], [40.0, 6.0]], dtype=torch.float64)
 
@@ -53,3 +53,19 @@ def test_crop_frame_round_trip_and_matches_bev_sensor():
     assert torch.allclose(crop_norm_to_ego(n), GROUND, atol=1e-9)
     colrow = (n.numpy() + 1) / 2 * 192 - 0.5
     assert np.allclose(crop_pixel_to_ego(colrow), GROUND.numpy(), atol=1e-9)
+
+
+def test_the_nets_projection_puts_its_virtual_camera_behind_the_ego_origin_as_lbc_does():
+    from lbc.profiles import NetConfig
+
+    cam = CameraConfig(width_px=192, height_px=96)
+    lbc = GroundProjection.for_net(cam, NetConfig(projection_behind_ego_m=4.0))
+    f_px, _, c_y = camera_intrinsics(cam)
+    uv = torch.tensor([[96.0, 60.0], [30.0, 80.0], [150.0, 95.0]], dtype=torch.float64)
+    depth_m = f_px * cam.mount_z_m / (uv[:, 1] - c_y)  # the official unprojection: forward = depth - 4
+    assert torch.allclose(lbc.image_to_ego(uv)[:, 0], depth_m - 4.0, atol=1e-9)
+    standing = torch.zeros(1, 2, dtype=torch.float64)  # a standing car's waypoints: at the origin
+    assert (lbc.ego_to_image_norm(standing).abs() <= 1).all()
+    mount = GroundProjection.for_net(cam, NetConfig())  # nets from before the field: 4 m behind the mount
+    assert mount.offset_m == GroundProjection(cam).offset_m == 4.0
+    assert (mount.ego_to_image_norm(standing)[0, 1] > 1).all()  # below the image's bottom edge
