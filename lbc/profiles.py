@@ -43,12 +43,12 @@ class NetConfig:
     # offline but drove 9 / 50 after one DAgger iteration against the single image's 18 (docs/RESULTS.md, session 18)
     frames: int = 1
     frame_gap: int = 3
-    # camera net only: how far behind the ego origin the ground projection puts its virtual camera, in metres
-    # (LBC's 4 m offset, as the official code reads it: forward = depth from the camera - 4, so a standing car's
-    # waypoints project 4 m ahead of the camera and inside the image). None: lbc's reading until session 26, 4 m
-    # behind the camera mount (2 m behind the origin), which put a standing car's waypoints below the bottom of the
-    # cpu profile's image (docs/RESULTS.md, session 26); checkpoints written before the field keep it
-    projection_behind_ego_m: float | None = None
+    # camera net only: what the ground projection's virtual camera stands LBC's 4 m behind. "ego": the car's origin,
+    # as the official code reads the offset (forward = depth from the camera - 4), so a standing car's waypoints
+    # project 4 m ahead of the camera, inside the image. "mount": the camera, lbc's reading until session 26, which
+    # put a standing car's waypoints below the bottom of the cpu profile's image (docs/RESULTS.md, session 26);
+    # checkpoints written before the field keep it
+    projection_offset_from: str = "mount"
 
 
 @dataclass(frozen=True)

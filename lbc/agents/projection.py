@@ -13,12 +13,14 @@ from __future__ import annotations
 
 import torch
 
+from lbc.errors import LbcError
 from lbc.profiles import NetConfig
 from lbc.sensors import camera_geometry as cg
 from lbc.sensors.bev import CROP_COLS, CROP_ROWS, BevConfig
 from lbc.sensors.camera import PIXEL_CENTRE_OFFSET, CameraConfig, camera_intrinsics
 
-PROJECTION_OFFSET_M = 4.0  # LBC's: the virtual camera's distance behind the ego origin (lbc until session 26: the mount)
+PROJECTION_OFFSET_M = 4.0  # LBC's: how far behind the ego origin (official) or the camera mount the virtual camera is
+PROJECTION_OFFSET_FROM = ("ego", "mount")
 _MIN_DEPTH_M = 0.5  # clamp so a point at/above the horizon does not project to infinity
 CROP_SIZE_PX = CROP_ROWS[1] - CROP_ROWS[0]
 
@@ -68,11 +70,14 @@ class GroundProjection:
 
     @classmethod
     def for_net(cls, camera: CameraConfig, net: NetConfig) -> GroundProjection:
-        """The projection a camera net of config ``net`` was trained with: its virtual camera
-        ``net.projection_behind_ego_m`` behind the ego origin, or (None) ``PROJECTION_OFFSET_M`` behind the mount."""
-        if net.projection_behind_ego_m is None:
+        """The projection a camera net of config ``net`` was trained with: its virtual camera ``PROJECTION_OFFSET_M``
+        behind the ego origin (``net.projection_offset_from`` "ego") or behind the camera mount ("mount")."""
+        if net.projection_offset_from not in PROJECTION_OFFSET_FROM:
+            raise LbcError(f"projection_offset_from must be one of {', '.join(PROJECTION_OFFSET_FROM)}, got "
+                           f"{net.projection_offset_from!r}")
+        if net.projection_offset_from == "mount":
             return cls(camera, PROJECTION_OFFSET_M)
-        return cls(camera, camera.mount_x_m + net.projection_behind_ego_m)
+        return cls(camera, camera.mount_x_m + PROJECTION_OFFSET_M)
 
     @property
     def size(self) -> tuple[int, int]:
