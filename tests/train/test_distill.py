@@ -41,7 +41,7 @@ class _FixedStudent(torch.nn.Module):
 def test_lateral_weight_scales_the_cross_track_error_only():
     from lbc.agents.projection import GroundProjection
 
-    proj = GroundProjection(SMOKE.camera)
+    proj = GroundProjection.for_net(SMOKE.camera, SMOKE.camera_net)  # the loss's own
     truth_ego = torch.tensor([[4.0, 0.0], [6.0, 0.0], [8.0, 0.0], [10.0, 0.0], [12.0, 0.0]])
     batch = {"rgb": torch.zeros(1, 3, 2, 2), "speed": torch.ones(1), "command": torch.tensor([4]),
              "target_ego": truth_ego[None]}
