@@ -46,8 +46,9 @@ class NetConfig:
     # camera net only: what the ground projection's virtual camera stands LBC's 4 m behind. "ego": the car's origin,
     # as the official code reads the offset (forward = depth from the camera - 4), so a standing car's waypoints
     # project 4 m ahead of the camera, inside the image. "mount": the camera, lbc's reading until session 26, which
-    # put a standing car's waypoints below the bottom of the cpu profile's image (docs/RESULTS.md, session 26);
-    # checkpoints written before the field keep it
+    # put a standing car's waypoints below the bottom of the cpu profile's image; checkpoints written before the
+    # field keep it. A cpu chain with "ego" fit its teacher better offline but drove 26 / 50 against 28-29, so the
+    # profiles keep "mount" (docs/RESULTS.md, session 26)
     projection_offset_from: str = "mount"
 
 
