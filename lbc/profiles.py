@@ -10,7 +10,7 @@ import typing
 from dataclasses import dataclass
 from typing import Any
 
-from lbc.errors import choose
+from lbc.errors import LbcError, choose
 from lbc.sensors.camera import CameraConfig
 
 
@@ -234,6 +234,15 @@ def config_from_dict(cls: type, values: dict[str, Any]) -> Any:
         kwargs[key] = config_from_dict(kind, value) if dataclasses.is_dataclass(kind) and isinstance(value, dict) \
             else value
     return cls(**kwargs)
+
+
+def camera_from_record(record: Any, where: str, fix: str) -> CameraConfig:
+    """The camera a checkpoint or an episode recorded (fields it predates at their defaults); one clear error, naming
+    ``where`` and what to do (``fix``), for a record this lbc cannot read."""
+    try:
+        return config_from_dict(CameraConfig, record)
+    except (TypeError, AttributeError):  # unknown fields, or no dict at all
+        raise LbcError(f"{where} holds an unreadable camera record ({record!r}); {fix}") from None
 
 
 def config_difference(theirs: Any, ours: Any) -> str:

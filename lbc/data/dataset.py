@@ -16,9 +16,8 @@ from lbc.data.episodes import Episode
 from lbc.errors import LbcError
 from lbc.fileio import read_json
 from lbc.geometry import CONTROL_DT_S, world_to_ego
-from lbc.profiles import Profile, config_difference, config_from_dict
+from lbc.profiles import Profile, camera_from_record, config_difference
 from lbc.sensors.bev import BEV_CHANNELS, CROP_COLS, CROP_ROWS, bev_pixel_to_ego, check_bev_record, crop
-from lbc.sensors.camera import CameraConfig
 from lbc.sim.routes import Command
 
 GAP_FRAMES = int(round(WAYPOINT_GAP_S / CONTROL_DT_S))  # 5
@@ -54,7 +53,8 @@ def load_episodes(data_dir: Path, profile: Profile, need_future: bool = True) ->
         if tuple(ep.meta["rgb_shape"]) != cam:
             raise LbcError(f"episode {ep.path} has camera images of shape {tuple(ep.meta['rgb_shape'])}, profile "
                            f"{profile.name!r} expects {cam}; it belongs to another profile")
-        recorded = config_from_dict(CameraConfig, ep.meta["camera"]) if "camera" in ep.meta else profile.camera
+        recorded = camera_from_record(ep.meta["camera"], f"episode {ep.path}", "collect it again") \
+            if "camera" in ep.meta else profile.camera
         if recorded != profile.camera:
             raise LbcError(f"episode {ep.path} was recorded by another camera than profile {profile.name!r}'s: "
                            f"{config_difference(recorded, profile.camera)}; collect it again with this profile")

@@ -19,7 +19,7 @@ from tqdm import tqdm
 from lbc.agents.models import CameraNet, PrivilegedNet
 from lbc.errors import LbcError
 from lbc.fileio import atomic_path, write_json_atomic
-from lbc.profiles import NetConfig, Profile, config_difference, config_from_dict, get_profile
+from lbc.profiles import NetConfig, Profile, camera_from_record, config_difference, config_from_dict, get_profile
 from lbc.runtime import runtime_environment
 from lbc.sensors.bev import bev_record, check_bev_record
 from lbc.sensors.camera import CameraConfig
@@ -88,7 +88,8 @@ def checkpoint_camera(payload: dict[str, Any]) -> CameraConfig:
     record = payload.get("camera")
     if record is None:
         return dataclasses.replace(get_profile(payload["profile"]).camera, pitch_deg=0.0)
-    return config_from_dict(CameraConfig, record)
+    return camera_from_record(record, f"a {payload['kind']} checkpoint of profile {payload['profile']!r}",
+                              "train it again with this lbc")
 
 
 def load_init(net: torch.nn.Module, path: Path, kind: str, camera: CameraConfig | None = None) -> None:

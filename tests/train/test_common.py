@@ -179,5 +179,7 @@ def test_a_camera_checkpoint_keeps_the_camera_it_was_trained_with(tmp_path):
     with pytest.raises(LbcError, match=r"trained on the images of another camera: pitch_deg -10.0 \(this profile: 0.0\)"):
         load_init(build_net("camera", smoke), tmp_path / "pitched.pt", "camera", smoke.camera)
     load_init(build_net("camera", pitched), tmp_path / "pitched.pt", "camera", pitched.camera)
+    with pytest.raises(LbcError, match=r"holds an unreadable camera record \(\{'lens': 3\}\); train it again"):
+        checkpoint_camera({**payload, "camera": {"lens": 3}})
     del payload["camera"]  # written before the record: every profile's camera was level then
     assert checkpoint_camera(payload) == smoke.camera

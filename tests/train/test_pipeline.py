@@ -2,6 +2,7 @@
 
 import dataclasses
 import json
+import shutil
 import subprocess
 import sys
 
@@ -247,6 +248,12 @@ def test_a_dataset_of_another_camera_is_one_clear_error(chain, tmp_path):
     with pytest.raises(LbcError, match=r"recorded by another camera than profile 'smoke''s: pitch_deg 0.0 "
                                        r"\(this profile: -10.0\); collect it again"):
         load_episodes(chain["data"], pitched)
+    junk = tmp_path / "junk_camera"
+    shutil.copytree(chain["data"] / "episodes" / "ep_00000", junk / "episodes" / "ep_00000")
+    meta_path = junk / "episodes" / "ep_00000" / "meta.json"
+    meta_path.write_text(json.dumps({**json.loads(meta_path.read_text()), "camera": "level"}))
+    with pytest.raises(LbcError, match=r"ep_00000 holds an unreadable camera record \('level'\); collect it again"):
+        load_episodes(junk, SMOKE)
     with pytest.raises(LbcError, match="trained on the images of another camera"):
         train_dagger(pitched, chain["data"], tmp_path / "dagger", teacher_path=chain["root"] / "priv" / "model.pt",
                      init=chain["root"] / "distill" / "model.pt", workers=0, progress=False)
