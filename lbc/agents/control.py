@@ -27,6 +27,7 @@ N_WAYPOINTS = 5
 WAYPOINT_GAP_S = 0.5  # 5 frames at 10 Hz
 STRAIGHT_TOLERANCE = 0.01  # waypoints this close to their chord (share of its length) count as straight
 STANDING_MPS = 0.1  # slower than this counts as standing, for the creep
+TURN_COMMANDS = (int(Command.LEFT), int(Command.RIGHT))  # the commands ``turn_max_mps`` limits
 
 
 @dataclass(frozen=True)
@@ -71,6 +72,10 @@ class ControllerConfig:
     creep_after_s: float = 0.0
     creep_for_s: float = 2.0
     creep_mps: float = 2.0
+    # Our fourth addition, off by default (0 = none): under a LEFT or RIGHT command the target speed is at most this.
+    # The expert drives its junction turns at WorldConfig.autopilot_turn_speed_mps (15 km/h); a student's waypoint
+    # gaps may ask for more there, and a turn driven faster swings wider or cuts deeper (docs/RESULTS.md, session 27).
+    turn_max_mps: float = 0.0
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "steer_input", choose("controller steer input", self.steer_input, STEER_INPUTS))
@@ -80,6 +85,8 @@ class ControllerConfig:
         if any(not 1 <= i <= N_WAYPOINTS for i in self.waypoint_index.values()):
             raise LbcError(f"controller waypoint_index entries must be waypoints 1 to {N_WAYPOINTS}, "
                            f"got {self.waypoint_index}")
+        if self.turn_max_mps < 0.0:
+            raise LbcError(f"controller turn_max_mps must be >= 0 m/s (0 = no limit), got {self.turn_max_mps}")
         if min(self.creep_after_s, self.creep_for_s) < 0.0:
             raise LbcError(f"controller creep times must be >= 0 s, got creep_after_s={self.creep_after_s}, "
                            f"creep_for_s={self.creep_for_s}")
@@ -301,6 +308,8 @@ class WaypointController:
     def step(self, waypoints: np.ndarray, command: int, speed_mps: float) -> Control:
         command = int(command) if int(command) in self.cfg.lateral else int(Command.FOLLOW)
         target = self._creep_target(target_speed_mps(waypoints), speed_mps)
+        if self.cfg.turn_max_mps > 0.0 and command in TURN_COMMANDS:
+            target = min(target, self.cfg.turn_max_mps)
         self.steps += 1
         steer = self.lateral[command].step(self.lateral_error(waypoints, command))
         throttle = self.speed.step(target - speed_mps)

@@ -76,6 +76,25 @@ def test_creep_sets_off_after_standing_and_only_for_its_time():
     assert moving.creep_start_steps == [] and moving.standing_steps == moving.steps == 0
 
 
+def test_turn_speed_limit_holds_only_turn_commands_and_is_off_by_default():
+    """turn_max_mps: under LEFT / RIGHT a target above it is lowered to it (less throttle, or braking for a car
+    going faster); FOLLOW / STRAIGHT and the default controllers (0 = off) are untouched."""
+    assert ControllerConfig().turn_max_mps == PRIVILEGED_CONTROLLER.turn_max_mps == 0.0
+    fast = _straight(8.0)  # waypoints asking for 8 m/s
+    limited = with_overrides(CAMERA_CONTROLLER, {"turn_max_mps": 4.0})
+    for command in (Command.LEFT, Command.RIGHT):
+        free = WaypointController(CAMERA_CONTROLLER).step(fast, command, speed_mps=3.7)
+        held = WaypointController(limited).step(fast, command, speed_mps=3.7)
+        assert 0.0 < held.throttle < free.throttle and held.brake == 0.0
+        over = WaypointController(limited).step(fast, command, speed_mps=6.0)  # above the limit: brakes
+        assert over.throttle == 0.0 and 0.0 < over.brake < 1.0
+    for command in (Command.STRAIGHT, Command.FOLLOW):
+        assert WaypointController(limited).step(fast, command, 6.0) == WaypointController(CAMERA_CONTROLLER).step(
+            fast, command, 6.0)
+    with pytest.raises(LbcError, match="turn_max_mps must be >= 0"):
+        with_overrides(CAMERA_CONTROLLER, {"turn_max_mps": -1.0})
+
+
 def test_a_creep_slower_than_the_brake_threshold_is_refused():
     with pytest.raises(LbcError, match=r"creep_mps \(0.5\) must exceed brake_below_mps \(1.0\)"):
         with_overrides(CAMERA_CONTROLLER, parse_controller_overrides(["creep_after_s=30", "creep_mps=0.5"]))
