@@ -10,6 +10,7 @@ import typing
 from dataclasses import dataclass
 from typing import Any
 
+from lbc.data.augment import MAX_ROTATION_DEG, MAX_SHIFT_M
 from lbc.errors import LbcError, choose
 from lbc.sensors.camera import CameraConfig
 
@@ -65,6 +66,10 @@ class CollectConfig:
     # also render each frame's camera from beside the expert (lbc/data/side_views.py): our autopilot drives
     # the lane centre exactly, so without them the camera stages never see a car off centre
     side_views: bool = True
+    # the range the side views are drawn from, uniform: rotation about the ego (degrees) and lateral shift (metres);
+    # by default the teacher's own BEV augmentation (+-5 deg, +-1 m), whose labels the teacher was trained on
+    side_view_rotation_deg: float = MAX_ROTATION_DEG
+    side_view_shift_m: float = MAX_SHIFT_M
     # share of the episodes whose random route asks STRAIGHT at a junction within its first ``straight_within_m``
     # (our addition; 0 = the official collector's plain random routes). An episode ends after ``max_frames``,
     # half-way along most routes, and a STRAIGHT passage is short: plain routes gave the cpu teacher 24 STRAIGHT

@@ -47,11 +47,21 @@ def transform_bev(bev: np.ndarray, ego_m: np.ndarray, cfg: BevConfig = BevConfig
     return np.stack([(warped >> k) & 1 for k in range(bev.shape[0])])
 
 
+MAX_SHIFT_M = MAX_SHIFT_PX / BevConfig().px_per_m  # the same shift in metres at the BEV's own scale
+
+
+def random_view(rng: np.random.Generator, max_rotation_deg: float = MAX_ROTATION_DEG,
+                max_shift_m: float = MAX_SHIFT_M, cfg: BevConfig = BevConfig()) -> tuple[float, float]:
+    """(rotation rad, lateral shift m), uniform in +-max_rotation_deg and +-max_shift_m (the shift drawn in the
+    BEV's pixels, so the defaults draw what :func:`random_rotation_shift` draws, bit for bit)."""
+    rot = math.radians(rng.uniform(-max_rotation_deg, max_rotation_deg))
+    shift_px = max_shift_m * cfg.px_per_m
+    return rot, rng.uniform(-shift_px, shift_px) / cfg.px_per_m
+
+
 def random_rotation_shift(rng: np.random.Generator, cfg: BevConfig = BevConfig()) -> tuple[float, float]:
     """(rotation rad, lateral shift m): uniform in +-5 deg and +-5 px of the BEV."""
-    rot = math.radians(rng.uniform(-MAX_ROTATION_DEG, MAX_ROTATION_DEG))
-    shift = rng.uniform(-MAX_SHIFT_PX, MAX_SHIFT_PX) / cfg.px_per_m
-    return rot, shift
+    return random_view(rng, MAX_ROTATION_DEG, MAX_SHIFT_PX / cfg.px_per_m, cfg)
 
 
 def random_bev_transform(rng: np.random.Generator, cfg: BevConfig = BevConfig()) -> np.ndarray:

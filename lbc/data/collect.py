@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from lbc.data.augment import random_rotation_shift
+from lbc.data.augment import MAX_ROTATION_DEG, MAX_SHIFT_M, random_view
 from lbc.data.episodes import FORMAT_VERSION, EpisodeWriter, remove_partial_episodes
 from lbc.data.side_views import view_snapshot
 from lbc.errors import LbcError, choose
@@ -62,6 +62,7 @@ class EpisodeJob:
     max_route_m: float
     side_views: bool  # also render a side view per frame (lbc/data/side_views.py)
     straight_within_m: float | None = None  # the route asks STRAIGHT at a junction within its first this many m
+    side_view_range: tuple[float, float] = (MAX_ROTATION_DEG, MAX_SHIFT_M)  # side views: max rotation (deg), shift (m)
 
 
 def wants_straight_route(seed: int, share: float) -> bool:
@@ -96,7 +97,7 @@ def record_expert_episode(job: EpisodeJob) -> dict:
         while True:
             pending, side = obs, {}
             if job.side_views:
-                view = random_rotation_shift(side_rng)
+                view = random_view(side_rng, *job.side_view_range)
                 side = {"side_rgb": env.render_rgb(view_snapshot(env.snapshot, view)), "side_view": view}
             obs, _, terminated, truncated, info = env.step(np.zeros(3, np.float32))
             writer.add(pose=pending["pose"], speed_mps=float(pending["speed_mps"][0]), command=pending["command"],
@@ -141,7 +142,13 @@ def _dataset_manifest(profile: Profile, town: str, weathers: tuple[str, ...], tr
     return {"format_version": FORMAT_VERSION, "kind": "expert", "profile": profile.name,
             "camera": dataclasses.asdict(profile.camera), "town": town, "weathers": list(weathers),
             "traffic": traffic, "seed": seed, "side_views": profile.collect.side_views, "bev": bev_record(),
-            "straight_routes": _straight_routes_record(profile), "signals": dict(SIGNAL_PROGRAMS)}
+            "straight_routes": _straight_routes_record(profile), "signals": dict(SIGNAL_PROGRAMS),
+            "side_view_range": _side_view_range_record(profile)}
+
+
+def _side_view_range_record(profile: Profile) -> dict:
+    c = profile.collect
+    return {"rotation_deg": c.side_view_rotation_deg, "shift_m": c.side_view_shift_m}
 
 
 def _straight_routes_record(profile: Profile) -> dict:
@@ -152,7 +159,8 @@ def _straight_routes_record(profile: Profile) -> dict:
 # the values of keys that manifests written before the key existed lack (lbc then had only plain random routes, and
 # its signals gave opposite roads green together)
 _MANIFEST_BEFORE = {"straight_routes": {"share": 0.0, "within_m": None},
-                    "signals": {"layout": "opposites", "cycle_s": 60, "yellow_s": 3}}
+                    "signals": {"layout": "opposites", "cycle_s": 60, "yellow_s": 3},
+                    "side_view_range": {"rotation_deg": MAX_ROTATION_DEG, "shift_m": MAX_SHIFT_M}}
 
 
 def check_manifest(out: Path, manifest: dict) -> None:
@@ -207,7 +215,8 @@ def collect(out: Path, profile: Profile, *, town: str | None = None, weathers: s
         s = episode_seed(seed, i)
         return EpisodeJob(str(ep_dir), i, s, town, weather_list[i % len(weather_list)], traffic, profile.camera,
                           c.max_frames, c.min_frames, c.min_route_m, c.max_route_m, c.side_views,
-                          c.straight_within_m if wants_straight_route(s, c.straight_route_share) else None)
+                          c.straight_within_m if wants_straight_route(s, c.straight_route_share) else None,
+                          (c.side_view_rotation_deg, c.side_view_shift_m))
 
     jobs = (job(i) for i in range(max_index) if done(i) is None)
     frames = 0
