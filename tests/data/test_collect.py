@@ -71,6 +71,28 @@ def test_refuses_to_mix_settings(tmp_path):
         collect(tmp_path, straight, episodes=1, progress=False)
 
 
+def test_side_views_are_drawn_from_the_profiles_range_and_it_is_recorded(tmp_path):
+    """CollectConfig's side-view range: every view within it (and beyond the default +-5 deg, +-1 m somewhere),
+    recorded in dataset.json; a folder of another range is not resumed; one from before the record (the
+    default range then) is."""
+    wide = dataclasses.replace(SMOKE, collect=dataclasses.replace(SMOKE.collect, side_view_rotation_deg=20.0,
+                                                                 side_view_shift_m=3.0))
+    collect(tmp_path / "wide", wide, episodes=1, progress=False)
+    views = np.concatenate([ep["side_view"] for ep in load_episodes(tmp_path / "wide", wide)])
+    assert np.abs(views[:, 0]).max() <= math.radians(20.0) and np.abs(views[:, 1]).max() <= 3.0
+    assert np.abs(views[:, 0]).max() > math.radians(5.0) and np.abs(views[:, 1]).max() > 1.0
+    manifest = json.loads((tmp_path / "wide" / "dataset.json").read_text())
+    assert manifest["side_view_range"] == {"rotation_deg": 20.0, "shift_m": 3.0}
+    with pytest.raises(LbcError, match="side_view_range"):
+        collect(tmp_path / "wide", SMOKE, episodes=2, progress=False)
+    collect(tmp_path / "plain", SMOKE, episodes=1, progress=False)
+    manifest = json.loads((tmp_path / "plain" / "dataset.json").read_text())
+    assert manifest["side_view_range"] == {"rotation_deg": 5.0, "shift_m": 1.0}
+    del manifest["side_view_range"]  # as lbc wrote it before session 27: the teacher's augmentation range
+    (tmp_path / "plain" / "dataset.json").write_text(json.dumps(manifest))
+    assert collect(tmp_path / "plain", SMOKE, episodes=1, progress=False)["episodes"] == 1
+
+
 def test_a_refused_folder_is_left_as_it_was(tmp_path):
     collect(tmp_path / "a", SMOKE, episodes=1, progress=False)
     (tmp_path / "b").mkdir()
