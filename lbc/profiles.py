@@ -200,7 +200,12 @@ PROFILES: dict[str, Profile] = {
         name="cpu", bev_crop_px=96, camera=CameraConfig(width_px=192, height_px=96),
         privileged_net=NetConfig("resnet18", 16, 7, 32, upsample="resize", up_channels=(64, 64, 32)),
         camera_net=NetConfig("resnet18", 16, 3, 32, upsample="resize", up_channels=(64, 64, 32)),
-        collect=CollectConfig(episodes=80, max_frames=800, min_frames=100),
+        # side views from +-10 deg, +-2 m (twice the teacher's augmentation range; its labels still point back to the
+        # lane from 2 m): the student of this profile's distillation and DAgger on them completed 35 / 50 acceptance
+        # episodes, the students of the default range 26-32 / 50 on the same teacher and routes (sessions 23-26);
+        # held-out seeds 2-3: docs/RESULTS.md, session 27
+        collect=CollectConfig(episodes=80, max_frames=800, min_frames=100, side_view_rotation_deg=10.0,
+                              side_view_shift_m=2.0),
         privileged=TrainConfig(epochs=3, batch_size=32, lr=1e-3, lr_schedule="cosine", junction_weight=2.0),
         distill=TrainConfig(epochs=2, batch_size=32, lr=5e-4, warmup_iters=300, lr_schedule="cosine",
                             side_view_share=0.5, speed_dropout=0.25),
