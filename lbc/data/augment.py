@@ -12,6 +12,7 @@ from lbc.sensors.bev import BevConfig, bev_pixel_to_ego, ego_to_bev_pixel
 
 MAX_ROTATION_DEG = 5.0
 MAX_SHIFT_PX = 5.0  # lateral, at the BEV's 5 px/m (1 m)
+MAX_SHIFT_M = MAX_SHIFT_PX / BevConfig().px_per_m  # the same shift in metres at the BEV's own scale
 
 
 def ego_transform(rotation_rad: float, shift_m: float) -> np.ndarray:
@@ -45,9 +46,6 @@ def transform_bev(bev: np.ndarray, ego_m: np.ndarray, cfg: BevConfig = BevConfig
     warped = cv2.warpAffine(packed, m, (c1 - c0, r1 - r0), flags=cv2.INTER_NEAREST, borderMode=cv2.BORDER_CONSTANT,
                             borderValue=0)
     return np.stack([(warped >> k) & 1 for k in range(bev.shape[0])])
-
-
-MAX_SHIFT_M = MAX_SHIFT_PX / BevConfig().px_per_m  # the same shift in metres at the BEV's own scale
 
 
 def random_view(rng: np.random.Generator, max_rotation_deg: float = MAX_ROTATION_DEG,

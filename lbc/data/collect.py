@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from lbc.data.augment import MAX_ROTATION_DEG, MAX_SHIFT_M, random_view
+from lbc.data.augment import random_view
 from lbc.data.episodes import FORMAT_VERSION, EpisodeWriter, remove_partial_episodes
 from lbc.data.side_views import view_snapshot
 from lbc.errors import LbcError, choose
@@ -61,8 +61,8 @@ class EpisodeJob:
     min_route_m: float
     max_route_m: float
     side_views: bool  # also render a side view per frame (lbc/data/side_views.py)
+    side_view_range: tuple[float, float]  # the side views' max rotation (deg) and lateral shift (m)
     straight_within_m: float | None = None  # the route asks STRAIGHT at a junction within its first this many m
-    side_view_range: tuple[float, float] = (MAX_ROTATION_DEG, MAX_SHIFT_M)  # side views: max rotation (deg), shift (m)
 
 
 def wants_straight_route(seed: int, share: float) -> bool:
@@ -156,11 +156,11 @@ def _straight_routes_record(profile: Profile) -> dict:
     return {"share": c.straight_route_share, "within_m": c.straight_within_m if c.straight_route_share > 0 else None}
 
 
-# the values of keys that manifests written before the key existed lack (lbc then had only plain random routes, and
-# its signals gave opposite roads green together)
+# the values of keys that manifests written before the key existed lack (lbc then had only plain random routes, its
+# signals gave opposite roads green together, and its side views came from the teacher's augmentation range)
 _MANIFEST_BEFORE = {"straight_routes": {"share": 0.0, "within_m": None},
                     "signals": {"layout": "opposites", "cycle_s": 60, "yellow_s": 3},
-                    "side_view_range": {"rotation_deg": MAX_ROTATION_DEG, "shift_m": MAX_SHIFT_M}}
+                    "side_view_range": {"rotation_deg": 5.0, "shift_m": 1.0}}
 
 
 def check_manifest(out: Path, manifest: dict) -> None:
@@ -215,8 +215,8 @@ def collect(out: Path, profile: Profile, *, town: str | None = None, weathers: s
         s = episode_seed(seed, i)
         return EpisodeJob(str(ep_dir), i, s, town, weather_list[i % len(weather_list)], traffic, profile.camera,
                           c.max_frames, c.min_frames, c.min_route_m, c.max_route_m, c.side_views,
-                          c.straight_within_m if wants_straight_route(s, c.straight_route_share) else None,
-                          (c.side_view_rotation_deg, c.side_view_shift_m))
+                          (c.side_view_rotation_deg, c.side_view_shift_m),
+                          c.straight_within_m if wants_straight_route(s, c.straight_route_share) else None)
 
     jobs = (job(i) for i in range(max_index) if done(i) is None)
     frames = 0
