@@ -90,17 +90,16 @@ class TrainConfig:
     lr_schedule: str = "constant"  # or "cosine": decay to final_lr_fraction * lr over the stage
     final_lr_fraction: float = 0.02
     max_iters: int | None = None  # cap on optimisation steps (smoke)
-    # privileged stage: junction passages (a junction's command while moving) are drawn this many times as
-    # often as other frames (1 = the paper's uniform draws)
+    # junction passages (a junction's command while moving) are drawn this many times as often as other frames
+    # (1 = the paper's uniform draws); this and the next three weights act in every stage (lbc/data/dataset.py:
+    # flagged_frame_weights; DAgger multiplies them with its loss weights) and multiply with each other
     junction_weight: float = 1.0
-    # privileged stage: frames where the expert slows down (``lbc/data/dataset.py: slowing_frames``) are drawn
-    # this many times as often; the weights multiply with ``junction_weight``
+    # frames where the expert slows down (``lbc/data/dataset.py: slowing_frames``) are drawn this many times as often
     slowing_weight: float = 1.0
-    # privileged stage: frames where the expert moves with a pedestrian on its path ahead
-    # (``lbc/data/dataset.py: pedestrian_frames``) are drawn this many times as often; multiplies with the others
+    # frames where the expert moves with a pedestrian on its path ahead (``lbc/data/dataset.py: pedestrian_frames``)
+    # are drawn this many times as often
     pedestrian_weight: float = 1.0
-    # privileged stage: STRAIGHT passages while moving (``lbc/data/dataset.py: straight_frames``) are drawn this
-    # many times as often; multiplies with the others
+    # STRAIGHT passages while moving (``lbc/data/dataset.py: straight_frames``) are drawn this many times as often
     straight_weight: float = 1.0
     # camera stages: share of the draws that take a frame's side view (if it has one) instead of its own image
     side_view_share: float = 0.0

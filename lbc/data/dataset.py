@@ -16,7 +16,7 @@ from lbc.data.episodes import Episode
 from lbc.errors import LbcError
 from lbc.fileio import read_json
 from lbc.geometry import CONTROL_DT_S, world_to_ego
-from lbc.profiles import Profile, camera_from_record, config_difference
+from lbc.profiles import Profile, TrainConfig, camera_from_record, config_difference
 from lbc.sensors.bev import BEV_CHANNELS, CROP_COLS, CROP_ROWS, bev_pixel_to_ego, check_bev_record, crop
 from lbc.sim.routes import Command
 
@@ -330,6 +330,24 @@ def pedestrian_frames(ds: "DrivingFrames") -> np.ndarray:
         return np.array([m and pedestrian_on_path(ep, int(k)) for k, m in zip(t, moving)], dtype=bool)
 
     return _flag_samples(ds, on_path)
+
+
+def flagged_frame_weights(ds: "DrivingFrames", cfg: TrainConfig) -> np.ndarray | None:
+    """Each sample's relative draw probability from ``cfg``'s frame weights (junction, slowing, pedestrian and
+    STRAIGHT frames; they multiply), or None when every weight is 1 (uniform draws). Every stage applies them: the
+    camera stages multiply them with their loss weights (DAgger)."""
+    flagged = ((junction_frames, cfg.junction_weight), (slowing_frames, cfg.slowing_weight),
+               (pedestrian_frames, cfg.pedestrian_weight), (straight_frames, cfg.straight_weight))
+    if all(weight == 1.0 for _, weight in flagged):
+        return None
+    if not all(weight > 0.0 for _, weight in flagged):
+        raise LbcError(f"frame weights must be positive (1 = uniform), got junction {cfg.junction_weight}, slowing "
+                       f"{cfg.slowing_weight}, pedestrian {cfg.pedestrian_weight}, straight {cfg.straight_weight}")
+    weights = np.ones(len(ds))
+    for flags, weight in flagged:
+        if weight != 1.0:
+            weights *= np.where(flags(ds), weight, 1.0)
+    return weights
 
 
 def split_by_episode(episodes: list[Episode], val_fraction: float, seed: int = 0) -> tuple[list, list]:

@@ -24,7 +24,7 @@ import torch
 
 from lbc.agents.learned import CameraAgent, PrivilegedAgent
 from lbc.data.collect import episode_seed
-from lbc.data.dataset import DrivingFrames, episode_dirs, load_episodes, split_by_episode
+from lbc.data.dataset import DrivingFrames, episode_dirs, flagged_frame_weights, load_episodes, split_by_episode
 from lbc.data.episodes import Episode, EpisodeWriter, remove_partial_episodes
 from lbc.errors import LbcError
 from lbc.geometry import CONTROL_DT_S
@@ -254,6 +254,9 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
         if it == start_it and computed:  # the expert's labels, for a resume (a buffer episode redone keeps its name)
             save_labels(out / LABELS_FILE, {ep.path.name: labels[ep.path.name] for ep in expert}, key)
         weights = losses.weights(episodes, pairs)
+        frame_weights = flagged_frame_weights(ds, train_cfg)  # the profile's frame weights, times the loss's
+        if frame_weights is not None:
+            weights = weights * frame_weights
         if cfg.buffer_share is not None:
             weights = group_share_weights(weights, pairs[:, 0] >= len(expert), cfg.buffer_share)
         result = fit(student_net, opt, ds, iteration_train_config(train_cfg, cfg), seed=seed, workers=workers,

@@ -11,7 +11,7 @@ import torch
 
 from lbc.agents.models import select_branch
 from lbc.agents.projection import GroundProjection, crop_norm_to_ego, ego_to_crop_norm
-from lbc.data.dataset import DrivingFrames, load_episodes, split_by_episode
+from lbc.data.dataset import DrivingFrames, flagged_frame_weights, load_episodes, split_by_episode
 from lbc.errors import LbcError, choose
 from lbc.profiles import Profile
 from lbc.train.common import (build_net, fit, load_checkpoint, load_init, model_payload, net_from_checkpoint,
@@ -118,6 +118,7 @@ def train_camera(profile: Profile, data: Path, out: Path, *, teacher_path: Path 
                                                                 "branches": config["branches"]}))
 
     result = fit(student, opt, train_ds, cfg, seed=seed, workers=workers, progress=progress, desc=stage,
+                 weights=flagged_frame_weights(train_ds, cfg),
                  sample_loss=lambda batch, step: loss_fn(student, batch, image_space=step < warmup, train=True),
                  validate=lambda: mean_loss(student, lambda b: loss_fn(student, b, image_space=False), val_ds,
                                             cfg.batch_size),

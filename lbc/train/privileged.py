@@ -8,13 +8,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
 import torch
 
 from lbc.agents.models import select_branch
 from lbc.agents.projection import ego_to_crop_norm
-from lbc.data.dataset import (DrivingFrames, junction_frames, load_episodes, pedestrian_frames, slowing_frames,
-                              split_by_episode, straight_frames)
+from lbc.data.dataset import DrivingFrames, flagged_frame_weights, load_episodes, split_by_episode
 from lbc.profiles import Profile
 from lbc.train.common import (build_net, epoch_batches, fit, make_loader, model_payload, pick_device, prepare_out,
                               save_checkpoint, seed_everything, tensorboard, to_device)
@@ -60,15 +58,8 @@ def train_privileged(profile: Profile, data: Path, out: Path, seed: int = 0, wor
         save_checkpoint(Path(out) / "model.pt", model_payload("privileged", profile, net, "privileged",
                                                                {"val_loss": val_loss, "step": step}))
 
-    weights = None
-    draw_weights = ((junction_frames, cfg.junction_weight), (slowing_frames, cfg.slowing_weight),
-                    (pedestrian_frames, cfg.pedestrian_weight), (straight_frames, cfg.straight_weight))
-    if any(weight != 1.0 for _, weight in draw_weights):
-        weights = np.ones(len(train_ds))
-        for flags, weight in draw_weights:
-            if weight != 1.0:
-                weights *= np.where(flags(train_ds), weight, 1.0)
-    result = fit(net, opt, train_ds, cfg, weights=weights, seed=seed, workers=workers, progress=progress, desc="privileged",
+    result = fit(net, opt, train_ds, cfg, weights=flagged_frame_weights(train_ds, cfg), seed=seed, workers=workers,
+                 progress=progress, desc="privileged",
                  sample_loss=lambda batch, step: privileged_loss(net, batch),
                  validate=lambda: mean_loss(net, lambda b: privileged_loss(net, b), val_ds, cfg.batch_size),
                  publish=publish, log=log, state_path=Path(out) / "last.pt", resume=resume)

@@ -1,8 +1,8 @@
 import numpy as np
 
 from lbc.data.dataset import (FUTURE_FRAMES, PATH_AHEAD_M, PATH_HALF_WIDTH_M, STANDSTILL_KEEP_EVERY, DrivingFrames,
-                              FrameIndex, junction_frames, path_ahead, pedestrian_frames, pedestrian_on_path,
-                              slowing_frames, straight_frames)
+                              FrameIndex, flagged_frame_weights, junction_frames, path_ahead, pedestrian_frames,
+                              pedestrian_on_path, slowing_frames, straight_frames)
 from lbc.data.episodes import Episode, EpisodeWriter
 from lbc.sensors.bev import BEV_CHANNELS, ego_to_bev_pixel
 
@@ -60,6 +60,27 @@ def test_straight_frames_are_moving_frames_with_the_straight_command(tmp_path):
     assert np.array_equal(flags, np.array([commands[t] == 3 and speeds[t] > 0.5 for t in frames]))
     assert flags.any() and not flags[frames >= 110].any()  # the RIGHT turn is a junction frame, not a straight one
     assert junction_frames(ds)[frames >= 120].all()
+
+
+def test_flagged_frame_weights_multiply_per_flag_and_are_uniform_by_default(tmp_path):
+    import dataclasses
+
+    import pytest
+
+    from lbc.errors import LbcError
+    from lbc.profiles import PROFILES, TrainConfig
+
+    speeds = [5.0] * 40 + [0.0] * 30 + [5.0] * 40 + [4.0] * 50
+    commands = [4] * 30 + [3] * 70 + [4] * 20 + [2] * 40
+    ds = DrivingFrames([_episode(tmp_path, speeds, commands)], PROFILES["smoke"], bev=False, rgb=False,
+                       need_future=True)
+    assert flagged_frame_weights(ds, TrainConfig()) is None  # the paper's uniform draws
+    weights = flagged_frame_weights(ds, TrainConfig(junction_weight=2.0, straight_weight=3.0))
+    expect = np.where(straight_frames(ds), 6.0, np.where(junction_frames(ds), 2.0, 1.0))  # STRAIGHT is a junction too
+    np.testing.assert_array_equal(weights, expect)
+    assert {1.0, 2.0, 6.0} == set(weights.tolist())
+    with pytest.raises(LbcError, match="frame weights must be positive"):
+        flagged_frame_weights(ds, dataclasses.replace(TrainConfig(), pedestrian_weight=0.0))
 
 
 def test_slowing_frames_are_the_expert_braking_from_speed(tmp_path):

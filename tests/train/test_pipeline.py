@@ -179,6 +179,37 @@ def test_privileged_stage_trains_with_junction_slowing_and_pedestrian_weights(ch
     assert config["profile"]["privileged"]["pedestrian_weight"] == 4.0
 
 
+def test_camera_stages_draw_with_the_frame_weights(chain, tmp_path, monkeypatch):
+    """Distillation and DAgger hand ``fit`` their profile's frame weights (here pedestrian frames x 4); DAgger's
+    first iteration, whose loss weights are all equal, exactly them."""
+    import lbc.train.dagger as dagger_module
+    import lbc.train.distill as distill_module
+    from lbc.data.dataset import pedestrian_frames
+
+    drawn = []
+    for module in (distill_module, dagger_module):
+        real_fit = module.fit
+
+        def spy(net, opt, ds, cfg, *args, _fit=real_fit, **kwargs):
+            drawn.append((ds, kwargs.get("weights")))
+            return _fit(net, opt, ds, cfg, *args, **kwargs)
+
+        monkeypatch.setattr(module, "fit", spy)
+    profile = dataclasses.replace(SMOKE, distill=dataclasses.replace(SMOKE.distill, pedestrian_weight=4.0))
+    teacher = chain["root"] / "priv" / "model.pt"
+    seed = 3  # this seed's split trains on the smoke episode with pedestrian frames
+    train_camera(profile, chain["data"], tmp_path / "distill", teacher_path=teacher, seed=seed, workers=0,
+                 progress=False)
+    train_dagger(profile, chain["data"], tmp_path / "dagger", teacher_path=teacher,
+                 init=chain["root"] / "distill" / "model.pt", town="town02", seed=seed, workers=0, progress=False)
+    assert len(drawn) == 2
+    for ds, weights in drawn:
+        np.testing.assert_array_equal(weights, np.where(pedestrian_frames(ds), 4.0, 1.0))
+    assert all((weights == 4.0).any() for _, weights in drawn)  # there were pedestrian frames to weight
+    config = json.loads((tmp_path / "dagger" / "config.json").read_text())
+    assert config["profile"]["distill"]["pedestrian_weight"] == 4.0
+
+
 def test_a_train_command_writes_its_result_with_the_machine_it_ran_on(chain, tmp_path):
     out = tmp_path / "priv"
     r = subprocess.run([sys.executable, "-m", "lbc.cli", "train", "privileged", "--profile", "smoke", "--data",
