@@ -334,8 +334,8 @@ def pedestrian_frames(ds: "DrivingFrames") -> np.ndarray:
 
 def flagged_frame_weights(ds: "DrivingFrames", cfg: TrainConfig) -> np.ndarray | None:
     """Each sample's relative draw probability from ``cfg``'s frame weights (junction, slowing, pedestrian and
-    STRAIGHT frames; they multiply), or None when every weight is 1 (uniform draws). Every stage applies them: the
-    camera stages multiply them with their loss weights (DAgger)."""
+    STRAIGHT frames; they multiply), or None when every weight is 1 (uniform draws). Every stage draws with them;
+    DAgger multiplies them with its loss weights."""
     flagged = ((junction_frames, cfg.junction_weight), (slowing_frames, cfg.slowing_weight),
                (pedestrian_frames, cfg.pedestrian_weight), (straight_frames, cfg.straight_weight))
     if all(weight == 1.0 for _, weight in flagged):
