@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import signal
 import sys
@@ -91,7 +92,12 @@ def cmd_bench(args: argparse.Namespace) -> int:
         from lbc.bench.train_speed import run_train_benchmark
         from lbc.profiles import get_profile
 
-        records = run_train_benchmark(get_profile(args.profile), args.data, args.batches, args.workers)
+        profile = get_profile(args.profile)
+        if args.precision != "profile":  # every stage at the precision asked, to compare them in one run
+            profile = dataclasses.replace(
+                profile, privileged=dataclasses.replace(profile.privileged, precision=args.precision),
+                distill=dataclasses.replace(profile.distill, precision=args.precision))
+        records = run_train_benchmark(profile, args.data, args.batches, args.workers)
         print(json.dumps(records, indent=None if args.json else 2))
         return 0
     from lbc.bench.world_speed import run_world_benchmark
@@ -302,6 +308,8 @@ def build_parser() -> argparse.ArgumentParser:
     tr.add_argument("--data", type=Path, required=True, help="a dataset collected with that profile")
     tr.add_argument("--batches", type=int, default=20, help="timed batches per stage")
     tr.add_argument("--workers", type=int, default=1, help="data-loader worker processes")
+    tr.add_argument("--precision", choices=("profile", "fp32", "bf16"), default="profile",
+                    help="the training steps' precision: the profile's per stage, or this one for every stage")
     tr.add_argument("--json", action="store_true", help="print the JSON list on one line")
     tr.set_defaults(func=cmd_bench)
     ct = bsub.add_parser("controller", help="score lateral gains: the car follows ideal waypoints on random routes "

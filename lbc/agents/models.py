@@ -64,7 +64,9 @@ def _upsample_x2(kind: str, c_in: int, c_out: int) -> list[nn.Module]:
 
 
 def spatial_softargmax(heatmaps: torch.Tensor) -> torch.Tensor:
-    """(B, K, H, W) logits -> (B, K, 2) expected (x, y) in [-1, 1] (softmax over each map, beta = 1)."""
+    """(B, K, H, W) logits -> (B, K, 2) expected (x, y) in [-1, 1] (softmax over each map, beta = 1), in float32
+    also when the net runs under bfloat16 autocast (``TrainConfig.precision``)."""
+    heatmaps = heatmaps.float()
     b, k, h, w = heatmaps.shape
     prob = torch.softmax(heatmaps.reshape(b, k, h * w), dim=-1).reshape(b, k, h, w)
     xs = (torch.arange(w, device=heatmaps.device, dtype=heatmaps.dtype) + 0.5) / w * 2 - 1

@@ -13,7 +13,8 @@ import torch
 from lbc.data.dataset import DrivingFrames, load_episodes
 from lbc.profiles import Profile
 from lbc.train import common
-from lbc.train.common import build_net, epoch_batches, make_loader, pick_device, to_device, to_train_layout
+from lbc.train.common import (build_net, epoch_batches, make_loader, pick_device, to_device, to_train_layout,
+                              training_autocast)
 from lbc.train.distill import CameraLoss
 from lbc.train.privileged import privileged_loss
 from lbc.train.teacher_labels import label_frames
@@ -56,15 +57,19 @@ def _time_loader(ds, batch_size: int, batches: int, workers: int) -> float:
     return n / (time.perf_counter() - start)
 
 
-def _time_steps(net, loss_fn, ds, batch_size: int, batches: int, workers: int) -> float:
+def _time_steps(net, loss_fn, ds, cfg, batches: int, workers: int) -> float:
+    """Samples/s of ``batches`` optimisation steps at ``cfg``'s batch size and precision, loader included."""
     opt = torch.optim.Adam(net.parameters(), lr=1e-4)
     device = next(net.parameters()).device
+    batch_size = cfg.batch_size
+    autocast = training_autocast(cfg, device)
     loader = make_loader(ds, _step_batches(len(ds), batch_size, batches), workers)
     n, start = 0, None
     for i, batch in enumerate(loader):
         if i == WARMUP_BATCHES:  # warm-up done
             start, n = time.perf_counter(), 0
-        loss = loss_fn(to_device(batch, device)).mean()
+        with autocast:
+            loss = loss_fn(to_device(batch, device)).float().mean()
         opt.zero_grad(set_to_none=True)
         loss.backward()
         opt.step()
@@ -89,17 +94,18 @@ def run_train_benchmark(profile: Profile, data: Path, batches: int = 20, workers
     records = []
     priv = to_train_layout(build_net("privileged", profile).to(device))
     records.append({"stage": "privileged", "samples_per_s": round(_time_steps(
-        priv, lambda b: privileged_loss(priv, b), priv_ds, bs, batches, workers), 1),
-        "loader_frames_per_s": round(_time_loader(priv_ds, bs, batches, workers), 1)})
+        priv, lambda b: privileged_loss(priv, b), priv_ds, profile.privileged, batches, workers), 1),
+        "loader_frames_per_s": round(_time_loader(priv_ds, bs, batches, workers), 1),
+        "precision": profile.privileged.precision})
     bs_cam = profile.distill.batch_size
     labels_per_s = _label_teacher(teacher, cam_ds, profile, bs_cam, batches, workers)
     for stage, ds, loss in (("distill", cam_ds, CameraLoss(profile, teacher, "all")),
                             ("direct", direct_ds, CameraLoss(profile, None, "taken"))):
         cam = to_train_layout(build_net("camera", profile).to(device))
         records.append({"stage": stage, "samples_per_s": round(_time_steps(
-            cam, lambda b: loss(cam, b, image_space=False), ds, bs_cam, batches, workers), 1),
+            cam, lambda b: loss(cam, b, image_space=False), ds, profile.distill, batches, workers), 1),
             "loader_frames_per_s": round(_time_loader(ds, bs_cam, batches, workers), 1),
-            "side_view_share": side})
+            "side_view_share": side, "precision": profile.distill.precision})
         if stage == "distill":  # its (and DAgger's) labelling before training
             records[-1]["teacher_label_views_per_s"] = round(labels_per_s, 1)
     layout = str(common.TRAIN_MEMORY_FORMAT).removeprefix("torch.")

@@ -238,6 +238,19 @@ def lr_factor(cfg: Any, step: int, total_steps: int) -> float:
     return floor + (1.0 - floor) * 0.5 * (1.0 + math.cos(math.pi * progress))
 
 
+PRECISIONS = ("fp32", "bf16")
+
+
+def training_autocast(cfg: Any, device: torch.device):
+    """The context a training step's forward runs in: bfloat16 autocast for ``cfg.precision == "bf16"``, else none."""
+    precision = getattr(cfg, "precision", "fp32")
+    if precision not in PRECISIONS:
+        raise LbcError(f"training precision must be one of {', '.join(PRECISIONS)}; got {precision!r}")
+    if precision == "fp32":
+        return contextlib.nullcontext()
+    return torch.autocast(device.type, dtype=torch.bfloat16)
+
+
 @contextlib.contextmanager
 def averaged_weights(net: torch.nn.Module, average: AveragedModel | None):
     """Within the block ``net`` holds the average's weights (``average`` None or not begun: its own), afterwards its
@@ -268,6 +281,7 @@ def fit(net: torch.nn.Module, opt: torch.optim.Optimizer, ds: Any, cfg: Any, *, 
     on the net's own weights, as without it.
     """
     device = next(net.parameters()).device
+    autocast = training_autocast(cfg, device)
     to_train_layout(net)
     epochs = cfg.epochs if epochs is None else epochs
     epoch, batch_in_epoch, step = 0, 0, 0
@@ -313,7 +327,8 @@ def fit(net: torch.nn.Module, opt: torch.optim.Optimizer, ds: Any, cfg: Any, *, 
             batch = to_device(batch, device)
             for g, lr in zip(opt.param_groups, base_lrs):
                 g["lr"] = lr * lr_factor(cfg, step, total_steps)
-            per_sample = sample_loss(batch, step)
+            with autocast:
+                per_sample = sample_loss(batch, step).float()
             loss = per_sample.mean()
             opt.zero_grad(set_to_none=True)
             loss.backward()

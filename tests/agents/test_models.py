@@ -37,6 +37,13 @@ def test_softargmax_on_known_heatmap():
     assert torch.allclose(xy[1], torch.zeros(2), atol=1e-6)
 
 
+def test_softargmax_is_float32_under_bfloat16_autocast():
+    net = CameraNet(PROFILES["smoke"].camera_net)
+    with torch.autocast("cpu", dtype=torch.bfloat16):
+        out = net(torch.rand(2, 3, 64, 96), torch.zeros(2))
+    assert out.dtype == torch.float32 and out.abs().max() <= 1.0
+
+
 def test_select_branch_picks_command():
     allb = torch.arange(2 * 4 * 5 * 2, dtype=torch.float32).reshape(2, 4, 5, 2)
     out = select_branch(allb, torch.tensor([3, 1]))

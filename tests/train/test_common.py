@@ -183,3 +183,28 @@ def test_a_camera_checkpoint_keeps_the_camera_it_was_trained_with(tmp_path):
         checkpoint_camera({**payload, "camera": {"lens": 3}})
     del payload["camera"]  # written before the record: every profile's camera was level then
     assert checkpoint_camera(payload) == smoke.camera
+
+
+def test_bf16_precision_runs_the_forward_in_bfloat16_and_keeps_float32_weights():
+    torch.manual_seed(0)
+    net = torch.nn.Sequential(torch.nn.Linear(3, 8), torch.nn.ReLU(), torch.nn.Linear(8, 1))
+    before = [p.detach().clone() for p in net.parameters()]
+    opt = torch.optim.Adam(net.parameters(), lr=1e-2)
+    dtypes = []
+
+    def sample_loss(batch, step):
+        out = net(batch["x"])
+        dtypes.append(out.dtype)
+        return (out - batch["y"]).abs().mean(dim=1)
+
+    cfg = TrainConfig(epochs=1, batch_size=8, precision="bf16", log_every=1000)
+    fit(net, opt, _Points(), cfg, seed=0, workers=0, progress=False, desc="points", sample_loss=sample_loss,
+        validate=lambda: 0.0, publish=lambda loss, step: None, log=_NoLog(), state_path=None)
+    assert dtypes and set(dtypes) == {torch.bfloat16}
+    assert all(p.dtype == torch.float32 for p in net.parameters())
+    assert any(not torch.equal(a, b) for a, b in zip(before, net.parameters()))  # it trained
+
+
+def test_an_unknown_training_precision_is_one_clear_error():
+    with pytest.raises(LbcError, match="training precision must be one of fp32, bf16; got 'fp16'"):
+        common.training_autocast(TrainConfig(precision="fp16"), torch.device("cpu"))

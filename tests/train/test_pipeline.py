@@ -76,6 +76,16 @@ def test_stages_train_channels_last_and_the_train_benchmark_times_them(chain):
     assert all(r["samples_per_s"] > 0 and r["loader_frames_per_s"] > 0 and r["memory_format"] == "channels_last"
                for r in records)
     assert records[1]["teacher_label_views_per_s"] > 0 and records[1]["side_view_share"] == SMOKE.distill.side_view_share
+    assert [r["precision"] for r in records] == ["fp32"] * 3  # the profile's
+
+
+def test_the_train_benchmark_times_every_stage_at_the_precision_asked(chain, capsys):
+    from lbc.cli import main
+
+    assert main(["bench", "train", "--profile", "smoke", "--data", str(chain["data"]), "--batches", "2",
+                 "--precision", "bf16", "--json"]) == 0
+    records = json.loads(capsys.readouterr().out)
+    assert [r["precision"] for r in records] == ["bf16"] * 3 and all(r["samples_per_s"] > 0 for r in records)
 
 
 def test_dagger_rollouts_aim_at_rare_passages_when_asked(chain, tmp_path):
