@@ -118,9 +118,9 @@ class TrainConfig:
     average_last_epochs: int = 0
     # "bf16": the training steps run the net under torch.autocast(bfloat16): convolutions and the activations between
     # them in bfloat16 (batch norm's statistics float32), the soft-argmax and the losses in float32, the weights float32
-    # (our addition, for CPUs with AVX-512 BF16 and for GPUs). "fp32" = plain float32, as the paper's code and every profile: in the cpu profile's camera stages bf16 ran
-    # 1.1-1.2x the samples/s, fit the teacher worse and drove 27 / 50 against float32's 32-35 (docs/RESULTS.md,
-    # session 30)
+    # (our addition, for CPUs with AVX-512 BF16 and for GPUs). "fp32" = plain float32, as the paper's code and every
+    # profile: in the cpu profile's camera stages bf16 ran 1.1-1.2x the samples/s, fit the teacher worse and drove
+    # 27 / 50 against float32's 32-35 (docs/RESULTS.md, session 30)
     precision: str = "fp32"
     log_every: int = 50
 

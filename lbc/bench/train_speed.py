@@ -13,8 +13,8 @@ import torch
 from lbc.data.dataset import DrivingFrames, load_episodes
 from lbc.profiles import Profile
 from lbc.train import common
-from lbc.train.common import (build_net, epoch_batches, make_loader, pick_device, to_device, to_train_layout,
-                              training_autocast)
+from lbc.train.common import (build_net, epoch_batches, make_loader, optimisation_step, pick_device, to_device,
+                              to_train_layout, training_autocast)
 from lbc.train.distill import CameraLoss
 from lbc.train.privileged import privileged_loss
 from lbc.train.teacher_labels import label_frames
@@ -61,18 +61,13 @@ def _time_steps(net, loss_fn, ds, cfg, batches: int, workers: int) -> float:
     """Samples/s of ``batches`` optimisation steps at ``cfg``'s batch size and precision, loader included."""
     opt = torch.optim.Adam(net.parameters(), lr=1e-4)
     device = next(net.parameters()).device
-    batch_size = cfg.batch_size
     autocast = training_autocast(cfg, device)
-    loader = make_loader(ds, _step_batches(len(ds), batch_size, batches), workers)
+    loader = make_loader(ds, _step_batches(len(ds), cfg.batch_size, batches), workers)
     n, start = 0, None
     for i, batch in enumerate(loader):
         if i == WARMUP_BATCHES:  # warm-up done
             start, n = time.perf_counter(), 0
-        with autocast:
-            loss = loss_fn(to_device(batch, device)).float().mean()
-        opt.zero_grad(set_to_none=True)
-        loss.backward()
-        opt.step()
+        optimisation_step(opt, autocast, lambda: loss_fn(to_device(batch, device)))
         n += len(batch["speed"])
     return n / (time.perf_counter() - start)
 

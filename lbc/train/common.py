@@ -251,6 +251,18 @@ def training_autocast(cfg: Any, device: torch.device):
     return torch.autocast(device.type, dtype=torch.bfloat16)
 
 
+def optimisation_step(opt: torch.optim.Optimizer, autocast, per_sample_loss) -> tuple[torch.Tensor, torch.Tensor]:
+    """One optimisation step: ``per_sample_loss()`` runs under ``autocast`` (``training_autocast``) and is taken in
+    float32, its mean back-propagated and applied; returns (per-sample losses, their mean)."""
+    with autocast:
+        per_sample = per_sample_loss().float()
+    loss = per_sample.mean()
+    opt.zero_grad(set_to_none=True)
+    loss.backward()
+    opt.step()
+    return per_sample, loss
+
+
 @contextlib.contextmanager
 def averaged_weights(net: torch.nn.Module, average: AveragedModel | None):
     """Within the block ``net`` holds the average's weights (``average`` None or not begun: its own), afterwards its
@@ -327,12 +339,7 @@ def fit(net: torch.nn.Module, opt: torch.optim.Optimizer, ds: Any, cfg: Any, *, 
             batch = to_device(batch, device)
             for g, lr in zip(opt.param_groups, base_lrs):
                 g["lr"] = lr * lr_factor(cfg, step, total_steps)
-            with autocast:
-                per_sample = sample_loss(batch, step).float()
-            loss = per_sample.mean()
-            opt.zero_grad(set_to_none=True)
-            loss.backward()
-            opt.step()
+            per_sample, loss = optimisation_step(opt, autocast, lambda: sample_loss(batch, step))
             if average is not None and epoch >= average_from_epoch:
                 average.update_parameters(net)
             if record_losses is not None:
