@@ -1,9 +1,10 @@
 """Session 31: the camera images of one benchmark episode of the camera agent in its last 6 s before a given time, every
 0.5 s, in a grid (the benchmark's own runner, spec and seed; no controller overrides), each labelled with time, speed,
-route command and position. Made for trial W's departures from the road in a left turn:
+route command and position. Made for trial W's departures from the road in a left turn; the runner renders the
+checkpoint's own camera (110 deg here), so main's code redraws the grid pixel for pixel:
 
-    PYTHONPATH=/tmp/wtW .venv/bin/python docs/results/cpu-session31/offroad_frames.py runs/s31/daggerW/model.pt 0 10 53.3 \
-        docs/results/cpu-session31/offroad_W_s0_r10.jpg    # run with cwd = the trial's worktree (its cpu camera)
+    PYTHONPATH=. .venv/bin/python docs/results/cpu-session31/offroad_frames.py \
+        docs/results/cpu-session31/daggerW/model.pt 0 10 53.3 offroad_W_s0_r10.png
 """
 import json, sys, numpy as np, cv2
 from pathlib import Path
