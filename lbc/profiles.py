@@ -51,6 +51,11 @@ class NetConfig:
     # field keep it. A cpu chain with "ego" fit its teacher better offline but drove 26 / 50 against 28-29, so the
     # profiles keep "mount" (docs/RESULTS.md, session 26)
     projection_offset_from: str = "mount"
+    # camera net only: output size of a linear head on the backbone's features (pooled to ``FEATURE_GRID``) that
+    # training fits to the frozen teacher's backbone features of the same frame (``TrainConfig.feature_weight``; our
+    # addition, the feature loss of Roach, Zhang et al. 2021); 0 = none, the paper's net. It must equal the teacher's
+    # flattened backbone output (its width * 8 * (BEV crop / 32) ** 2); driving never reads it
+    feature_head: int = 0
 
 
 @dataclass(frozen=True)
@@ -111,6 +116,10 @@ class TrainConfig:
     # the closed loop's success, the overall error less; a 5th DAgger iteration of the shipped student with 2 left the
     # road once in 50 episodes (32 / 50 against 31; docs/RESULTS.md, session 18), no profile uses it yet
     lateral_weight: float = 1.0
+    # camera stages: weight of the feature loss (the mean squared error between the camera net's ``feature_head`` and
+    # the teacher's backbone features of the frame's view, divided by their mean square) added to the waypoint L1;
+    # 0 = the paper's waypoint loss alone. Validation reports the waypoint L1 alone
+    feature_weight: float = 0.0
     # the stage publishes the uniform average of its weights (and batch-norm statistics) after every step of its last
     # ``average_last_epochs`` epochs (0 = its last weights, as the paper's code; our addition). On two trainings of the
     # cpu teacher, 1 drove 59 / 75 against their own weights' 53 and 58 (docs/RESULTS.md, session 22): within the

@@ -18,6 +18,7 @@ from lbc.errors import LbcError
 from lbc.profiles import NetConfig
 
 _BLOCKS = {"resnet18": (2, 2, 2, 2), "resnet34": (3, 4, 6, 3)}
+FEATURE_GRID = (3, 6)  # rows, columns the camera net's backbone features are pooled to for its feature head
 
 
 class ResNetBackbone(nn.Module):
@@ -99,14 +100,22 @@ class WaypointNet(nn.Module):
         self.heads = nn.ModuleList(
             nn.Sequential(nn.BatchNorm2d(widths[-1]), nn.Conv2d(widths[-1], cfg.n_waypoints, 1))
             for _ in range(cfg.n_commands))
+        self.feature_head = None if not cfg.feature_head else nn.Sequential(
+            nn.AdaptiveAvgPool2d(FEATURE_GRID), nn.Flatten(),
+            nn.Linear(self.backbone.out_channels * FEATURE_GRID[0] * FEATURE_GRID[1], cfg.feature_head))
 
-    def forward(self, image: torch.Tensor, speed_mps: torch.Tensor) -> torch.Tensor:
-        f = self.backbone(image)
+    def forward_with_features(self, image: torch.Tensor, speed_mps: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """All branches' waypoints (B, C, K, 2) and the backbone's features (B, width * 8, H / 32, W / 32)."""
+        features = self.backbone(image)
         if not self.cfg.speed_input:
             speed_mps = torch.zeros_like(speed_mps)
-        s = speed_mps.reshape(-1, 1, 1, 1).to(f.dtype).expand(-1, self.cfg.speed_channels, f.shape[2], f.shape[3])
-        f = self.up(torch.cat([f, s], dim=1))
-        return torch.stack([spatial_softargmax(head(f)) for head in self.heads], dim=1)
+        s = speed_mps.reshape(-1, 1, 1, 1).to(features.dtype).expand(-1, self.cfg.speed_channels, features.shape[2],
+                                                                      features.shape[3])
+        f = self.up(torch.cat([features, s], dim=1))
+        return torch.stack([spatial_softargmax(head(f)) for head in self.heads], dim=1), features
+
+    def forward(self, image: torch.Tensor, speed_mps: torch.Tensor) -> torch.Tensor:
+        return self.forward_with_features(image, speed_mps)[0]
 
 
 def select_branch(all_branches: torch.Tensor, command: torch.Tensor) -> torch.Tensor:
@@ -121,6 +130,8 @@ class PrivilegedNet(WaypointNet):
     def __init__(self, cfg: NetConfig):
         if cfg.frames != 1:  # the BEV shows motion itself (pedestrians swept along their velocity)
             raise LbcError(f"the privileged net reads one BEV; frames must be 1, got {cfg.frames}")
+        if cfg.feature_head:
+            raise LbcError("the privileged net has no feature head (feature_head is for the camera net)")
         super().__init__(cfg)
 
 
@@ -162,6 +173,8 @@ class CameraNet(WaypointNet):
             raise LbcError(f"{str(path)!r} is not a torchvision {self.cfg.backbone} state dict "
                            f"({len(missing)} backbone tensors missing)")
 
-    def forward(self, image: torch.Tensor, speed_mps: torch.Tensor) -> torch.Tensor:
-        """``image``: (B, 3 * frames, H, W) float in [0, 1], the current image first."""
-        return super().forward((image - self.mean) / self.std, speed_mps)
+    def forward_with_features(self, image: torch.Tensor, speed_mps: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """``image``: (B, 3 * frames, H, W) float in [0, 1], the current image first; waypoints and the feature head's
+        output (B, ``feature_head``), or the backbone's features where the net has no head."""
+        waypoints, features = super().forward_with_features((image - self.mean) / self.std, speed_mps)
+        return waypoints, features if self.feature_head is None else self.feature_head(features)

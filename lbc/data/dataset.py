@@ -206,6 +206,7 @@ class DrivingFrames(Dataset):
         self.side_view_share = side_view_share
         self.index = FrameIndex(episodes, need_future, thin_waits)
         self.teacher_labels: Sequence[np.ndarray] | None = None
+        self.teacher_features: Sequence[np.ndarray] | None = None  # alike: the teacher's features, ``teacher_features``
         self.seed = seed
         self.epoch = 0
 
@@ -231,6 +232,8 @@ class DrivingFrames(Dataset):
             out["bev"] = torch.from_numpy(view_bev_input(ep.bev(t), m, self.profile))
         if self.teacher_labels is not None:
             out["teacher"] = torch.from_numpy(self.teacher_labels[e][t, int(side)])
+        if self.teacher_features is not None:
+            out["teacher_features"] = torch.from_numpy(self.teacher_features[e][t, int(side)].astype(np.float32))
         if self.use_rgb:
             net = self.profile.camera_net
             # a side view has no earlier views of its own pose: its stack repeats it (a still scene)

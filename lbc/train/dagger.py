@@ -32,9 +32,9 @@ from lbc.profiles import DaggerConfig, Profile, TrainConfig
 from lbc.sensors.weather import TRAIN_WEATHERS
 from lbc.train.common import (build_net, fit, group_share_weights, load_init, model_payload, pick_device,
                               prepare_out, save_checkpoint, seed_everything, tensorboard)
-from lbc.train.distill import CameraLoss, load_teacher
+from lbc.train.distill import CameraLoss, check_feature_head, load_teacher, mean_square
 from lbc.train.privileged import mean_loss
-from lbc.train.teacher_labels import LABELS_FILE, label_frames, labels_key, load_labels, save_labels
+from lbc.train.teacher_labels import FEATURES_FILE, LABELS_FILE, label_frames, labels_key, load_labels, save_labels
 
 
 def student_share(iteration: int) -> float:
@@ -202,6 +202,7 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
     if cfg.mixing not in MIXING or cfg.student_segment_s <= 0:
         raise LbcError(f"dagger mixing must be one of {', '.join(MIXING)} with student_segment_s > 0; got "
                        f"{cfg.mixing!r}, {cfg.student_segment_s}")
+    check_feature_head(profile)
     config = {"stage": "dagger", "profile": profile.to_dict(), "data": str(data), "teacher": str(teacher_path),
               "init": str(init), "town": town, "seed": seed}
     out = Path(out)
@@ -223,11 +224,13 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
     buffer = out / "buffer"
     teacher = PrivilegedAgent(teacher_net, profile)
     student = CameraAgent(student_net, profile)
-    loss_fn = CameraLoss(profile, teacher_net, "all", train_cfg.speed_dropout, train_cfg.lateral_weight)
     # the teacher's labels by episode folder name (lbc.train.teacher_labels): the expert's as saved by this run or
-    # by the distillation of ``init``, the buffer's computed as its episodes come
+    # by the distillation of ``init``, the buffer's computed as its episodes come; its features alike (feature loss)
     key = labels_key(teacher_path, data, profile)
     labels = load_labels(out / LABELS_FILE, key) or load_labels(Path(init).parent / LABELS_FILE, key)
+    features = None if not train_cfg.feature_weight else (
+        load_labels(out / FEATURES_FILE, key) or load_labels(Path(init).parent / FEATURES_FILE, key))
+    feature_scale = 1.0
     log = tensorboard(out)
     for it in range(start_it, cfg.iterations):
         remove_partial_episodes(buffer / "episodes")
@@ -250,9 +253,16 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
         # the frozen teacher labels each frame and view once (the expert's at the first iteration this run)
         ds.teacher_labels, computed = label_frames(teacher_net, episodes, pairs, profile,
                                                    side_views=train_cfg.side_view_share > 0, known=labels,
-                                                   workers=workers, progress=progress)
+                                                   workers=workers, progress=progress, features=features)
         if it == start_it and computed:  # the expert's labels, for a resume (a buffer episode redone keeps its name)
             save_labels(out / LABELS_FILE, {ep.path.name: labels[ep.path.name] for ep in expert}, key)
+            if features is not None:
+                save_labels(out / FEATURES_FILE, {ep.path.name: features[ep.path.name] for ep in expert}, key)
+        if features is not None:
+            ds.teacher_features = [features[ep.path.name] for ep in episodes]
+            feature_scale = mean_square(ds.teacher_features[:len(expert)])  # the expert's, as in distillation
+        loss_fn = CameraLoss(profile, teacher_net, "all", train_cfg.speed_dropout, train_cfg.lateral_weight,
+                             train_cfg.feature_weight, feature_scale)
         weights = losses.weights(episodes, pairs)
         frame_weights = flagged_frame_weights(ds, train_cfg)  # the profile's frame weights, times the loss's
         if frame_weights is not None:

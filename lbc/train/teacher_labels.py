@@ -31,6 +31,7 @@ from lbc.train.common import to_device
 OWN_VIEW, SIDE_VIEW = 0, 1
 LABEL_BATCH = 128
 LABELS_FILE = "teacher_labels.npz"
+FEATURES_FILE = "teacher_features.npz"  # the teacher's backbone features of the same views (``feature_weight``)
 LABELS_FORMAT = 1  # raise when the teacher's input (lbc.data.dataset.view_bev_input) changes
 _KEY = "__key__"
 
@@ -77,31 +78,50 @@ class _TeacherInputs(Dataset):
                 "speed": torch.tensor(float(ep["speed_mps"][t]))}
 
 
+def teacher_feature_size(profile: Profile) -> int:
+    """Length of the teacher's flattened backbone features for one BEV crop (what a camera feature head fits)."""
+    side = -(-profile.bev_crop_px // 32)  # the backbone's stride
+    return profile.privileged_net.width * 8 * side * side
+
+
+def _per_episode(known: dict[str, np.ndarray], episodes: Sequence[Episode], shape: tuple[int, ...],
+                 dtype: type) -> list[np.ndarray]:
+    """Per episode the array ``known`` holds for it (one of ``len(ep)`` rows), else a new one of NaN (kept there);
+    ``known`` loses the episodes not in ``episodes`` (e.g. buffer episodes deleted since)."""
+    arrays = []
+    for ep in episodes:
+        arr = known.get(ep.path.name)
+        if arr is None or len(arr) != len(ep):
+            arr = known[ep.path.name] = np.full((len(ep), *shape), np.nan, dtype)
+        arrays.append(arr)
+    for name in set(known) - {ep.path.name for ep in episodes}:
+        del known[name]
+    return arrays
+
+
 def label_frames(teacher: torch.nn.Module, episodes: Sequence[Episode], pairs: np.ndarray, profile: Profile, *,
                  side_views: bool, known: dict[str, np.ndarray] | None = None, workers: int = 1,
-                 progress: bool = True) -> tuple[list[np.ndarray], int]:
+                 progress: bool = True, features: dict[str, np.ndarray] | None = None) -> tuple[list[np.ndarray], int]:
     """Per episode, an array (n_frames, 2, C, K, 2) float32 of the teacher's crop-frame waypoints on all branches,
     ``[:, OWN_VIEW]`` from the frame's pose and ``[:, SIDE_VIEW]`` from its side view's (with ``side_views`` and
     where the episode has them), for every (episode, frame) row of ``pairs``; NaN elsewhere. ``known`` (episode
     folder name -> array) holds labels computed before: only what it lacks is computed; it is updated to hold
-    the labels of ``episodes`` alone. Returns the labels and how many views were computed."""
+    the labels of ``episodes`` alone. ``features`` (episode folder name -> array, given to ask for them) is filled
+    alike with the teacher's flattened backbone features, (n_frames, 2, ``teacher_feature_size``) float16.
+    Returns the labels and how many views were computed."""
     from tqdm import tqdm
 
     known = {} if known is None else known
     device = next(teacher.parameters()).device
     n_cmd, n_wp = profile.privileged_net.n_commands, profile.privileged_net.n_waypoints
-    labels = []
-    for ep in episodes:
-        arr = known.get(ep.path.name)
-        if arr is None or len(arr) != len(ep):
-            arr = known[ep.path.name] = np.full((len(ep), 2, n_cmd, n_wp, 2), np.nan, np.float32)
-        labels.append(arr)
-    for name in set(known) - {ep.path.name for ep in episodes}:  # e.g. buffer episodes deleted since
-        del known[name]
+    labels = _per_episode(known, episodes, (2, n_cmd, n_wp, 2), np.float32)
+    feats = None if features is None else _per_episode(features, episodes, (2, teacher_feature_size(profile)),
+                                                       np.float16)
     todo = []
     for e, t in np.asarray(pairs, np.int64).reshape(-1, 2):
         views = (OWN_VIEW, SIDE_VIEW) if side_views and episodes[e].has_side_views else (OWN_VIEW,)
-        todo += [(e, t, v) for v in views if np.isnan(labels[e][t, v, 0, 0, 0])]
+        todo += [(e, t, v) for v in views
+                 if np.isnan(labels[e][t, v, 0, 0, 0]) or (feats is not None and np.isnan(feats[e][t, v, 0]))]
     if not todo:
         return labels, 0
     items = np.asarray(todo, np.int64)
@@ -112,9 +132,12 @@ def label_frames(teacher: torch.nn.Module, episodes: Sequence[Episode], pairs: n
     with torch.no_grad(), tqdm(total=len(items), disable=not progress, desc="teacher labels", unit="view") as bar:
         for batch in loader:
             batch = to_device(batch, device)
-            out = teacher(batch["bev"], batch["speed"]).float().cpu().numpy()
-            for (e, t, v), y in zip(items[done:done + len(out)], out):
+            out, f = teacher.forward_with_features(batch["bev"], batch["speed"])
+            out, f = out.float().cpu().numpy(), f.flatten(1).float().cpu().numpy()
+            for (e, t, v), y, y_f in zip(items[done:done + len(out)], out, f):
                 labels[e][t, v] = y
+                if feats is not None:
+                    feats[e][t, v] = y_f
             done += len(out)
             bar.update(len(out))
     return labels, len(items)

@@ -405,3 +405,48 @@ def test_segment_mixing_hands_the_wheel_over_in_turns(chain, tmp_path):
     assert 0 < by_student.sum() <= stats["student_steps"] < stats["frames"] + 5 * stats["episodes"]
     turns = np.flatnonzero(np.diff(by_student.astype(int))) + 1
     assert len(turns) >= 1 and by_student.sum() / (len(turns) / 2 + 1) > 4  # stretches of ~15 frames, not 1-2
+
+
+def test_camera_stages_fit_the_teachers_features_when_asked(chain, tmp_path, monkeypatch):
+    """With ``feature_weight`` the camera net's feature head is fitted to the teacher's backbone features of each
+    drawn view: distillation and DAgger label them once (saved beside the labels), the training draws carry them, the
+    loss adds the term, and validation stays the waypoint L1."""
+    import lbc.train.distill as distill_module
+    from lbc.train.distill import CameraLoss
+    from lbc.train.teacher_labels import FEATURES_FILE, labels_key, load_labels, teacher_feature_size
+
+    size = teacher_feature_size(SMOKE)
+    profile = dataclasses.replace(SMOKE, camera_net=dataclasses.replace(SMOKE.camera_net, feature_head=size),
+                                  distill=dataclasses.replace(SMOKE.distill, feature_weight=0.5))
+    teacher = chain["root"] / "priv" / "model.pt"
+    seen = []
+    real_call = CameraLoss.__call__
+
+    def spy(self, student, batch, image_space, train=False):
+        loss = real_call(self, student, batch, image_space, train)
+        if "teacher_features" in batch:
+            self_w, self.feature_weight = self.feature_weight, 0.0
+            without = real_call(self, student, batch, image_space, train)
+            self.feature_weight = self_w
+            seen.append((batch["teacher_features"].shape, float((loss - without).detach().abs().min()), self.feature_scale))
+        return loss
+
+    monkeypatch.setattr(distill_module.CameraLoss, "__call__", spy)
+    train_camera(profile, chain["data"], tmp_path / "distill", teacher_path=teacher, workers=0, progress=False)
+    result = train_dagger(profile, chain["data"], tmp_path / "dagger", teacher_path=teacher,
+                          init=tmp_path / "distill" / "model.pt", town="town02", workers=0, progress=False)
+    assert seen and all(shape[1] == size and gap > 0 and scale > 0 for shape, gap, scale in seen)
+    key = labels_key(teacher, chain["data"], profile)
+    features = load_labels(tmp_path / "distill" / FEATURES_FILE, key)
+    assert features and all(arr.shape[1:] == (2, size) and not np.isnan(arr[..., 0]).all()
+                            for arr in features.values())
+    assert (tmp_path / "dagger" / FEATURES_FILE).exists() and np.isfinite(result["history"][0]["val_loss"])
+    payload = load_checkpoint(tmp_path / "dagger" / "model.pt", "camera")
+    assert payload["net"]["feature_head"] == size
+
+
+def test_a_feature_loss_without_its_head_is_one_clear_error(chain, tmp_path):
+    profile = dataclasses.replace(SMOKE, distill=dataclasses.replace(SMOKE.distill, feature_weight=0.5))
+    with pytest.raises(LbcError, match="feature_head"):
+        train_camera(profile, chain["data"], tmp_path / "distill", teacher_path=chain["root"] / "priv" / "model.pt",
+                     workers=0, progress=False)
