@@ -133,3 +133,19 @@ def test_imagenet_filters_are_shared_by_stacked_frames(tmp_path):
     net = CameraNet(cfg, imagenet_weights=path)
     w = torch.load(path, weights_only=True)["conv1.weight"]
     assert torch.allclose(net.backbone.body[0].weight, torch.cat([w, w], dim=1) / 2)
+
+
+def test_a_camera_net_with_a_feature_head_drives_as_one_without():
+    p = PROFILES["cpu"]
+    torch.manual_seed(0)
+    plain = CameraNet(p.camera_net).eval()
+    torch.manual_seed(0)
+    headed = CameraNet(dataclasses.replace(p.camera_net, feature_head=1152)).eval()
+    rgb, speed = torch.rand(2, 3, p.camera.height_px, p.camera.width_px), torch.tensor([0.0, 4.0])
+    waypoints, features = headed.forward_with_features(rgb, speed)
+    assert features.shape == (2, 1152)
+    assert torch.equal(headed(rgb, speed), waypoints)
+    assert torch.equal(plain(rgb, speed), waypoints)  # the head is built last: the same draws for the rest
+    assert plain.forward_with_features(rgb, speed)[1].shape == (2, plain.backbone.out_channels, 3, 6)
+    with pytest.raises(LbcError, match="feature head"):
+        PrivilegedNet(dataclasses.replace(p.privileged_net, feature_head=1152))

@@ -5,7 +5,7 @@ import torch
 
 from lbc.errors import LbcError
 from lbc.profiles import get_profile
-from lbc.train.distill import CameraLoss
+from lbc.train.distill import CameraLoss, feature_loss, mean_square
 
 SMOKE = get_profile("smoke")
 
@@ -37,6 +37,9 @@ class _FixedStudent(torch.nn.Module):
     def forward(self, rgb, speed):
         return self.image_norm[None, None].expand(len(rgb), 4, -1, -1)
 
+    def forward_with_features(self, rgb, speed):
+        return self.forward(rgb, speed), torch.zeros(len(rgb), 3)
+
 
 def test_lateral_weight_scales_the_cross_track_error_only():
     from lbc.agents.projection import GroundProjection
@@ -54,3 +57,32 @@ def test_lateral_weight_scales_the_cross_track_error_only():
     assert losses["along"][1] == pytest.approx(losses["along"][0], rel=1e-3)
     with pytest.raises(LbcError, match="lateral_weight"):
         CameraLoss(SMOKE, None, "taken", lateral_weight=0.0)
+
+
+def test_the_feature_loss_is_relative_to_the_teachers_mean_square_and_skips_unlabelled_rows():
+    import numpy as np
+
+    arr = np.full((4, 2, 3), np.nan, np.float16)
+    arr[0, 0], arr[2, 1] = (1.0, 2.0, 2.0), (0.0, 0.0, 3.0)  # two labelled views, the rest never labelled
+    scale = mean_square([arr])
+    assert scale == pytest.approx((1 + 4 + 4 + 9) / 6)
+    target = torch.tensor([[1.0, 2.0, 2.0], [0.0, 0.0, 3.0]])
+    assert torch.equal(feature_loss(target, target, scale), torch.zeros(2))
+    assert feature_loss(torch.zeros(2, 3), target, scale).mean().item() == pytest.approx(1.0)  # zeros: 1 on average
+    with pytest.raises(LbcError, match="features"):
+        mean_square([np.full((2, 2, 3), np.nan, np.float16)])
+
+
+def test_the_feature_term_adds_to_the_training_loss_only_where_the_draws_carry_features():
+    from lbc.agents.projection import GroundProjection
+
+    proj = GroundProjection.for_net(SMOKE.camera, SMOKE.camera_net)
+    truth_ego = torch.tensor([[4.0, 0.0], [6.0, 0.0], [8.0, 0.0], [10.0, 0.0], [12.0, 0.0]])
+    student = _FixedStudent(proj.ego_to_image_norm(truth_ego))  # features all zero
+    batch = {"rgb": torch.zeros(1, 3, 2, 2), "speed": torch.ones(1), "command": torch.tensor([4]),
+             "target_ego": truth_ego[None]}
+    with_features = {**batch, "teacher_features": torch.full((1, 3), 2.0)}
+    plain = CameraLoss(SMOKE, None, "taken")(student, with_features, image_space=False).item()
+    weighted = CameraLoss(SMOKE, None, "taken", feature_weight=0.5, feature_scale=2.0)
+    assert weighted(student, with_features, image_space=False).item() == pytest.approx(plain + 0.5 * 4.0 / 2.0)
+    assert weighted(student, batch, image_space=False).item() == pytest.approx(plain)  # validation: none carried
