@@ -54,7 +54,8 @@ class NetConfig:
     # camera net only: output size of a linear head on the backbone's features (pooled to ``FEATURE_GRID``) that
     # training fits to the frozen teacher's backbone features of the same frame (``TrainConfig.feature_weight``; our
     # addition, the feature loss of Roach, Zhang et al. 2021); 0 = none, the paper's net. It must equal the teacher's
-    # flattened backbone output (its width * 8 * (BEV crop / 32) ** 2); driving never reads it
+    # flattened backbone output (its width * 8 * (BEV crop / 32) ** 2), or 2 * 12 * 12 for ``feature_target``
+    # "bev_agents"; driving never reads it
     feature_head: int = 0
 
 
@@ -120,6 +121,10 @@ class TrainConfig:
     # the teacher's backbone features of the frame's view, divided by their mean square) added to the waypoint L1;
     # 0 = the paper's waypoint loss alone. Validation reports the waypoint L1 alone
     feature_weight: float = 0.0
+    # what the feature head fits: "teacher" = the teacher's flattened backbone features (the feature loss above),
+    # "bev_agents" = where the view's BEV has vehicles and pedestrians, max-pooled to a 12 x 12 grid (an auxiliary
+    # task: the camera net says where the agents stand on the ground around it)
+    feature_target: str = "teacher"
     # the stage publishes the uniform average of its weights (and batch-norm statistics) after every step of its last
     # ``average_last_epochs`` epochs (0 = its last weights, as the paper's code; our addition). On two trainings of the
     # cpu teacher, 1 drove 59 / 75 against their own weights' 53 and 58 (docs/RESULTS.md, session 22): within the

@@ -34,7 +34,8 @@ from lbc.train.common import (build_net, fit, group_share_weights, load_init, mo
                               prepare_out, save_checkpoint, seed_everything, tensorboard)
 from lbc.train.distill import CameraLoss, check_feature_head, load_teacher, mean_square
 from lbc.train.privileged import mean_loss
-from lbc.train.teacher_labels import FEATURES_FILE, LABELS_FILE, label_frames, labels_key, load_labels, save_labels
+from lbc.train.teacher_labels import (FEATURES_FILE, LABELS_FILE, features_key, label_frames, labels_key, load_labels,
+                                      save_labels)
 
 
 def student_share(iteration: int) -> float:
@@ -228,8 +229,9 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
     # by the distillation of ``init``, the buffer's computed as its episodes come; its features alike (feature loss)
     key = labels_key(teacher_path, data, profile)
     labels = load_labels(out / LABELS_FILE, key) or load_labels(Path(init).parent / LABELS_FILE, key)
+    features_id = features_key(teacher_path, data, profile)
     features = None if not train_cfg.feature_weight else (
-        load_labels(out / FEATURES_FILE, key) or load_labels(Path(init).parent / FEATURES_FILE, key))
+        load_labels(out / FEATURES_FILE, features_id) or load_labels(Path(init).parent / FEATURES_FILE, features_id))
     feature_scale = 1.0
     log = tensorboard(out)
     for it in range(start_it, cfg.iterations):
@@ -257,7 +259,7 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
         if it == start_it and computed:  # the expert's labels, for a resume (a buffer episode redone keeps its name)
             save_labels(out / LABELS_FILE, {ep.path.name: labels[ep.path.name] for ep in expert}, key)
             if features is not None:
-                save_labels(out / FEATURES_FILE, {ep.path.name: features[ep.path.name] for ep in expert}, key)
+                save_labels(out / FEATURES_FILE, {ep.path.name: features[ep.path.name] for ep in expert}, features_id)
         if features is not None:
             ds.teacher_features = [features[ep.path.name] for ep in episodes]
             feature_scale = mean_square(ds.teacher_features[:len(expert)])  # the expert's, as in distillation

@@ -21,8 +21,8 @@ from lbc.train.common import (build_net, fit, load_checkpoint, load_init, model_
                               to_train_layout)
 from lbc.train.privileged import mean_loss
 from lbc.train.losses import waypoint_l1
-from lbc.train.teacher_labels import (FEATURES_FILE, LABELS_FILE, label_frames, labels_key, load_labels, save_labels,
-                                      teacher_feature_size)
+from lbc.train.teacher_labels import (FEATURE_TARGETS, FEATURES_FILE, LABELS_FILE, feature_size, features_key,
+                                      label_frames, labels_key, load_labels, save_labels)
 
 BRANCH_MODES = ("all", "taken")
 
@@ -105,12 +105,13 @@ def mean_square(features: Sequence[np.ndarray]) -> float:
 
 def check_feature_head(profile: Profile) -> None:
     """One clear error where the profile's feature loss and the camera net's feature head do not fit together."""
-    cfg, size = profile.distill, teacher_feature_size(profile)
+    cfg = profile.distill
     if cfg.feature_weight < 0:
         raise LbcError(f"feature_weight must not be negative, got {cfg.feature_weight}")
-    if cfg.feature_weight and profile.camera_net.feature_head != size:
-        raise LbcError(f"feature_weight {cfg.feature_weight} needs the camera net's feature_head = {size} (the "
-                       f"teacher's backbone features), this profile has {profile.camera_net.feature_head}")
+    choose("feature_target", cfg.feature_target, FEATURE_TARGETS)
+    if cfg.feature_weight and profile.camera_net.feature_head != (size := feature_size(profile)):
+        raise LbcError(f"feature_weight {cfg.feature_weight} needs the camera net's feature_head = {size} (the size "
+                       f"of feature_target {cfg.feature_target!r}), this profile has {profile.camera_net.feature_head}")
 
 
 def train_camera(profile: Profile, data: Path, out: Path, *, teacher_path: Path | None, branches: str = "all",
@@ -140,14 +141,15 @@ def train_camera(profile: Profile, data: Path, out: Path, *, teacher_path: Path 
     if teacher is not None:  # the frozen teacher labels each training frame and view once (kept for a resume, DAgger)
         key, labels_path = labels_key(teacher_path, data, profile), Path(out) / LABELS_FILE
         known = load_labels(labels_path, key)
-        features = load_labels(Path(out) / FEATURES_FILE, key) if cfg.feature_weight else None
+        features_id = features_key(teacher_path, data, profile)
+        features = load_labels(Path(out) / FEATURES_FILE, features_id) if cfg.feature_weight else None
         train_ds.teacher_labels, computed = label_frames(teacher, train_eps, train_ds.index.pairs, profile,
                                                          side_views=cfg.side_view_share > 0, known=known,
                                                          workers=workers, progress=progress, features=features)
         if computed:
             save_labels(labels_path, known, key)
             if features is not None:
-                save_labels(Path(out) / FEATURES_FILE, features, key)
+                save_labels(Path(out) / FEATURES_FILE, features, features_id)
         if features is not None:
             train_ds.teacher_features = [features[ep.path.name] for ep in train_eps]
             feature_scale = mean_square(train_ds.teacher_features)

@@ -20,18 +20,20 @@ from typing import Sequence
 
 import numpy as np
 import torch
+import torch.nn.functional as F
 from torch.utils.data import DataLoader, Dataset
 
 from lbc.data.dataset import side_view_transform, view_bev_input
 from lbc.data.episodes import Episode
 from lbc.fileio import atomic_path
 from lbc.profiles import Profile
+from lbc.sensors.bev import PEDESTRIAN, VEHICLE
 from lbc.train.common import to_device
 
 OWN_VIEW, SIDE_VIEW = 0, 1
 LABEL_BATCH = 128
 LABELS_FILE = "teacher_labels.npz"
-FEATURES_FILE = "teacher_features.npz"  # the teacher's backbone features of the same views (``feature_weight``)
+FEATURES_FILE = "teacher_features.npz"  # the feature targets of the same views (``feature_weight``)
 LABELS_FORMAT = 1  # raise when the teacher's input (lbc.data.dataset.view_bev_input) changes
 _KEY = "__key__"
 
@@ -78,10 +80,31 @@ class _TeacherInputs(Dataset):
                 "speed": torch.tensor(float(ep["speed_mps"][t]))}
 
 
-def teacher_feature_size(profile: Profile) -> int:
-    """Length of the teacher's flattened backbone features for one BEV crop (what a camera feature head fits)."""
+FEATURE_TARGETS = ("teacher", "bev_agents")
+AGENT_GRID = 12  # cells per side of the "bev_agents" target's grid over the BEV crop
+AGENT_CHANNELS = (VEHICLE, PEDESTRIAN)
+
+
+def feature_size(profile: Profile) -> int:
+    """Length of the feature target of one view (what a camera feature head fits): the teacher's flattened backbone
+    features for one BEV crop, or the agent grid's cells."""
+    if profile.distill.feature_target == "bev_agents":
+        return len(AGENT_CHANNELS) * AGENT_GRID ** 2
     side = -(-profile.bev_crop_px // 32)  # the backbone's stride
     return profile.privileged_net.width * 8 * side * side
+
+
+def features_key(teacher_path: Path, data: Path, profile: Profile) -> dict[str, str | int]:
+    """What saved feature targets must have been computed from to be reused: the labels' key and the target's kind."""
+    return {**labels_key(teacher_path, data, profile), "feature_target": profile.distill.feature_target}
+
+
+def feature_targets(profile: Profile, bev: torch.Tensor, backbone_features: torch.Tensor) -> torch.Tensor:
+    """(B, ``feature_size``) targets of a batch of views: the teacher's backbone features, or the teacher input's
+    vehicle and pedestrian channels (occupancy shares of its pixels) max-pooled to ``AGENT_GRID`` cells a side."""
+    if profile.distill.feature_target == "bev_agents":
+        return F.adaptive_max_pool2d(bev[:, list(AGENT_CHANNELS)].float(), AGENT_GRID).flatten(1)
+    return backbone_features.flatten(1)
 
 
 def _per_episode(known: dict[str, np.ndarray], episodes: Sequence[Episode], shape: tuple[int, ...],
@@ -115,7 +138,7 @@ def label_frames(teacher: torch.nn.Module, episodes: Sequence[Episode], pairs: n
     device = next(teacher.parameters()).device
     n_cmd, n_wp = profile.privileged_net.n_commands, profile.privileged_net.n_waypoints
     labels = _per_episode(known, episodes, (2, n_cmd, n_wp, 2), np.float32)
-    feats = None if features is None else _per_episode(features, episodes, (2, teacher_feature_size(profile)),
+    feats = None if features is None else _per_episode(features, episodes, (2, feature_size(profile)),
                                                        np.float16)
     todo = []
     for e, t in np.asarray(pairs, np.int64).reshape(-1, 2):
@@ -133,7 +156,7 @@ def label_frames(teacher: torch.nn.Module, episodes: Sequence[Episode], pairs: n
         for batch in loader:
             batch = to_device(batch, device)
             out, f = teacher.forward_with_features(batch["bev"], batch["speed"])
-            out, f = out.float().cpu().numpy(), f.flatten(1).float().cpu().numpy()
+            out, f = out.float().cpu().numpy(), feature_targets(profile, batch["bev"], f).float().cpu().numpy()
             for (e, t, v), y, y_f in zip(items[done:done + len(out)], out, f):
                 labels[e][t, v] = y
                 if feats is not None:

@@ -407,17 +407,20 @@ def test_segment_mixing_hands_the_wheel_over_in_turns(chain, tmp_path):
     assert len(turns) >= 1 and by_student.sum() / (len(turns) / 2 + 1) > 4  # stretches of ~15 frames, not 1-2
 
 
-def test_camera_stages_fit_the_teachers_features_when_asked(chain, tmp_path, monkeypatch):
-    """With ``feature_weight`` the camera net's feature head is fitted to the teacher's backbone features of each
-    drawn view: distillation and DAgger label them once (saved beside the labels), the training draws carry them, the
-    loss adds the term, and validation stays the waypoint L1."""
+@pytest.mark.parametrize("target", ["teacher", "bev_agents"])
+def test_camera_stages_fit_the_feature_targets_when_asked(chain, tmp_path, monkeypatch, target):
+    """With ``feature_weight`` the camera net's feature head is fitted to each drawn view's feature target (the
+    teacher's backbone features, or the BEV's agent grid): distillation and DAgger compute them once (saved beside the
+    labels), the training draws carry them, the loss adds the term, and validation stays the waypoint L1."""
     import lbc.train.distill as distill_module
     from lbc.train.distill import CameraLoss
-    from lbc.train.teacher_labels import FEATURES_FILE, labels_key, load_labels, teacher_feature_size
+    from lbc.train.teacher_labels import FEATURES_FILE, feature_size, features_key, load_labels
 
-    size = teacher_feature_size(SMOKE)
-    profile = dataclasses.replace(SMOKE, camera_net=dataclasses.replace(SMOKE.camera_net, feature_head=size),
-                                  distill=dataclasses.replace(SMOKE.distill, feature_weight=0.5))
+    profile = dataclasses.replace(SMOKE, distill=dataclasses.replace(SMOKE.distill, feature_weight=0.5,
+                                                                     feature_target=target))
+    size = feature_size(profile)
+    assert size == (2 * 12 * 12 if target == "bev_agents" else 8 * 8 * 2 * 2)
+    profile = dataclasses.replace(profile, camera_net=dataclasses.replace(SMOKE.camera_net, feature_head=size))
     teacher = chain["root"] / "priv" / "model.pt"
     seen = []
     real_call = CameraLoss.__call__
@@ -436,7 +439,7 @@ def test_camera_stages_fit_the_teachers_features_when_asked(chain, tmp_path, mon
     result = train_dagger(profile, chain["data"], tmp_path / "dagger", teacher_path=teacher,
                           init=tmp_path / "distill" / "model.pt", town="town02", workers=0, progress=False)
     assert seen and all(shape[1] == size and gap > 0 and scale > 0 for shape, gap, scale in seen)
-    key = labels_key(teacher, chain["data"], profile)
+    key = features_key(teacher, chain["data"], profile)
     features = load_labels(tmp_path / "distill" / FEATURES_FILE, key)
     assert features and all(arr.shape[1:] == (2, size) and not np.isnan(arr[..., 0]).all()
                             for arr in features.values())
@@ -445,8 +448,11 @@ def test_camera_stages_fit_the_teachers_features_when_asked(chain, tmp_path, mon
     assert payload["net"]["feature_head"] == size
 
 
-def test_a_feature_loss_without_its_head_is_one_clear_error(chain, tmp_path):
+def test_a_feature_loss_without_its_head_or_of_an_unknown_target_is_one_clear_error(chain, tmp_path):
+    teacher = chain["root"] / "priv" / "model.pt"
     profile = dataclasses.replace(SMOKE, distill=dataclasses.replace(SMOKE.distill, feature_weight=0.5))
     with pytest.raises(LbcError, match="feature_head"):
-        train_camera(profile, chain["data"], tmp_path / "distill", teacher_path=chain["root"] / "priv" / "model.pt",
-                     workers=0, progress=False)
+        train_camera(profile, chain["data"], tmp_path / "distill", teacher_path=teacher, workers=0, progress=False)
+    profile = dataclasses.replace(SMOKE, distill=dataclasses.replace(SMOKE.distill, feature_target="lanes"))
+    with pytest.raises(LbcError, match="feature_target"):
+        train_camera(profile, chain["data"], tmp_path / "distill2", teacher_path=teacher, workers=0, progress=False)
