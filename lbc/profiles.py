@@ -55,7 +55,8 @@ class NetConfig:
     # training fits to the frozen teacher's backbone features of the same frame (``TrainConfig.feature_weight``; our
     # addition, the feature loss of Roach, Zhang et al. 2021); 0 = none, the paper's net. It must equal the teacher's
     # flattened backbone output (its width * 8 * (BEV crop / 32) ** 2), or 2 * 12 * 12 for ``feature_target``
-    # "bev_agents"; driving never reads it
+    # "bev_agents"; driving never reads it. No profile has one: on the cpu chain neither target drove better than the
+    # waypoints alone (docs/RESULTS.md, session 32)
     feature_head: int = 0
 
 
@@ -119,7 +120,9 @@ class TrainConfig:
     lateral_weight: float = 1.0
     # camera stages: weight of the feature loss (the mean squared error between the camera net's ``feature_head`` and
     # the teacher's backbone features of the frame's view, divided by their mean square) added to the waypoint L1;
-    # 0 = the paper's waypoint loss alone. Validation reports the waypoint L1 alone
+    # 0 = the paper's waypoint loss alone. Validation reports the waypoint L1 alone. With 0.05 the cpu students came
+    # closer to the teacher offline (validation L1 after DAgger 0.0239 and 0.0228 against 0.0251) and drove 34 and
+    # 32 / 50 against 35 (docs/RESULTS.md, session 32)
     feature_weight: float = 0.0
     # what the feature head fits: "teacher" = the teacher's flattened backbone features (the feature loss above),
     # "bev_agents" = where the view's BEV has vehicles and pedestrians, max-pooled to a 12 x 12 grid (an auxiliary

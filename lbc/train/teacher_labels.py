@@ -130,7 +130,7 @@ def label_frames(teacher: torch.nn.Module, episodes: Sequence[Episode], pairs: n
     where the episode has them), for every (episode, frame) row of ``pairs``; NaN elsewhere. ``known`` (episode
     folder name -> array) holds labels computed before: only what it lacks is computed; it is updated to hold
     the labels of ``episodes`` alone. ``features`` (episode folder name -> array, given to ask for them) is filled
-    alike with the teacher's flattened backbone features, (n_frames, 2, ``teacher_feature_size``) float16.
+    alike with the views' feature targets (``feature_targets``), (n_frames, 2, ``feature_size``) float16.
     Returns the labels and how many views were computed."""
     from tqdm import tqdm
 
