@@ -104,9 +104,13 @@ class WaypointNet(nn.Module):
             nn.AdaptiveAvgPool2d(FEATURE_GRID), nn.Flatten(),
             nn.Linear(self.backbone.out_channels * FEATURE_GRID[0] * FEATURE_GRID[1], cfg.feature_head))
 
-    def forward_with_features(self, image: torch.Tensor, speed_mps: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    def prepare(self, x: torch.Tensor) -> torch.Tensor:
+        """The input as the backbone reads it (as given; the camera net normalises its images)."""
+        return x
+
+    def _decode(self, x: torch.Tensor, speed_mps: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """All branches' waypoints (B, C, K, 2) and the backbone's features (B, width * 8, H / 32, W / 32)."""
-        features = self.backbone(image)
+        features = self.backbone(self.prepare(x))
         if not self.cfg.speed_input:
             speed_mps = torch.zeros_like(speed_mps)
         s = speed_mps.reshape(-1, 1, 1, 1).to(features.dtype).expand(-1, self.cfg.speed_channels, features.shape[2],
@@ -114,8 +118,14 @@ class WaypointNet(nn.Module):
         f = self.up(torch.cat([features, s], dim=1))
         return torch.stack([spatial_softargmax(head(f)) for head in self.heads], dim=1), features
 
-    def forward(self, image: torch.Tensor, speed_mps: torch.Tensor) -> torch.Tensor:
-        return self.forward_with_features(image, speed_mps)[0]
+    def forward(self, x: torch.Tensor, speed_mps: torch.Tensor) -> torch.Tensor:
+        return self._decode(x, speed_mps)[0]
+
+    def forward_with_features(self, x: torch.Tensor, speed_mps: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """All branches' waypoints and the feature head's output (B, ``feature_head``), or the backbone's features
+        (B, width * 8, H / 32, W / 32) where the net has no head; ``forward`` skips the head (driving never reads it)."""
+        waypoints, features = self._decode(x, speed_mps)
+        return waypoints, features if self.feature_head is None else self.feature_head(features)
 
 
 def select_branch(all_branches: torch.Tensor, command: torch.Tensor) -> torch.Tensor:
@@ -173,8 +183,6 @@ class CameraNet(WaypointNet):
             raise LbcError(f"{str(path)!r} is not a torchvision {self.cfg.backbone} state dict "
                            f"({len(missing)} backbone tensors missing)")
 
-    def forward_with_features(self, image: torch.Tensor, speed_mps: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """``image``: (B, 3 * frames, H, W) float in [0, 1], the current image first; waypoints and the feature head's
-        output (B, ``feature_head``), or the backbone's features where the net has no head."""
-        waypoints, features = super().forward_with_features((image - self.mean) / self.std, speed_mps)
-        return waypoints, features if self.feature_head is None else self.feature_head(features)
+    def prepare(self, image: torch.Tensor) -> torch.Tensor:
+        """``image``: (B, 3 * frames, H, W) float in [0, 1], the current image first; normalised as ImageNet's."""
+        return (image - self.mean) / self.std

@@ -232,7 +232,7 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
     features_id = features_key(teacher_path, data, profile)
     features = None if not train_cfg.feature_weight else (
         load_labels(out / FEATURES_FILE, features_id) or load_labels(Path(init).parent / FEATURES_FILE, features_id))
-    feature_scale = 1.0
+    feature_scale = None  # the expert's mean square (``mean_square``), once their features are at hand
     log = tensorboard(out)
     for it in range(start_it, cfg.iterations):
         remove_partial_episodes(buffer / "episodes")
@@ -262,9 +262,10 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
                 save_labels(out / FEATURES_FILE, {ep.path.name: features[ep.path.name] for ep in expert}, features_id)
         if features is not None:
             ds.teacher_features = [features[ep.path.name] for ep in episodes]
-            feature_scale = mean_square(ds.teacher_features[:len(expert)])  # the expert's, as in distillation
+            if feature_scale is None:  # the expert's, as in distillation: the same at every iteration
+                feature_scale = mean_square(ds.teacher_features[:len(expert)])
         loss_fn = CameraLoss(profile, teacher_net, "all", train_cfg.speed_dropout, train_cfg.lateral_weight,
-                             train_cfg.feature_weight, feature_scale)
+                             train_cfg.feature_weight, feature_scale or 1.0)
         weights = losses.weights(episodes, pairs)
         frame_weights = flagged_frame_weights(ds, train_cfg)  # the profile's frame weights, times the loss's
         if frame_weights is not None:
