@@ -170,6 +170,11 @@ class DaggerConfig:
     # (per-frame mixing keeps the car rolling past them) and the teacher labels it standing there
     mixing: str = "frame"
     student_segment_s: float = 8.0
+    # ... and the frames where the expert's pedestrian guard (lbc.sim.autopilot), read on the student's own state,
+    # sees a pedestrian in the route's path ahead are labelled a stop on the commanded branch (every waypoint at
+    # the car) instead of the teacher's waypoints there, which stop 1-1.5 s before such a contact (docs/RESULTS.md,
+    # sessions 28 and 33); the other branches keep the teacher's
+    pedestrian_stop_labels: bool = False
 
 
 @dataclass(frozen=True)

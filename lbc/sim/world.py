@@ -358,6 +358,12 @@ class World:
     def speed_mps(self) -> float:
         return self._speed
 
+    def pedestrian_hazard(self) -> bool:
+        """Whether the expert's pedestrian guard (lbc.sim.autopilot) sees a pedestrian in, or about to enter, the
+        ego's path along its route now, whoever drives (DAgger's stop labels read it on the student's states)."""
+        return self.guard.hazard(self.route, self.tracker.s_m, self._speed, self._pedestrians, self.roadmap,
+                                 self._ped_waiting)
+
     def _index_signals(self) -> None:
         """Precompute where each stop line's links sit in the concatenated signal state strings."""
         lines = self.roadmap.stop_lines

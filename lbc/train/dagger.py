@@ -8,7 +8,8 @@ resampling (hard frames more often). Resumable per iteration. Our additions (``D
 rollout episodes cut to ``max_episode_frames`` (more routes per iteration), a fixed ``buffer_share``
 of the draws from the on-policy frames, ``samples_per_iteration`` draws per iteration, and
 ``rollout_routes="rare_passages"``: rollout routes aimed at the junction passages the data drove least, and
-``mixing="segment"``: the student and the teacher drive in turns rather than frame by frame.
+``mixing="segment"``: the student and the teacher drive in turns rather than frame by frame, and
+``pedestrian_stop_labels``: a stop on the commanded branch wherever the expert's pedestrian guard would hold the car.
 """
 
 from __future__ import annotations
@@ -23,6 +24,7 @@ import numpy as np
 import torch
 
 from lbc.agents.learned import CameraAgent, PrivilegedAgent
+from lbc.agents.projection import ego_to_crop_norm
 from lbc.data.collect import episode_seed
 from lbc.data.dataset import DrivingFrames, episode_dirs, flagged_frame_weights, load_episodes, split_by_episode
 from lbc.data.episodes import Episode, EpisodeWriter, remove_partial_episodes
@@ -34,8 +36,8 @@ from lbc.train.common import (build_net, fit, group_share_weights, load_init, mo
                               prepare_out, save_checkpoint, seed_everything, tensorboard)
 from lbc.train.distill import CameraLoss, check_feature_head, load_teacher, mean_square
 from lbc.train.privileged import mean_loss
-from lbc.train.teacher_labels import (FEATURES_FILE, LABELS_FILE, features_key, label_frames, labels_key, load_labels,
-                                      save_labels)
+from lbc.train.teacher_labels import (FEATURES_FILE, LABELS_FILE, OWN_VIEW, features_key, label_frames, labels_key,
+                                      load_labels, save_labels)
 
 
 def student_share(iteration: int) -> float:
@@ -45,6 +47,22 @@ def student_share(iteration: int) -> float:
 
 ROLLOUT_ROUTES = ("random", "rare_passages")
 MIXING = ("frame", "segment")
+HAZARD_FRAMES = "pedestrian_hazard_frames"  # meta.json: the frames where the expert's guard saw a pedestrian ahead
+
+
+def stop_label_crop(n_waypoints: int) -> np.ndarray:
+    """(K, 2) waypoints of a car that stays where it is, in the teacher's crop frame."""
+    return ego_to_crop_norm(torch.zeros(n_waypoints, 2)).numpy()
+
+
+def stop_on_hazards(labels: np.ndarray, commands: np.ndarray, frames: Iterable[int]) -> int:
+    """Overwrite the commanded branch of ``labels`` (n_frames, views, C, K, 2; the own view) with a stop at the
+    ``frames`` the teacher has labelled (others stay unlabelled: their other branches would never be computed);
+    returns how many were overwritten."""
+    frames = np.asarray(list(frames), np.int64)
+    frames = frames[np.isfinite(labels[frames, OWN_VIEW, 0, 0, 0])] if len(frames) else frames
+    labels[frames, OWN_VIEW, commands[frames].astype(np.int64)] = stop_label_crop(labels.shape[3])
+    return len(frames)
 
 
 class ControlMixer:
@@ -106,8 +124,10 @@ def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, bu
             writer = EpisodeWriter(ep_root, f"ep_{iteration:03d}_{k:03d}",
                                    {"kind": "dagger", "iteration": iteration, "seed": s, "weather": weather,
                                     "town": info["town"], "student_share": p, "route_edges": list(route.edges)})
-            end = "timeout"
+            end, hazards = "timeout", []
             while True:
+                if cfg.pedestrian_stop_labels and env.world.pedestrian_hazard():
+                    hazards.append(len(writer))  # the frame about to be written
                 a_student, a_teacher = student.act(obs), teacher.act(obs)
                 by_student = mixer.student_drives()
                 student_steps += by_student
@@ -135,7 +155,8 @@ def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, bu
             if counts is not None:
                 counts.add(route, info["route_completion"] * route.length_m)
             if n:
-                writer.finish({"end": end, "route_completion": info["route_completion"]})
+                extra = {HAZARD_FRAMES: [t for t in hazards if t < n]} if cfg.pedestrian_stop_labels else {}
+                writer.finish({"end": end, "route_completion": info["route_completion"], **extra})
             else:
                 writer.abort()
             frames += n
@@ -256,6 +277,8 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
         ds.teacher_labels, computed = label_frames(teacher_net, episodes, pairs, profile,
                                                    side_views=train_cfg.side_view_share > 0, known=labels,
                                                    workers=workers, progress=progress, features=features)
+        stops = sum(stop_on_hazards(ds.teacher_labels[e], ep["command"], ep.meta.get(HAZARD_FRAMES, ()))
+                    for e, ep in enumerate(episodes) if e >= len(expert))  # the buffer's, not saved below
         if it == start_it and computed:  # the expert's labels, for a resume (a buffer episode redone keeps its name)
             save_labels(out / LABELS_FILE, {ep.path.name: labels[ep.path.name] for ep in expert}, key)
             if features is not None:
@@ -281,7 +304,8 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
                      validate=lambda: mean_loss(student_net, lambda b: loss_fn(student_net, b, image_space=False),
                                                 val_ds, train_cfg.batch_size),
                      publish=lambda v, s: None, log=log, state_path=None)
-        stats.update(train_steps=result["steps"], val_loss=result["val_loss"], samples_per_s=result["samples_per_s"])
+        stats.update(train_steps=result["steps"], val_loss=result["val_loss"], samples_per_s=result["samples_per_s"],
+                     **({"stop_labels": stops} if cfg.pedestrian_stop_labels else {}))
         history.append(stats)
         log.add_scalar("dagger/collisions", stats["collisions"], it)
         log.add_scalar("dagger/off_route", stats["off_route"], it)

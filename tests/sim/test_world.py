@@ -76,6 +76,28 @@ def test_crash_into_pedestrian_detected():
     assert hits and hits[0].other == "standing"
 
 
+def test_the_guard_sees_a_pedestrian_ahead_of_an_agent_driven_ego():
+    """DAgger's stop labels read the expert's guard on whoever drives: a pedestrian standing on the crossing
+    ahead is a hazard from some distance on, before the contact; the same road without one is none."""
+    world = World(WorldConfig(town="town01", traffic=TrafficConfig("empty")))
+    route = shortest_route(world.roadmap, "a0a1", "a1a2")
+    world.reset(seed=0, route=route)
+    assert not any(world.pedestrian_hazard() for _ in _run(world, 30))
+    world.reset(seed=0, route=route)
+    libsumo.person.add("standing", ":a1_c2", 5.2)  # on the crossing, in the ego's lane
+    libsumo.person.appendWaitingStage("standing", 1000)
+    flags, hit = [], False
+    for _ in range(250):
+        ev = world.step(follow(world, 8.0))
+        flags.append(world.pedestrian_hazard())
+        if any(c.kind == "pedestrian" for c in ev.collisions):
+            hit = True
+            break
+    assert not flags[0] and hit
+    first = flags.index(True)
+    assert len(flags) - first >= 10  # at least 1 s before the contact, at 8 m/s
+
+
 def test_pedestrians_wait_for_their_signal_on_the_kerb():
     """Clearance between a waiting pedestrian and a car on the centre of the nearest car lane (junction lanes
     included). Measured on this run: median 0.89 m, 3 of 45 below 0.5 m; without the crossing setback

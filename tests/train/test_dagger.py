@@ -1,7 +1,8 @@
-"""DAgger's rollout mixing: who drives, frame by frame or in turns."""
+"""DAgger's rollout mixing (who drives, frame by frame or in turns) and its stop labels."""
 
 import numpy as np
 import pytest
+import torch
 
 from lbc.train.dagger import ControlMixer
 
@@ -49,3 +50,23 @@ def test_each_episode_starts_a_fresh_turn():
         firsts.append(mixer.student_drives())
         assert all(mixer.student_drives() == firsts[-1] for _ in range(50))
     assert 0.35 < np.mean(firsts) < 0.65
+
+
+def test_stop_labels_replace_the_commanded_branch_of_labelled_hazard_frames():
+    from lbc.agents.projection import crop_norm_to_ego
+    from lbc.train.dagger import stop_label_crop, stop_on_hazards
+
+    labels = np.random.default_rng(0).uniform(-1, 1, (6, 2, 4, 5, 2)).astype(np.float32)
+    labels[4] = np.nan  # a frame the teacher did not label (thinned out of the draws)
+    before = labels.copy()
+    commands = np.array([0, 1, 2, 3, 1, 2], np.uint8)
+    assert stop_on_hazards(labels, commands, [1, 3, 4]) == 2
+    stop = stop_label_crop(5)
+    np.testing.assert_allclose(crop_norm_to_ego(torch.from_numpy(stop)).numpy(), 0.0, atol=1e-6)  # at the car
+    np.testing.assert_array_equal(labels[1, 0, 1], stop)
+    np.testing.assert_array_equal(labels[3, 0, 3], stop)
+    changed = np.zeros(labels.shape[:3], bool)
+    changed[1, 0, 1] = changed[3, 0, 3] = True
+    np.testing.assert_array_equal(labels[~changed], before[~changed])  # other branches, views, frames: the teacher's
+    assert np.isnan(labels[4]).all()
+    assert stop_on_hazards(labels, commands, []) == 0

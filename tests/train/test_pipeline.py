@@ -118,6 +118,20 @@ def test_dagger_rollouts_aim_at_rare_passages_when_asked(chain, tmp_path):
                      init=root / "distill" / "model.pt", town="town02", workers=0, progress=False)
 
 
+def test_dagger_records_the_guards_hazards_and_labels_them_stops_when_asked(chain, tmp_path):
+    from lbc.data.dataset import episode_dirs
+    from lbc.train.dagger import HAZARD_FRAMES
+
+    root = chain["root"]
+    profile = dataclasses.replace(SMOKE, dagger=dataclasses.replace(SMOKE.dagger, pedestrian_stop_labels=True))
+    result = train_dagger(profile, chain["data"], tmp_path / "dagger", teacher_path=root / "priv" / "model.pt",
+                          init=root / "distill" / "model.pt", town="town02", workers=0, progress=False)
+    metas = [json.loads((d / "meta.json").read_text()) for d in episode_dirs(tmp_path / "dagger" / "buffer")]
+    assert metas and all(all(0 <= t < m["n_frames"] for t in m[HAZARD_FRAMES]) for m in metas)
+    assert 0 <= result["history"][0]["stop_labels"] <= sum(len(m[HAZARD_FRAMES]) for m in metas)
+    assert "stop_labels" not in chain["dagger"]["history"][0]  # off by default: no hazards read
+
+
 def test_training_moves_the_weights(chain):
     root = chain["root"]
     for before, after in (("distill", "dagger"), ("priv", "recover")):

@@ -34,6 +34,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--folder", required=True)
     ap.add_argument("--command", default="RIGHT")
+    ap.add_argument("--teacher", default=TEACHER, help="the privileged checkpoint that labels (session 33: others)")
     ap.add_argument("--out", required=True)
     args = ap.parse_args()
     folder = Path(args.folder)
@@ -58,7 +59,7 @@ def main() -> int:
     specs = {(s.seed, s.route_id): s for s in plan(cfg, load_routes(town.name, town.builtin, roadmap))}
     student = make_agent("camera", Path(saved["checkpoint"]), overrides)
     student.sensors = ("rgb", "bev")  # the teacher reads the BEV of the same state
-    teacher = make_agent("privileged", Path(TEACHER))
+    teacher = make_agent("privileged", Path(args.teacher))
     runner = EpisodeRunner(cfg, agent=student)
     rows: dict[float, dict] = {}
     act = student.act
@@ -91,7 +92,7 @@ def main() -> int:
         print(f"seed {rec.seed} route {rec.route_id} same={same} | " + " | ".join(
             f"{k[:3]} v{a['v']:.1f} teacher {a['teacher_target_mps']:.1f} student {a['student_target_mps']:.1f}"
             for k, a in at.items() if a), file=sys.stderr)
-    Path(args.out).write_text(json.dumps({"command": " ".join(sys.argv), "teacher": TEACHER, "benchmark_config": saved,
+    Path(args.out).write_text(json.dumps({"command": " ".join(sys.argv), "teacher": args.teacher, "benchmark_config": saved,
                                           "episodes": episodes}, indent=1) + "\n")
     return 0
 
