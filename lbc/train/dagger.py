@@ -61,7 +61,8 @@ def stop_on_hazards(labels: np.ndarray, commands: np.ndarray, frames: Iterable[i
     returns how many were overwritten."""
     frames = np.asarray(list(frames), np.int64)
     frames = frames[np.isfinite(labels[frames, OWN_VIEW, 0, 0, 0])] if len(frames) else frames
-    labels[frames, OWN_VIEW, commands[frames].astype(np.int64)] = stop_label_crop(labels.shape[3])
+    branches = commands[frames].astype(np.int64) - 1  # commands 1..C, as select_branch reads them
+    labels[frames, OWN_VIEW, branches] = stop_label_crop(labels.shape[3])
     return len(frames)
 
 

@@ -53,20 +53,23 @@ def test_each_episode_starts_a_fresh_turn():
 
 
 def test_stop_labels_replace_the_commanded_branch_of_labelled_hazard_frames():
+    from lbc.agents.models import select_branch
     from lbc.agents.projection import crop_norm_to_ego
+    from lbc.sim.routes import Command
     from lbc.train.dagger import stop_label_crop, stop_on_hazards
 
     labels = np.random.default_rng(0).uniform(-1, 1, (6, 2, 4, 5, 2)).astype(np.float32)
     labels[4] = np.nan  # a frame the teacher did not label (thinned out of the draws)
     before = labels.copy()
-    commands = np.array([0, 1, 2, 3, 1, 2], np.uint8)
+    commands = np.array([Command.LEFT, Command.LEFT, Command.RIGHT, Command.FOLLOW, Command.RIGHT, Command.STRAIGHT],
+                        np.uint8)  # the official ids 1..4, as episodes store them
     assert stop_on_hazards(labels, commands, [1, 3, 4]) == 2
     stop = stop_label_crop(5)
     np.testing.assert_allclose(crop_norm_to_ego(torch.from_numpy(stop)).numpy(), 0.0, atol=1e-6)  # at the car
-    np.testing.assert_array_equal(labels[1, 0, 1], stop)
-    np.testing.assert_array_equal(labels[3, 0, 3], stop)
+    commanded = select_branch(torch.from_numpy(labels[:, 0]), torch.from_numpy(commands)).numpy()
+    np.testing.assert_array_equal(commanded[[1, 3]], [stop, stop])
     changed = np.zeros(labels.shape[:3], bool)
-    changed[1, 0, 1] = changed[3, 0, 3] = True
+    changed[1, 0, 0] = changed[3, 0, 3] = True  # LEFT is branch 0, FOLLOW branch 3
     np.testing.assert_array_equal(labels[~changed], before[~changed])  # other branches, views, frames: the teacher's
     assert np.isnan(labels[4]).all()
     assert stop_on_hazards(labels, commands, []) == 0
