@@ -3,7 +3,9 @@ of a camera benchmark folder under one route command is driven again by the benc
 controller overrides), the BEV rendered beside the camera; at each step the frozen teacher predicts its waypoints
 from the ground-truth BEV of the student's state (as DAgger's labels), and the target speed that the controller
 reads off them (mean waypoint gap / 0.5 s) is printed for the teacher and the student, at the contact and
-0.5 / 1 / 1.5 / 2 / 3 s before it, with the car's speed.
+0.5 / 1 / 1.5 / 2 / 3 s before it, with the car's speed; since session 33 also whether the expert's pedestrian guard
+(``World.pedestrian_hazard``) sees a pedestrian ahead at each of those steps, and how long before the contact it
+first did within the last 5 s.
 
     .venv/bin/python docs/results/cpu-session28/teacher_at_contacts.py --folder docs/results/cpu-session27/eval_daggerE \
         --command RIGHT --out docs/results/cpu-session28/teacher_at_contacts_E.json
@@ -69,7 +71,8 @@ def main() -> int:
         t = round(len(rows) * 0.1, 1)
         rows[t] = {"v": round(float(obs["speed_mps"][0]), 2),
                    "teacher_target_mps": round(target_speed_mps(teacher.waypoints(obs)), 2),
-                   "student_target_mps": round(target_speed_mps(student.last_waypoints_ego), 2)}
+                   "student_target_mps": round(target_speed_mps(student.last_waypoints_ego), 2),
+                   "guard_hazard": runner.env.world.pedestrian_hazard()}  # the expert's guard (session 33)
         return action
 
     control = student._control
@@ -87,7 +90,9 @@ def main() -> int:
         t_hit = float(rec.collisions[0]["time_s"])
         same = bool(again.collisions) and again.collisions[0]["other"] == rec.collisions[0]["other"]
         at = {f"{lag:.1f}s_before": rows.get(round(t_hit - lag - 0.1, 1)) for lag in LAGS_S}
+        flagged = [t for t, row in rows.items() if row["guard_hazard"] and t_hit - 5.0 <= t <= t_hit]
         episodes.append({"seed": rec.seed, "route_id": rec.route_id, "time_s": t_hit, "same_collision_again": same,
+                         "guard_first_hazard_s_before": round(t_hit - 0.1 - min(flagged), 1) if flagged else None,
                          "at": at})
         print(f"seed {rec.seed} route {rec.route_id} same={same} | " + " | ".join(
             f"{k[:3]} v{a['v']:.1f} teacher {a['teacher_target_mps']:.1f} student {a['student_target_mps']:.1f}"
