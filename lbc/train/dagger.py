@@ -278,8 +278,9 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
         ds.teacher_labels, computed = label_frames(teacher_net, episodes, pairs, profile,
                                                    side_views=train_cfg.side_view_share > 0, known=labels,
                                                    workers=workers, progress=progress, features=features)
-        stops = sum(stop_on_hazards(ds.teacher_labels[e], ep["command"], ep.meta.get(HAZARD_FRAMES, ()))
-                    for e, ep in enumerate(episodes) if e >= len(expert))  # the buffer's, not saved below
+        stops = None if not cfg.pedestrian_stop_labels else sum(  # the buffer's labels, not saved below
+            stop_on_hazards(ds.teacher_labels[e], ep["command"], ep.meta[HAZARD_FRAMES])
+            for e, ep in enumerate(episodes) if e >= len(expert))
         if it == start_it and computed:  # the expert's labels, for a resume (a buffer episode redone keeps its name)
             save_labels(out / LABELS_FILE, {ep.path.name: labels[ep.path.name] for ep in expert}, key)
             if features is not None:
@@ -306,7 +307,7 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
                                                 val_ds, train_cfg.batch_size),
                      publish=lambda v, s: None, log=log, state_path=None)
         stats.update(train_steps=result["steps"], val_loss=result["val_loss"], samples_per_s=result["samples_per_s"],
-                     **({"stop_labels": stops} if cfg.pedestrian_stop_labels else {}))
+                     **({} if stops is None else {"stop_labels": stops}))
         history.append(stats)
         log.add_scalar("dagger/collisions", stats["collisions"], it)
         log.add_scalar("dagger/off_route", stats["off_route"], it)

@@ -76,23 +76,29 @@ def test_crash_into_pedestrian_detected():
     assert hits and hits[0].other == "standing"
 
 
+def _hazard_flags(world, steps):
+    """The guard's verdict after each step at 8 m/s, until the first pedestrian contact; and whether there was one."""
+    flags = []
+    for _ in range(steps):
+        ev = world.step(follow(world, 8.0))
+        flags.append(world.pedestrian_hazard())
+        if any(c.kind == "pedestrian" for c in ev.collisions):
+            return flags, True
+    return flags, False
+
+
 def test_the_guard_sees_a_pedestrian_ahead_of_an_agent_driven_ego():
     """DAgger's stop labels read the expert's guard on whoever drives: a pedestrian standing on the crossing
     ahead is a hazard from some distance on, before the contact; the same road without one is none."""
     world = World(WorldConfig(town="town01", traffic=TrafficConfig("empty")))
     route = shortest_route(world.roadmap, "a0a1", "a1a2")
     world.reset(seed=0, route=route)
-    assert not any(world.pedestrian_hazard() for _ in _run(world, 30))
+    flags, hit = _hazard_flags(world, 30)
+    assert not any(flags) and not hit
     world.reset(seed=0, route=route)
     libsumo.person.add("standing", ":a1_c2", 5.2)  # on the crossing, in the ego's lane
     libsumo.person.appendWaitingStage("standing", 1000)
-    flags, hit = [], False
-    for _ in range(250):
-        ev = world.step(follow(world, 8.0))
-        flags.append(world.pedestrian_hazard())
-        if any(c.kind == "pedestrian" for c in ev.collisions):
-            hit = True
-            break
+    flags, hit = _hazard_flags(world, 250)
     assert not flags[0] and hit
     first = flags.index(True)
     assert len(flags) - first >= 10  # at least 1 s before the contact, at 8 m/s
