@@ -158,11 +158,19 @@ class DaggerConfig:
     buffer_share: float | None = None
     # ... an iteration trains on this many draws instead of ``epochs_per_iteration`` passes over all frames ...
     samples_per_iteration: int | None = None
-    # ... and rollout routes are "random" (the official way) or "rare_passages": each route enters, within its
+    # ... and rollout routes are "random" (the official way), "rare_passages": each route enters, within its
     # first ``rare_within_m``, one of the junction passages that the expert data and the buffer drove least
-    # (lbc.data.coverage), so the student is labelled where the data leaves it alone
+    # (lbc.data.coverage), so the student is labelled where the data leaves it alone, or "turns"
     rollout_routes: str = "random"
     rare_within_m: float = 250.0
+    # ("turns": each route turns LEFT or RIGHT at a junction within its first ``turn_within_m``, so that rollout
+    # episodes cut short by ``max_episode_frames`` spend their frames in the turns, where the students' pedestrian
+    # collisions are: docs/RESULTS.md, sessions 25-34)
+    turn_within_m: float = 60.0
+    # ... and the student's share p of the rollout's control is this constant instead of the paper's schedule
+    # (None; 0.5 rising to 0.57 over the cpu profile's four iterations); 1.0 = the student drives every frame, and
+    # reaches the states its own mistakes lead to, which the teacher's brakes on half the frames keep it from
+    student_share: float | None = None
     # ... and the rollout's control is mixed per "frame" (the paper: each frame's applied control is the student's
     # with probability p) or per "segment": the student and the teacher take turns at the wheel for stretches of
     # random length, the student's ``student_segment_s`` long on average (the teacher's set so that the student

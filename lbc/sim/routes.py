@@ -249,9 +249,19 @@ def shortest_route(roadmap: RoadMap, start_edge: str, goal_edge: str, start_pos_
     return build_route(roadmap, [e.getID() for e in path], start_pos_m, goal_pos_m)
 
 
+def asks_within(route: Route, commands: tuple[Command, ...], within_m: float) -> bool:
+    """Whether ``route`` asks one of ``commands`` at a junction whose stop line lies within its first ``within_m``."""
+    return any(j.command in commands and j.s_entry_m <= within_m for j in route.junctions)
+
+
 def passes_straight_within(route: Route, within_m: float) -> bool:
     """Whether ``route`` asks STRAIGHT at a junction whose stop line lies within its first ``within_m``."""
-    return any(j.command == Command.STRAIGHT and j.s_entry_m <= within_m for j in route.junctions)
+    return asks_within(route, (Command.STRAIGHT,), within_m)
+
+
+def turns_within(route: Route, within_m: float) -> bool:
+    """Whether ``route`` turns (LEFT or RIGHT) at a junction whose stop line lies within its first ``within_m``."""
+    return asks_within(route, (Command.LEFT, Command.RIGHT), within_m)
 
 
 def random_route(roadmap: RoadMap, rng: np.random.Generator, min_length_m: float = 200.0,

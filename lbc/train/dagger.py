@@ -7,7 +7,8 @@ expert + buffer frames, labelled by the frozen teacher on all branches, with los
 resampling (hard frames more often). Resumable per iteration. Our additions (``DaggerConfig``):
 rollout episodes cut to ``max_episode_frames`` (more routes per iteration), a fixed ``buffer_share``
 of the draws from the on-policy frames, ``samples_per_iteration`` draws per iteration, and
-``rollout_routes="rare_passages"``: rollout routes aimed at the junction passages the data drove least, and
+``rollout_routes="rare_passages"``: rollout routes aimed at the junction passages the data drove least (or
+``"turns"``: at a turn soon after the start), a constant ``student_share`` instead of the schedule, and
 ``mixing="segment"``: the student and the teacher drive in turns rather than frame by frame, and
 ``pedestrian_stop_labels``: a stop on the commanded branch wherever the expert's pedestrian guard would hold the car.
 """
@@ -40,12 +41,13 @@ from lbc.train.teacher_labels import (FEATURES_FILE, LABELS_FILE, OWN_VIEW, feat
                                       load_labels, save_labels)
 
 
-def student_share(iteration: int) -> float:
-    """Probability that the student's control is applied in iteration ``iteration`` (0-based)."""
-    return 0.5 + 0.5 * (1.0 - 0.95 ** iteration)
+def student_share(iteration: int, fixed: float | None = None) -> float:
+    """Probability that the student's control is applied in iteration ``iteration`` (0-based): the paper's
+    schedule, or ``fixed`` (``DaggerConfig.student_share``) when given."""
+    return fixed if fixed is not None else 0.5 + 0.5 * (1.0 - 0.95 ** iteration)
 
 
-ROLLOUT_ROUTES = ("random", "rare_passages")
+ROLLOUT_ROUTES = ("random", "rare_passages", "turns")
 MIXING = ("frame", "segment")
 HAZARD_FRAMES = "pedestrian_hazard_frames"  # meta.json: the frames where the expert's guard saw a pedestrian ahead
 
@@ -98,17 +100,19 @@ def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, bu
 
     from lbc.data.coverage import PassageCounts
     from lbc.env.urban import EnvConfig, UrbanDriveEnv
-    from lbc.sim.routes import OFF_ROUTE_M, random_route
+    from lbc.sim.routes import OFF_ROUTE_M, random_route, turns_within
     from lbc.sim.traffic import TrafficConfig
     from lbc.sim.world import WorldConfig
 
     cfg = profile.dagger
-    p = student_share(iteration)
+    p = student_share(iteration, cfg.student_share)
     env = UrbanDriveEnv(EnvConfig(world=WorldConfig(town=town, traffic=TrafficConfig(cfg.traffic)),
                                   sensors=("bev", "rgb"), camera=profile.camera))
     ep_root = buffer / "episodes"
     counts = PassageCounts(env.world.roadmap, driven_metas) if cfg.rollout_routes == "rare_passages" else None
     accept = None if counts is None else (lambda r: counts.passes_rare_within(r, cfg.rare_within_m))
+    if cfg.rollout_routes == "turns":
+        accept = lambda r: turns_within(r, cfg.turn_within_m)  # noqa: E731
     frames, collisions, off_route, k, student_steps = 0, 0, 0, 0, 0
     bar = tqdm(total=cfg.frames_per_iteration, disable=not progress, desc=f"dagger rollout {iteration + 1}")
     try:
@@ -225,6 +229,9 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
     if cfg.mixing not in MIXING or cfg.student_segment_s <= 0:
         raise LbcError(f"dagger mixing must be one of {', '.join(MIXING)} with student_segment_s > 0; got "
                        f"{cfg.mixing!r}, {cfg.student_segment_s}")
+    if cfg.student_share is not None and not 0.0 <= cfg.student_share <= 1.0:
+        raise LbcError(f"dagger student_share must be in [0, 1] (or None: the paper's schedule); got "
+                       f"{cfg.student_share}")
     check_feature_head(profile)
     config = {"stage": "dagger", "profile": profile.to_dict(), "data": str(data), "teacher": str(teacher_path),
               "init": str(init), "town": town, "seed": seed}

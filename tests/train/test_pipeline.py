@@ -113,7 +113,34 @@ def test_dagger_rollouts_aim_at_rare_passages_when_asked(chain, tmp_path):
     train_dagger(profile, chain["data"], tmp_path / "dagger", teacher_path=root / "priv" / "model.pt",
                  init=root / "distill" / "model.pt", town="town02", workers=0, progress=False)
     bad = dataclasses.replace(SMOKE, dagger=dataclasses.replace(SMOKE.dagger, rollout_routes="nearest"))
-    with pytest.raises(LbcError, match="rollout_routes must be one of random, rare_passages"):
+    with pytest.raises(LbcError, match="rollout_routes must be one of random, rare_passages, turns"):
+        train_dagger(bad, chain["data"], tmp_path / "bad", teacher_path=root / "priv" / "model.pt",
+                     init=root / "distill" / "model.pt", town="town02", workers=0, progress=False)
+
+
+def test_dagger_rollouts_turn_early_and_the_student_drives_its_set_share(chain, tmp_path):
+    from lbc.agents.learned import load_learned_agent
+    from lbc.data.dataset import episode_dirs
+    from lbc.sim.roadmap import RoadMap
+    from lbc.sim.routes import build_route, turns_within
+    from lbc.sim.towns import resolve_town
+    from lbc.train.dagger import rollout
+
+    dagger = dataclasses.replace(SMOKE.dagger, rollout_routes="turns", student_share=1.0, max_episode_frames=10)
+    profile = dataclasses.replace(SMOKE, dagger=dagger)
+    root = chain["root"]
+    student = load_learned_agent("camera", root / "distill" / "model.pt")
+    teacher = load_learned_agent("privileged", root / "priv" / "model.pt")
+    stats = rollout(student, teacher, profile, tmp_path / "buffer", 0, "town02", 0, False)
+    assert stats["frames"] == dagger.frames_per_iteration and stats["episodes"] >= 3
+    assert stats["student_share"] == 1.0 and stats["student_steps"] == stats["frames"]
+    roadmap = RoadMap(resolve_town("town02").net_path)
+    for d in episode_dirs(tmp_path / "buffer"):
+        meta = json.loads((d / "meta.json").read_text())
+        assert meta["student_share"] == 1.0
+        assert turns_within(build_route(roadmap, meta["route_edges"]), dagger.turn_within_m)
+    bad = dataclasses.replace(SMOKE, dagger=dataclasses.replace(SMOKE.dagger, student_share=1.5))
+    with pytest.raises(LbcError, match=r"student_share must be in \[0, 1\]"):
         train_dagger(bad, chain["data"], tmp_path / "bad", teacher_path=root / "priv" / "model.pt",
                      init=root / "distill" / "model.pt", town="town02", workers=0, progress=False)
 
@@ -318,6 +345,7 @@ def test_student_share_schedule():
     assert student_share(0) == 0.5
     assert abs(student_share(19) - (0.5 + 0.5 * (1 - 0.95 ** 19))) < 1e-12
     assert all(student_share(i) < student_share(i + 1) < 1.0 for i in range(20))
+    assert student_share(0, 1.0) == student_share(7, 1.0) == 1.0  # DaggerConfig.student_share: a constant
 
 
 def test_dagger_cuts_episodes_and_trains_the_set_draws_with_the_buffer_share(chain, tmp_path):
