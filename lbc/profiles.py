@@ -166,7 +166,7 @@ class DaggerConfig:
     # ("turns": each route turns LEFT or RIGHT at a junction within its first ``turn_within_m``, so that rollout
     # episodes cut short by ``max_episode_frames`` spend their frames in the turns, where the students' pedestrian
     # collisions are: docs/RESULTS.md, sessions 25-34)
-    turn_within_m: float = 60.0
+    turn_within_m: float = 100.0  # town01: a random route's first junction lies 66-166 m in (5-95 %), 75 % turn there
     # ... and the student's share p of the rollout's control is this constant instead of the paper's schedule
     # (None; 0.5 rising to 0.57 over the cpu profile's four iterations); 1.0 = the student drives every frame, and
     # reaches the states its own mistakes lead to, which the teacher's brakes on half the frames keep it from

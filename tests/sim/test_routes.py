@@ -58,12 +58,12 @@ def test_random_route_takes_only_what_accept_takes(town01_map):
 def test_turns_within_takes_routes_whose_first_turn_comes_early(town01_map):
     for seed in range(6):
         route = random_route(town01_map, np.random.default_rng(seed), 300.0, 1000.0,
-                             accept=lambda r: turns_within(r, 60.0))
+                             accept=lambda r: turns_within(r, 100.0))
         first_turn = next(j for j in route.junctions if j.command in (Command.LEFT, Command.RIGHT))
-        assert first_turn.s_entry_m <= 60.0
+        assert first_turn.s_entry_m <= 100.0
         assert turns_within(route, first_turn.s_entry_m) and not turns_within(route, first_turn.s_entry_m - 0.1)
     plain = [random_route(town01_map, np.random.default_rng(s), 300.0, 1000.0) for s in range(20)]
-    assert not all(turns_within(r, 60.0) for r in plain)  # the filter is not a no-op on town01
+    assert not all(turns_within(r, 100.0) for r in plain)  # the filter is not a no-op on town01
 
 
 def test_tracker_projects_progress(town01_map):
