@@ -16,6 +16,7 @@ of the draws from the on-policy frames, ``samples_per_iteration`` draws per iter
 from __future__ import annotations
 
 import dataclasses
+import functools
 import json
 import shutil
 from pathlib import Path
@@ -110,9 +111,11 @@ def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, bu
                                   sensors=("bev", "rgb"), camera=profile.camera))
     ep_root = buffer / "episodes"
     counts = PassageCounts(env.world.roadmap, driven_metas) if cfg.rollout_routes == "rare_passages" else None
-    accept = None if counts is None else (lambda r: counts.passes_rare_within(r, cfg.rare_within_m))
-    if cfg.rollout_routes == "turns":
-        accept = lambda r: turns_within(r, cfg.turn_within_m)  # noqa: E731
+    accept = None  # "random": any route
+    if counts is not None:
+        accept = functools.partial(counts.passes_rare_within, within_m=cfg.rare_within_m)
+    elif cfg.rollout_routes == "turns":
+        accept = functools.partial(turns_within, within_m=cfg.turn_within_m)
     frames, collisions, off_route, k, student_steps = 0, 0, 0, 0, 0
     bar = tqdm(total=cfg.frames_per_iteration, disable=not progress, desc=f"dagger rollout {iteration + 1}")
     try:
