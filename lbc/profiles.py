@@ -58,6 +58,12 @@ class NetConfig:
     # "bev_agents"; driving never reads it. No profile has one: on the cpu chain neither target drove better than the
     # waypoints alone (docs/RESULTS.md, session 32)
     feature_head: int = 0
+    # camera net only: a brake head (our addition, after LAV's and TCP's brake predictions): from the backbone's
+    # features (pooled to ``FEATURE_GRID``) and the speed, one stop logit per command, fitted to whether the teacher's
+    # waypoints of that branch ask the controller to brake (``TrainConfig.brake_weight``); the camera agent brakes
+    # where the commanded branch's stop probability exceeds ``ControllerConfig.brake_head_threshold``. A stop the
+    # waypoint L1 barely weighs (a few centimetres of waypoint gap in a handful of frames) is a full-sized error here
+    brake_head: bool = False
 
 
 @dataclass(frozen=True)
@@ -128,6 +134,10 @@ class TrainConfig:
     # "bev_agents" = where the view's BEV has vehicles and pedestrians, max-pooled to a 12 x 12 grid (an auxiliary
     # task: the camera net says where the agents stand on the ground around it)
     feature_target: str = "teacher"
+    # camera stages: weight of the brake head's binary cross-entropy (mean over the branches fitted) added to the
+    # waypoint L1 in the training draws (0 = none, the paper's loss); needs ``NetConfig.brake_head``. In DAgger the
+    # term enters each frame's loss, so the loss-weighted resampling draws the frames whose stop the student misses
+    brake_weight: float = 0.0
     # the stage publishes the uniform average of its weights (and batch-norm statistics) after every step of its last
     # ``average_last_epochs`` epochs (0 = its last weights, as the paper's code; our addition). On two trainings of the
     # cpu teacher, 1 drove 59 / 75 against their own weights' 53 and 58 (docs/RESULTS.md, session 22): within the

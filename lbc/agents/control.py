@@ -76,6 +76,9 @@ class ControllerConfig:
     # The expert drives its junction turns at WorldConfig.autopilot_turn_speed_mps (15 km/h); a student's waypoint
     # gaps may ask for more there, and a turn driven faster swings wider or cuts deeper (docs/RESULTS.md, session 27).
     turn_max_mps: float = 0.0
+    # Our fifth addition, for camera nets with a brake head (``NetConfig.brake_head``; nets without one ignore it): the
+    # car brakes where the commanded branch's stop probability exceeds this, whatever its waypoints' gaps ask
+    brake_head_threshold: float = 0.5
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "steer_input", choose("controller steer input", self.steer_input, STEER_INPUTS))
@@ -85,6 +88,9 @@ class ControllerConfig:
         if any(not 1 <= i <= N_WAYPOINTS for i in self.waypoint_index.values()):
             raise LbcError(f"controller waypoint_index entries must be waypoints 1 to {N_WAYPOINTS}, "
                            f"got {self.waypoint_index}")
+        if not 0.0 < self.brake_head_threshold <= 1.0:
+            raise LbcError(f"controller brake_head_threshold must be in (0, 1] (1 = the brake head never brakes), got "
+                           f"{self.brake_head_threshold}")
         if self.turn_max_mps < 0.0:
             raise LbcError(f"controller turn_max_mps must be >= 0 m/s (0 = no limit), got {self.turn_max_mps}")
         if min(self.creep_after_s, self.creep_for_s) < 0.0:
@@ -244,10 +250,16 @@ def project_on_circle(point: np.ndarray, centre: np.ndarray, radius: float) -> n
     return centre + d / max(n, 1e-9) * radius
 
 
+def gap_speed_mps(waypoints):
+    """Mean gap between consecutive waypoints divided by the gap time, over the trailing (K, 2) dims of a NumPy
+    array or a torch tensor (ego metres): what the controller's speed PID aims at."""
+    gaps = (((waypoints[..., 1:, :] - waypoints[..., :-1, :]) ** 2).sum(-1)) ** 0.5
+    return gaps.mean(-1) / WAYPOINT_GAP_S
+
+
 def target_speed_mps(waypoints: np.ndarray) -> float:
-    """Mean gap between consecutive waypoints divided by the gap time."""
-    w = np.asarray(waypoints, dtype=np.float64)
-    return float(np.linalg.norm(np.diff(w, axis=0), axis=1).mean() / WAYPOINT_GAP_S)
+    """:func:`gap_speed_mps` of one waypoint set (K, 2)."""
+    return float(gap_speed_mps(np.asarray(waypoints, dtype=np.float64)))
 
 
 def _angle_to(point: np.ndarray) -> float:
@@ -305,9 +317,11 @@ class WaypointController:
         lookahead = max(float(np.hypot(*target)), 1.0)
         return math.atan(2.0 * self.cfg.wheelbase_m * math.sin(alpha) / lookahead) / self.cfg.max_steer_rad
 
-    def step(self, waypoints: np.ndarray, command: int, speed_mps: float) -> Control:
+    def step(self, waypoints: np.ndarray, command: int, speed_mps: float, stop_prob: float = 0.0) -> Control:
+        """One control step; ``stop_prob``: a brake head's stop probability for the command (0 = none)."""
         command = int(command) if int(command) in self.cfg.lateral else int(Command.FOLLOW)
-        target = self._creep_target(target_speed_mps(waypoints), speed_mps)
+        target = 0.0 if stop_prob > self.cfg.brake_head_threshold else target_speed_mps(waypoints)
+        target = self._creep_target(target, speed_mps)
         if self.cfg.turn_max_mps > 0.0 and command in TURN_COMMANDS:
             target = min(target, self.cfg.turn_max_mps)
         self.steps += 1

@@ -35,10 +35,10 @@ class _WaypointAgent:
     def reset(self) -> None:
         self.controller.reset()
 
-    def _control(self, waypoints_ego: np.ndarray, obs: dict[str, Any]) -> np.ndarray:
+    def _control(self, waypoints_ego: np.ndarray, obs: dict[str, Any], stop_prob: float = 0.0) -> np.ndarray:
         self.waypoints_ego = waypoints_ego
         self.waypoints_bev_px = ego_to_bev_pixel(waypoints_ego)
-        c = self.controller.step(waypoints_ego, int(obs["command"]), float(obs["speed_mps"][0]))
+        c = self.controller.step(waypoints_ego, int(obs["command"]), float(obs["speed_mps"][0]), stop_prob)
         return np.array([c.steer, c.throttle, c.brake], np.float32)
 
     @torch.no_grad()
@@ -79,6 +79,7 @@ class CameraAgent(_WaypointAgent):
         cfg = net.cfg
         # this episode's latest images, the newest last: as many as the net's stack reaches back
         self.images: deque[np.ndarray] = deque(maxlen=(cfg.frames - 1) * cfg.frame_gap + 1)
+        self.stop_prob = 0.0  # the brake head's stop probability for the last command (0 without a head)
 
     def reset(self) -> None:
         super().reset()
@@ -91,11 +92,20 @@ class CameraAgent(_WaypointAgent):
         return stacked_rgb_input([self.images[j] for j in history_frames(len(self.images) - 1, cfg.frames,
                                                                           cfg.frame_gap)])
 
+    @torch.no_grad()
+    def predict_heads(self, image: np.ndarray, speed_mps: float) -> tuple[torch.Tensor, torch.Tensor | None]:
+        """All branches (C, K, 2) and, for a net with a brake head, each branch's stop probability (C,)."""
+        x = torch.from_numpy(image)[None].to(self.device)
+        waypoints, _, brake = self.net.forward_heads(x, torch.tensor([speed_mps], device=self.device))
+        return waypoints[0].cpu(), None if brake is None else torch.sigmoid(brake[0]).cpu()
+
     def act(self, obs: dict[str, Any]) -> np.ndarray:
-        allb = self.predict_all(self.stacked_input(obs["rgb"]), float(obs["speed_mps"][0]))
-        branch = allb[int(obs["command"]) - 1]
+        command = int(obs["command"])
+        allb, stop = self.predict_heads(self.stacked_input(obs["rgb"]), float(obs["speed_mps"][0]))
+        branch = allb[command - 1]
+        self.stop_prob = 0.0 if stop is None else float(stop[command - 1])
         self.waypoints_rgb_px = (norm_to_pixel(branch, self.projection.size) + PIXEL_CENTRE_OFFSET).numpy()
-        return self._control(self.projection.image_norm_to_ego(branch).numpy(), obs)
+        return self._control(self.projection.image_norm_to_ego(branch).numpy(), obs, self.stop_prob)
 
 
 def agent_controller(name: str, payload: dict[str, Any],

@@ -18,7 +18,8 @@ from lbc.errors import LbcError
 from lbc.profiles import NetConfig
 
 _BLOCKS = {"resnet18": (2, 2, 2, 2), "resnet34": (3, 4, 6, 3)}
-FEATURE_GRID = (3, 6)  # rows, columns the camera net's backbone features are pooled to for its feature head
+FEATURE_GRID = (3, 6)  # rows, columns the camera net's backbone features are pooled to for its feature/brake heads
+BRAKE_HIDDEN = 64  # hidden units of the brake head
 
 
 class ResNetBackbone(nn.Module):
@@ -53,6 +54,20 @@ class ResNetBackbone(nn.Module):
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         return self.body(x)
+
+
+class BrakeHead(nn.Module):
+    """Backbone features pooled to ``FEATURE_GRID`` + speed -> one stop logit per command (B, C)."""
+
+    def __init__(self, channels: int, n_commands: int):
+        super().__init__()
+        self.pool = nn.Sequential(nn.AdaptiveAvgPool2d(FEATURE_GRID), nn.Flatten())
+        self.mlp = nn.Sequential(nn.Linear(channels * FEATURE_GRID[0] * FEATURE_GRID[1] + 1, BRAKE_HIDDEN),
+                                 nn.ReLU(inplace=True), nn.Linear(BRAKE_HIDDEN, n_commands))
+
+    def forward(self, features: torch.Tensor, speed_mps: torch.Tensor) -> torch.Tensor:
+        pooled = self.pool(features).float()
+        return self.mlp(torch.cat([pooled, speed_mps.reshape(-1, 1).float() / 10.0], dim=1))
 
 
 def _upsample_x2(kind: str, c_in: int, c_out: int) -> list[nn.Module]:
@@ -103,6 +118,7 @@ class WaypointNet(nn.Module):
         self.feature_head = None if not cfg.feature_head else nn.Sequential(
             nn.AdaptiveAvgPool2d(FEATURE_GRID), nn.Flatten(),
             nn.Linear(self.backbone.out_channels * FEATURE_GRID[0] * FEATURE_GRID[1], cfg.feature_head))
+        self.brake_head = BrakeHead(self.backbone.out_channels, cfg.n_commands) if cfg.brake_head else None
 
     def prepare(self, x: torch.Tensor) -> torch.Tensor:
         """The input as the backbone reads it (as given; the camera net normalises its images)."""
@@ -111,25 +127,34 @@ class WaypointNet(nn.Module):
     def _decode(self, x: torch.Tensor, speed_mps: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """All branches' waypoints (B, C, K, 2) and the backbone's features (B, width * 8, H / 32, W / 32)."""
         features = self.backbone(self.prepare(x))
-        if not self.cfg.speed_input:
-            speed_mps = torch.zeros_like(speed_mps)
-        s = speed_mps.reshape(-1, 1, 1, 1).to(features.dtype).expand(-1, self.cfg.speed_channels, features.shape[2],
+        s = self.net_speed(speed_mps).reshape(-1, 1, 1, 1).to(features.dtype).expand(-1, self.cfg.speed_channels, features.shape[2],
                                                                       features.shape[3])
         f = self.up(torch.cat([features, s], dim=1))
         return torch.stack([spatial_softargmax(head(f)) for head in self.heads], dim=1), features
 
+    def net_speed(self, speed_mps: torch.Tensor) -> torch.Tensor:
+        """The speed the net reads: the ego's, or zeros where the config has no speed input."""
+        return speed_mps if self.cfg.speed_input else torch.zeros_like(speed_mps)
+
     def forward(self, x: torch.Tensor, speed_mps: torch.Tensor) -> torch.Tensor:
         return self._decode(x, speed_mps)[0]
 
-    def forward_with_features(self, x: torch.Tensor, speed_mps: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """All branches' waypoints and the feature head's output (B, ``feature_head``), or the backbone's features
-        (B, width * 8, H / 32, W / 32) where the net has no head; ``forward`` skips the head (driving never reads it)."""
+    def forward_heads(self, x: torch.Tensor, speed_mps: torch.Tensor
+                      ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
+        """All branches' waypoints; the feature head's output (B, ``feature_head``), or the backbone's features
+        (B, width * 8, H / 32, W / 32) where the net has no feature head; the brake head's stop logits (B, C), or None
+        where the net has none. ``forward`` skips both heads."""
         waypoints, features = self._decode(x, speed_mps)
-        return waypoints, features if self.feature_head is None else self.feature_head(features)
+        brake = None if self.brake_head is None else self.brake_head(features, self.net_speed(speed_mps))
+        return waypoints, features if self.feature_head is None else self.feature_head(features), brake
+
+    def forward_with_features(self, x: torch.Tensor, speed_mps: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """All branches' waypoints and the feature head's output (or the backbone's features; see ``forward_heads``)."""
+        return self.forward_heads(x, speed_mps)[:2]
 
 
 def select_branch(all_branches: torch.Tensor, command: torch.Tensor) -> torch.Tensor:
-    """(B, C, K, 2) + commands 1..C -> (B, K, 2), the commanded branch."""
+    """(B, C, ...) + commands 1..C -> (B, ...), the commanded branch (waypoints (B, C, K, 2), stop logits (B, C))."""
     idx = (command.long() - 1).clamp(0, all_branches.shape[1] - 1)
     return all_branches[torch.arange(len(idx), device=all_branches.device), idx]
 
@@ -142,6 +167,8 @@ class PrivilegedNet(WaypointNet):
             raise LbcError(f"the privileged net reads one BEV; frames must be 1, got {cfg.frames}")
         if cfg.feature_head:
             raise LbcError("the privileged net has no feature head (feature_head is for the camera net)")
+        if cfg.brake_head:
+            raise LbcError("the privileged net has no brake head (brake_head is for the camera net)")
         super().__init__(cfg)
 
 

@@ -102,10 +102,11 @@ def load_init(net: torch.nn.Module, path: Path, kind: str, camera: CameraConfig 
                        f"{config_difference(trained_camera, camera)}; start from a checkpoint trained with "
                        "this profile's camera")
     theirs, ours = saved_net_config(payload), net.cfg
-    if theirs != ours:
+    adds_brake_head = ours.brake_head and not theirs.brake_head  # allowed: the brake head alone starts afresh
+    if (dataclasses.replace(theirs, brake_head=True) if adds_brake_head else theirs) != ours:
         raise LbcError(f"--init {str(path)!r} holds a {kind} net that differs from this profile's: "
                        f"{config_difference(theirs, ours)}; start from a checkpoint trained with this profile's net")
-    net.load_state_dict(payload["model"])
+    net.load_state_dict(payload["model"], strict=not adds_brake_head)
 
 
 def net_from_checkpoint(payload: dict[str, Any]) -> tuple[torch.nn.Module, Profile]:

@@ -36,7 +36,7 @@ from lbc.profiles import DaggerConfig, Profile, TrainConfig
 from lbc.sensors.weather import TRAIN_WEATHERS
 from lbc.train.common import (build_net, fit, group_share_weights, load_init, model_payload, pick_device,
                               prepare_out, save_checkpoint, seed_everything, tensorboard)
-from lbc.train.distill import CameraLoss, check_feature_head, load_teacher, mean_square
+from lbc.train.distill import CameraLoss, check_heads, load_teacher, mean_square
 from lbc.train.privileged import mean_loss
 from lbc.train.teacher_labels import (FEATURES_FILE, LABELS_FILE, OWN_VIEW, features_key, label_frames, labels_key,
                                       load_labels, save_labels)
@@ -235,7 +235,7 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
     if cfg.student_share is not None and not 0.0 <= cfg.student_share <= 1.0:
         raise LbcError(f"dagger student_share must be in [0, 1] (or None: the paper's schedule); got "
                        f"{cfg.student_share}")
-    check_feature_head(profile)
+    check_heads(profile)
     config = {"stage": "dagger", "profile": profile.to_dict(), "data": str(data), "teacher": str(teacher_path),
               "init": str(init), "town": town, "seed": seed}
     out = Path(out)
@@ -300,7 +300,7 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
             if feature_scale is None:  # the expert's, as in distillation: the same at every iteration
                 feature_scale = mean_square(ds.teacher_features[:len(expert)])
         loss_fn = CameraLoss(profile, teacher_net, "all", train_cfg.speed_dropout, train_cfg.lateral_weight,
-                             train_cfg.feature_weight, feature_scale or 1.0)
+                             train_cfg.feature_weight, feature_scale or 1.0, train_cfg.brake_weight)
         weights = losses.weights(episodes, pairs)
         frame_weights = flagged_frame_weights(ds, train_cfg)  # the profile's frame weights, times the loss's
         if frame_weights is not None:

@@ -59,3 +59,20 @@ def test_side_views_stack_themselves(tmp_path):
     ds = DrivingFrames([ep], profile, bev=False, rgb=True, need_future=False, side_view_share=1.0)
     x = ds[4]["rgb"]
     assert torch.equal(x[:3], x[3:]) and abs(float(x[0, 0, 0]) * 255 - 104) < 1e-3
+
+
+def test_a_camera_agent_brakes_where_its_brake_head_says_stop():
+    p = PROFILES["smoke"]
+    profile = dataclasses.replace(p, camera_net=dataclasses.replace(p.camera_net, brake_head=True))
+    net = CameraNet(profile.camera_net).eval()
+    rgb = np.random.default_rng(0).integers(0, 256, (profile.camera.height_px, profile.camera.width_px, 3), np.uint8)
+    obs = {"rgb": rgb, "speed_mps": np.array([3.0]), "command": 2}
+    with torch.no_grad():
+        net.brake_head.mlp[-1].bias.copy_(torch.tensor([-9.0, 9.0, -9.0, -9.0]))  # stop under RIGHT only
+        net.brake_head.mlp[-1].weight.zero_()
+    agent = CameraAgent(net, profile)
+    agent.reset()
+    steer, throttle, brake = agent.act(obs)
+    assert agent.stop_prob > 0.99 and brake == 1.0 and throttle == 0.0
+    agent.act({**obs, "command": 4})
+    assert agent.stop_prob < 0.01

@@ -149,3 +149,18 @@ def test_a_camera_net_with_a_feature_head_drives_as_one_without():
     assert plain.forward_with_features(rgb, speed)[1].shape == (2, plain.backbone.out_channels, 3, 6)
     with pytest.raises(LbcError, match="feature head"):
         PrivilegedNet(dataclasses.replace(p.privileged_net, feature_head=1152))
+
+
+def test_a_camera_net_with_a_brake_head_gives_one_stop_logit_per_command_and_the_same_waypoints():
+    p = PROFILES["cpu"]
+    torch.manual_seed(0)
+    plain = CameraNet(p.camera_net).eval()
+    torch.manual_seed(0)
+    braking = CameraNet(dataclasses.replace(p.camera_net, brake_head=True)).eval()
+    rgb, speed = torch.rand(2, 3, p.camera.height_px, p.camera.width_px), torch.tensor([0.0, 4.0])
+    waypoints, _, logits = braking.forward_heads(rgb, speed)
+    assert logits.shape == (2, p.camera_net.n_commands)
+    assert torch.equal(plain(rgb, speed), waypoints)  # the head is built last: the same draws for the rest
+    assert plain.forward_heads(rgb, speed)[2] is None
+    with pytest.raises(LbcError, match="brake head"):
+        PrivilegedNet(dataclasses.replace(p.privileged_net, brake_head=True))

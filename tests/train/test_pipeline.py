@@ -490,6 +490,28 @@ def test_camera_stages_fit_the_feature_targets_when_asked(chain, tmp_path, monke
     assert payload["net"]["feature_head"] == size
 
 
+def test_camera_stages_fit_a_brake_head_and_dagger_adds_one_to_a_distilled_student_without(chain, tmp_path):
+    """With ``brake_weight`` distillation fits the camera net's brake head; DAgger may start from a student distilled
+    without one (the head alone starts afresh) and its rollouts drive with it. A brake loss without the head is one
+    clear error."""
+    teacher = chain["root"] / "priv" / "model.pt"
+    profile = dataclasses.replace(SMOKE, distill=dataclasses.replace(SMOKE.distill, brake_weight=0.1),
+                                  camera_net=dataclasses.replace(SMOKE.camera_net, brake_head=True))
+    train_camera(profile, chain["data"], tmp_path / "distill", teacher_path=teacher, workers=0, progress=False)
+    assert load_checkpoint(tmp_path / "distill" / "model.pt", "camera")["net"]["brake_head"]
+    result = train_dagger(profile, chain["data"], tmp_path / "dagger", teacher_path=teacher,
+                          init=chain["root"] / "distill" / "model.pt", town="town02", workers=0, progress=False)
+    assert result["history"][0]["frames"] > 0 and np.isfinite(result["history"][0]["val_loss"])
+    payload = load_checkpoint(tmp_path / "dagger" / "model.pt", "camera")
+    assert payload["net"]["brake_head"] and any(k.startswith("brake_head.") for k in payload["model"])
+    plain = dataclasses.replace(SMOKE, distill=dataclasses.replace(SMOKE.distill, brake_weight=0.1))
+    with pytest.raises(LbcError, match="brake head"):
+        train_camera(plain, chain["data"], tmp_path / "distill2", teacher_path=teacher, workers=0, progress=False)
+    with pytest.raises(LbcError, match="differs"):  # a head cannot be dropped: its weights would go unused
+        train_dagger(SMOKE, chain["data"], tmp_path / "dagger2", teacher_path=teacher,
+                     init=tmp_path / "distill" / "model.pt", town="town02", workers=0, progress=False)
+
+
 def test_a_feature_loss_without_its_head_or_of_an_unknown_target_is_one_clear_error(chain, tmp_path):
     teacher = chain["root"] / "priv" / "model.pt"
     profile = dataclasses.replace(SMOKE, distill=dataclasses.replace(SMOKE.distill, feature_weight=0.5))
