@@ -62,7 +62,9 @@ class NetConfig:
     # features (pooled to ``FEATURE_GRID``) and the speed, one stop logit per command, fitted to whether the teacher's
     # waypoints of that branch ask the controller to brake (``TrainConfig.brake_weight``); the camera agent brakes
     # where the commanded branch's stop probability exceeds ``ControllerConfig.brake_head_threshold``. A stop the
-    # waypoint L1 barely weighs (a few centimetres of waypoint gap in a handful of frames) is a full-sized error here
+    # waypoint L1 barely weighs (a few centimetres of waypoint gap in a handful of frames) is a full-sized error here.
+    # No profile has one: the cpu recipe with it (brake_weight 0.1) drove 23 / 50 against 35, 22 with the head ignored
+    # (its waypoints, trained beside it, drove worse; docs/RESULTS.md, session 35)
     brake_head: bool = False
 
 
