@@ -42,10 +42,16 @@ class _WaypointAgent:
         return np.array([c.steer, c.throttle, c.brake], np.float32)
 
     @torch.no_grad()
+    def predict_heads(self, image: np.ndarray, speed_mps: float) -> tuple[torch.Tensor, torch.Tensor | None]:
+        """All branches (C, K, 2) in the net's normalised frame for one input array (C, H, W) and, for a camera net
+        with a brake head, each branch's stop probability (C,)."""
+        x = torch.from_numpy(image)[None].to(self.device)
+        waypoints, _, brake = self.net.forward_heads(x, torch.tensor([speed_mps], device=self.device))
+        return waypoints[0].cpu(), None if brake is None else torch.sigmoid(brake[0]).cpu()
+
     def predict_all(self, image: np.ndarray, speed_mps: float) -> torch.Tensor:
         """All branches (C, K, 2) in the net's normalised frame for one input array (C, H, W)."""
-        x = torch.from_numpy(image)[None].to(self.device)
-        return self.net(x, torch.tensor([speed_mps], device=self.device))[0].cpu()
+        return self.predict_heads(image, speed_mps)[0]
 
 
 class PrivilegedAgent(_WaypointAgent):
@@ -91,13 +97,6 @@ class CameraAgent(_WaypointAgent):
         cfg = self.net.cfg
         return stacked_rgb_input([self.images[j] for j in history_frames(len(self.images) - 1, cfg.frames,
                                                                           cfg.frame_gap)])
-
-    @torch.no_grad()
-    def predict_heads(self, image: np.ndarray, speed_mps: float) -> tuple[torch.Tensor, torch.Tensor | None]:
-        """All branches (C, K, 2) and, for a net with a brake head, each branch's stop probability (C,)."""
-        x = torch.from_numpy(image)[None].to(self.device)
-        waypoints, _, brake = self.net.forward_heads(x, torch.tensor([speed_mps], device=self.device))
-        return waypoints[0].cpu(), None if brake is None else torch.sigmoid(brake[0]).cpu()
 
     def act(self, obs: dict[str, Any]) -> np.ndarray:
         command = int(obs["command"])

@@ -127,8 +127,8 @@ class WaypointNet(nn.Module):
     def _decode(self, x: torch.Tensor, speed_mps: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """All branches' waypoints (B, C, K, 2) and the backbone's features (B, width * 8, H / 32, W / 32)."""
         features = self.backbone(self.prepare(x))
-        s = self.net_speed(speed_mps).reshape(-1, 1, 1, 1).to(features.dtype).expand(-1, self.cfg.speed_channels, features.shape[2],
-                                                                      features.shape[3])
+        s = self.net_speed(speed_mps).reshape(-1, 1, 1, 1).to(features.dtype)
+        s = s.expand(-1, self.cfg.speed_channels, features.shape[2], features.shape[3])
         f = self.up(torch.cat([features, s], dim=1))
         return torch.stack([spatial_softargmax(head(f)) for head in self.heads], dim=1), features
 

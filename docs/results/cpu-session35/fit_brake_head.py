@@ -12,6 +12,7 @@ import numpy as np
 import torch
 from torch.utils.data import DataLoader
 
+from lbc.agents.models import CameraNet
 from lbc.data.dataset import DrivingFrames, load_episodes, split_by_episode
 from lbc.train.common import load_checkpoint, net_from_checkpoint, save_checkpoint, seed_everything
 from lbc.train.distill import CameraLoss, brake_loss, load_teacher
@@ -29,7 +30,6 @@ def main() -> None:
     payload = load_checkpoint(args.student, "camera")
     plain, profile = net_from_checkpoint(payload)
     profile = dataclasses.replace(profile, camera_net=dataclasses.replace(plain.cfg, brake_head=True))
-    from lbc.agents.models import CameraNet
     net = CameraNet(profile.camera_net)
     missing, unexpected = net.load_state_dict(payload["model"], strict=False)
     assert all(k.startswith("brake_head.") for k in missing) and not unexpected
