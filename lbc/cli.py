@@ -37,6 +37,13 @@ def _add_world_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--pedestrians", type=int, default=None, help="number of pedestrians (overrides --traffic)")
     p.add_argument("--jaywalk-share", type=float, default=0.1,
                    help="share of pedestrians that cross against the signal (default: 0.1)")
+    _add_pedestrians_arg(p)
+
+
+def _add_pedestrians_arg(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--pedestrians-ignore-ego", action="store_true",
+                   help="SUMO's own pedestrians, who walk on into the ego car, instead of pedestrians that stop where "
+                        "walking on would meet it (as CARLA's walkers do); the world of sessions 1-35")
 
 
 def _add_controller_arg(parser: argparse.ArgumentParser) -> None:
@@ -51,7 +58,8 @@ def _world_config(args: argparse.Namespace):
     from lbc.sim.traffic import TrafficConfig
     from lbc.sim.world import WorldConfig
 
-    traffic = TrafficConfig(args.traffic, args.vehicles, args.pedestrians, args.jaywalk_share)
+    traffic = TrafficConfig(args.traffic, args.vehicles, args.pedestrians, args.jaywalk_share,
+                            pedestrians_yield=not args.pedestrians_ignore_ego)
     return WorldConfig(town=args.town, weather=args.weather, traffic=traffic, add_signals=not args.keep_net)
 
 
@@ -175,6 +183,7 @@ def cmd_benchmark(args: argparse.Namespace) -> int:
                           checkpoint=str(args.checkpoint) if args.checkpoint else None, label=args.label,
                           tasks=args.tasks, weathers=args.weathers, seeds=args.seeds, add_signals=not args.keep_net,
                           routes=args.routes, weather_mode=args.weather_mode,
+                          pedestrians_yield=not args.pedestrians_ignore_ego,
                           controller_overrides=parse_controller_overrides(args.controller or ()))
     print(json.dumps(run_benchmark(cfg, args.out, workers=args.workers, episodes=args.episodes,
                                    progress=not args.quiet)))
@@ -264,6 +273,7 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("--tasks", default=None, help="comma list of the suite's tasks (default: all)")
     k.add_argument("--town", default="town02", help="built-in town or a SUMO .net.xml")
     k.add_argument("--keep-net", action="store_true", help="do not add signals to a net that has none")
+    _add_pedestrians_arg(k)
     k.add_argument("--weathers", default="test", help="train, test, all, or a comma list of weather names")
     k.add_argument("--seeds", type=int, default=3, help="seeds per route and weather")
     k.add_argument("--routes", type=int, default=None, help="only the first N of the 25 routes of each task")

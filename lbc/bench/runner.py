@@ -40,6 +40,7 @@ class BenchmarkConfig:
     routes: int | None = None  # first N routes of each task (None: all 25)
     weather_mode: str = "all"  # all: every weather x seed x route; cycle: one weather per (route, seed)
     max_steps: int | None = None  # cap on every episode's time limit (smoke runs only)
+    pedestrians_yield: bool = True  # lbc.sim.traffic.TrafficConfig.pedestrians_yield
     # single controller fields replaced for this run (``--controller KEY=VALUE``; lbc.agents.control)
     controller_overrides: dict[str, float | int | str] = field(default_factory=dict)
 
@@ -104,7 +105,8 @@ class EpisodeRunner:
         self.agent = agent or make_agent(cfg.agent, Path(cfg.checkpoint) if cfg.checkpoint else None,
                                          cfg.controller_overrides)
         camera = getattr(self.agent, "camera_config", None)
-        env_cfg = EnvConfig(world=WorldConfig(town=cfg.town, traffic=TrafficConfig("empty"), add_signals=cfg.add_signals,
+        traffic = TrafficConfig("empty", pedestrians_yield=cfg.pedestrians_yield)
+        env_cfg = EnvConfig(world=WorldConfig(town=cfg.town, traffic=traffic, add_signals=cfg.add_signals,
                                               ego_driver=self.agent.ego_driver), sensors=self.agent.sensors)
         if camera is not None:
             env_cfg = EnvConfig(world=env_cfg.world, sensors=env_cfg.sensors, camera=camera)
@@ -215,7 +217,8 @@ def prepare_folder(cfg: BenchmarkConfig, out: Path) -> tuple[dict, list[EpisodeR
     if path.exists():
         old = json.loads(path.read_text())
         old.setdefault("controller_overrides", {})  # folders written before the option
-        for k in ("suite", "town", "agent", "checkpoint", "label", "controller_overrides"):
+        old.setdefault("pedestrians_yield", False)  # folders written before it: SUMO's own pedestrians
+        for k in ("suite", "town", "agent", "checkpoint", "label", "controller_overrides", "pedestrians_yield"):
             if old.get(k) != config.get(k):
                 raise LbcError(f"{out} holds results of another run ({k}: {old.get(k)!r} there, {config.get(k)!r} "
                                "now); use another --out")

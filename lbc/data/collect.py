@@ -27,6 +27,7 @@ from lbc.sensors.bev import bev_record
 from lbc.sensors.camera import CameraConfig
 from lbc.sensors.weather import TRAIN_WEATHERS, WEATHERS
 from lbc.sim.towns import SIGNAL_PROGRAMS
+from lbc.sim.traffic import TrafficConfig
 
 DROP_BEFORE_COLLISION = 5  # frames kept out of the data before a collision
 SIDE_VIEW_STREAM = 7  # the side views' random stream of an episode: (episode seed, this)
@@ -74,7 +75,6 @@ def record_expert_episode(job: EpisodeJob) -> dict:
     """Drive one episode with the autopilot and write it; returns a summary (kept or dropped)."""
     from lbc.env.urban import EnvConfig, UrbanDriveEnv
     from lbc.sim.routes import passes_straight_within, random_route
-    from lbc.sim.traffic import TrafficConfig
     from lbc.sim.world import WorldConfig
 
     warnings.filterwarnings("ignore", message=".*no sidewalks.*")
@@ -143,7 +143,8 @@ def _dataset_manifest(profile: Profile, town: str, weathers: tuple[str, ...], tr
             "camera": dataclasses.asdict(profile.camera), "town": town, "weathers": list(weathers),
             "traffic": traffic, "seed": seed, "side_views": profile.collect.side_views, "bev": bev_record(),
             "straight_routes": _straight_routes_record(profile), "signals": dict(SIGNAL_PROGRAMS),
-            "side_view_range": _side_view_range_record(profile)}
+            "side_view_range": _side_view_range_record(profile),
+            "pedestrians_yield": TrafficConfig().pedestrians_yield}
 
 
 def _side_view_range_record(profile: Profile) -> dict:
@@ -157,10 +158,12 @@ def _straight_routes_record(profile: Profile) -> dict:
 
 
 # the values of keys that manifests written before the key existed lack (lbc then had only plain random routes, its
-# signals gave opposite roads green together, and its side views came from the teacher's augmentation range)
+# signals gave opposite roads green together, its side views came from the teacher's augmentation range, and its
+# pedestrians walked into the ego)
 _MANIFEST_BEFORE = {"straight_routes": {"share": 0.0, "within_m": None},
                     "signals": {"layout": "opposites", "cycle_s": 60, "yellow_s": 3},
-                    "side_view_range": {"rotation_deg": 5.0, "shift_m": 1.0}}
+                    "side_view_range": {"rotation_deg": 5.0, "shift_m": 1.0},
+                    "pedestrians_yield": False}
 
 
 def check_manifest(out: Path, manifest: dict) -> None:

@@ -17,6 +17,7 @@ from lbc.geometry import CONTROL_DT_S, sumo_angle_from_yaw, wrap_angle, yaw_from
 from lbc.sim.autopilot import PedestrianGuard
 from lbc.sim.ego import Control, VehicleModel, control_from_motion, step_bicycle
 from lbc.sim.events import Collision, ContactTracker, RedLightViolation, find_contacts, static_contacts
+from lbc.sim.pedestrian_yield import PedestrianYield
 from lbc.sim.roadmap import CAR_CLASS, RoadMap, load_roadmap
 from lbc.sim.routes import (CURVE_LATERAL_ACCEL_MPS2, Command, Route, RouteTracker, curve_speed_at,
                              curve_speed_profile, random_route)
@@ -129,6 +130,7 @@ class World:
         self.population.replenish(self._pose[:2], EGO_ID)
         self.tracker = RouteTracker(self.route)
         self.guard = PedestrianGuard(self.cfg.vehicle.length_m, self.cfg.vehicle.width_m)
+        self.yielding = PedestrianYield() if self.cfg.traffic.pedestrians_yield else None
         self.contacts = ContactTracker()
         self.distance_m = 0.0
         self.step_count = 0
@@ -266,6 +268,8 @@ class World:
         step_m = math.dist(prev_xy, self._pose[:2])
         self.distance_m += step_m
         events = self._events(step_m, lost, prev_s, s_now, off_route_m)
+        if self.yielding is not None and not lost:
+            self.yielding.update(self._ego_row(), self._pedestrians, self._ped_ids)
         if self.step_count % REPLENISH_EVERY_STEPS == 0:
             self.population.clear_jams(EGO_ID)
             self.population.replenish(self._pose[:2], EGO_ID)

@@ -179,6 +179,21 @@ def test_results_folder_of_another_run_is_refused(tmp_path):
     other = BenchmarkConfig(suite="nocrash", town="town02", agent="autopilot", seeds=1)
     with pytest.raises(LbcError, match="holds results of another run"):
         run_benchmark(other, tmp_path, episodes=1, progress=False)
+    sumo_pedestrians = dataclasses.replace(cfg, pedestrians_yield=False)
+    with pytest.raises(LbcError, match="pedestrians_yield: True there, False now"):
+        run_benchmark(sumo_pedestrians, tmp_path, episodes=1, progress=False)
+
+
+def test_folders_written_before_the_pedestrians_yielded_resume_only_without_it(tmp_path):
+    cfg = BenchmarkConfig(suite="corl2017", town="town02", agent="autopilot", tasks="straight", seeds=1,
+                          pedestrians_yield=False)
+    run_benchmark(cfg, tmp_path, episodes=1, progress=False)
+    config = json.loads((tmp_path / "config.json").read_text())
+    del config["pedestrians_yield"]  # as sessions 1-35 wrote it
+    (tmp_path / "config.json").write_text(json.dumps(config))
+    assert run_benchmark(cfg, tmp_path, episodes=2, progress=False)["new_episodes"] == 1
+    with pytest.raises(LbcError, match="pedestrians_yield: False there, True now"):
+        run_benchmark(dataclasses.replace(cfg, pedestrians_yield=True), tmp_path, episodes=1, progress=False)
 
 
 def test_missing_checkpoint_is_one_clear_line(tmp_path):

@@ -119,6 +119,16 @@ def test_a_dataset_collected_under_the_earlier_signal_programs_is_not_resumed(tm
         collect(tmp_path, SMOKE, episodes=2, progress=False)
 
 
+def test_a_dataset_collected_with_pedestrians_that_ignored_the_ego_is_not_resumed(tmp_path):
+    collect(tmp_path, SMOKE, episodes=1, progress=False)
+    manifest = json.loads((tmp_path / "dataset.json").read_text())
+    assert manifest["pedestrians_yield"] is True
+    del manifest["pedestrians_yield"]  # as lbc wrote it before session 36: SUMO's pedestrians walked into the ego
+    (tmp_path / "dataset.json").write_text(json.dumps(manifest))
+    with pytest.raises(LbcError, match="pedestrians_yield: False there, True now"):
+        collect(tmp_path, SMOKE, episodes=2, progress=False)
+
+
 def test_a_share_of_the_episodes_asks_for_a_straight_route():
     seeds = [episode_seed(0, i) for i in range(400)]
     assert not any(wants_straight_route(s, 0.0) for s in seeds)

@@ -50,7 +50,8 @@ def main() -> int:
     overrides = saved.get("controller_overrides") or {}
     cfg = BenchmarkConfig(suite="nocrash", town="town01", agent="camera", checkpoint=saved["checkpoint"],
                           tasks="regular", weathers="train", seeds=max(r.seed for r in hits) + 1,
-                          weather_mode="cycle", controller_overrides=overrides)
+                          weather_mode="cycle", controller_overrides=overrides,
+                          pedestrians_yield=saved.get("pedestrians_yield", False))  # folders before session 36: False
     town = resolve_town(cfg.town, cfg.add_signals)
     specs = {(s.seed, s.route_id): s for s in plan(cfg, load_routes(town.name, town.builtin,
                                                                   load_roadmap(town.net_path)))}
@@ -75,6 +76,11 @@ def main() -> int:
             row.update(other_x_m=round(c * dx + s * dy, 2), other_y_m=round(-s * dx + c * dy, 2),
                        other_heading_deg=round(math.degrees(wrap_angle(a[2] - ego.yaw_rad))),
                        other_v=round(float(a[5]), 2))
+            if args.kind == "pedestrian":  # session 36: held by lbc.sim.pedestrian_yield, and where it stands
+                import libsumo
+
+                row.update(other_held=world.yielding is not None and target["id"] in world.yielding.held,
+                           other_road=libsumo.person.getRoadID(target["id"]))
         rows.append(row)
         return out
 

@@ -1,0 +1,89 @@
+"""Pedestrians yield to the ego car, as CARLA's walkers do.
+
+SUMO's pedestrians know SUMO's vehicles only through the junction rules, so they walk on into the ego where it
+stands or turns across their way (docs/RESULTS.md, session 35: 6 of 16 pedestrian collisions with the car standing).
+CARLA's walker navigation, on which the paper's benchmarks ran, does not: every vehicle is an obstacle in the
+walkers' crowd, its box grown by 1 m on each side (LibCarla ``Navigation::AddOrUpdateVehicle``; 0.8 m in later
+releases), and a walker about to cross a road waits while a vehicle is within 6 m (``WalkerEventStopAndCheck``).
+
+Ours, for the pedestrians near the ego (NPC vehicles keep SUMO's rules): a pedestrian stops where walking on at its
+own speed would bring it inside the ego's grown box within the next ``HORIZON_S`` seconds sooner than standing
+would (the ego taken on along its heading at its speed; 2 s at the 4.2 m/s of a turn is about CARLA's 6 m), and
+walks on as soon as that no longer holds; one already inside the grown box stops where walking on would meet the car's
+body sooner than standing. Against a standing ego the box is not grown: pedestrians walk past a
+car that stopped for them, never into it (CARLA's walkers would walk round it; ours wait until it moves). Standing
+cannot save a pedestrian the car drives into: that collision still counts.
+"""
+
+from __future__ import annotations
+
+import libsumo
+import numpy as np
+
+from lbc.geometry import world_to_ego
+
+YIELD_MARGIN_M = 1.0  # CARLA's vehicle obstacle: its box grown this much on each side
+NEAR_M = 20.0  # pedestrians farther than this from the ego's centre are never held
+HORIZON_S = 2.0
+SAMPLE_S = 0.25
+STANDING_MPS = 0.1  # an ego slower than this stands: no margin, pedestrians pass it
+PEDESTRIAN_RADIUS_M = 0.25  # half the pedestrians' footprint (lbc.sim.traffic)
+_TIMES_S = np.arange(0.0, HORIZON_S + 1e-9, SAMPLE_S)
+
+
+def first_meeting_s(ego_row: np.ndarray, points_xy: np.ndarray, velocities_mps: np.ndarray,
+                    margin_m: float) -> np.ndarray:
+    """Per pedestrian, the first sampled time (s) at which the point ``points + velocities * t`` lies inside the
+    ego's box grown by ``margin_m``, the ego going on straight at its speed; inf where it never does."""
+    x, y, yaw, length, width, speed = ego_row
+    rel = world_to_ego(points_xy, (x, y, yaw))
+    vel = world_to_ego(velocities_mps, (0.0, 0.0, yaw))
+    t = _TIMES_S[None, :]
+    px = rel[:, :1] + vel[:, :1] * t - speed * t
+    py = rel[:, 1:2] + vel[:, 1:2] * t
+    reach = margin_m + PEDESTRIAN_RADIUS_M
+    inside = (np.abs(px) <= 0.5 * length + reach) & (np.abs(py) <= 0.5 * width + reach)
+    return np.where(inside.any(axis=1), _TIMES_S[np.argmax(inside, axis=1)], np.inf)
+
+
+def should_hold(ego_row: np.ndarray, pedestrians: np.ndarray, walk_speeds_mps: np.ndarray) -> np.ndarray:
+    """Which pedestrians (rows of lbc.sim.snapshot.ACTOR_COLUMNS) meet the ego sooner walking on at
+    ``walk_speeds_mps`` along their heading than standing where they are: its grown box, or (for one already
+    inside that) its body."""
+    if len(pedestrians) == 0:
+        return np.zeros(0, dtype=bool)
+    points = pedestrians[:, :2]
+    heading = np.stack([np.cos(pedestrians[:, 2]), np.sin(pedestrians[:, 2])], axis=1)
+    walking, standing = heading * walk_speeds_mps[:, None], np.zeros_like(points)
+    hold = np.zeros(len(points), dtype=bool)
+    for margin in (YIELD_MARGIN_M if ego_row[5] >= STANDING_MPS else 0.0, 0.0):
+        hold |= first_meeting_s(ego_row, points, walking, margin) < first_meeting_s(ego_row, points, standing, margin)
+    return hold
+
+
+class PedestrianYield:
+    """Holds (SUMO speed 0) and releases the pedestrians near the ego, once per world step."""
+
+    def __init__(self) -> None:
+        self.walk_speed_mps: dict[str, float] = {}  # each pedestrian's own speed, read before it is ever held
+        self.held: set[str] = set()
+
+    def update(self, ego_row: np.ndarray, pedestrians: np.ndarray, ids: list[str]) -> None:
+        """Hold or release every pedestrian near the ego (``pedestrians``: rows of ACTOR_COLUMNS, ``ids`` theirs)."""
+        near = np.hypot(pedestrians[:, 0] - ego_row[0], pedestrians[:, 1] - ego_row[1]) < NEAR_M
+        near_ids = [pid for pid, n in zip(ids, near) if n]
+        if not near_ids and not self.held:
+            return
+        for pid in near_ids:
+            if pid not in self.walk_speed_mps:
+                self.walk_speed_mps[pid] = libsumo.person.getMaxSpeed(pid)
+        speeds = np.array([self.walk_speed_mps[pid] for pid in near_ids], dtype=np.float64)
+        hold = {pid for pid, h in zip(near_ids, should_hold(ego_row, pedestrians[near], speeds)) if h}
+        for pid in hold - self.held:
+            libsumo.person.setSpeed(pid, 0.0)
+        for pid in self.held - hold:  # free to walk, out of range, or gone
+            try:
+                libsumo.person.setSpeed(pid, self.walk_speed_mps[pid])
+            except libsumo.TraCIException:
+                pass  # it arrived and left the simulation
+        self.held = hold
