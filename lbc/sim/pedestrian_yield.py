@@ -7,12 +7,11 @@ walkers' crowd, its box grown by 1 m on each side (LibCarla ``Navigation::AddOrU
 releases), and a walker about to cross a road waits while a vehicle is within 6 m (``WalkerEventStopAndCheck``).
 
 Ours, for the pedestrians near the ego (NPC vehicles keep SUMO's rules): a pedestrian stops where walking on at its
-own speed would bring it inside the ego's grown box within the next ``HORIZON_S`` seconds sooner than standing
-would (the ego taken on along its heading at its speed; 2 s at the 4.2 m/s of a turn is about CARLA's 6 m), and
-walks on as soon as that no longer holds; one already inside the grown box stops where walking on would meet the car's
-body sooner than standing. Against a standing ego the box is not grown: pedestrians walk past a
-car that stopped for them, never into it (CARLA's walkers would walk round it; ours wait until it moves). Standing
-cannot save a pedestrian the car drives into: that collision still counts.
+own speed would bring it against the ego's body within the next ``HORIZON_S`` seconds sooner than standing would,
+or, body for body alike, inside the ego's grown box sooner (the ego taken on along its heading at its speed; 2 s at
+the 4.2 m/s of a turn is about CARLA's 6 m), and walks on as soon as that no longer holds. Against a standing ego
+the box is not grown: pedestrians walk past a car that stopped for them, never into it (CARLA's walkers would walk
+round it; ours wait until it moves). Standing cannot save a pedestrian the car drives into: that collision counts.
 """
 
 from __future__ import annotations
@@ -47,18 +46,18 @@ def first_meeting_s(ego_row: np.ndarray, points_xy: np.ndarray, velocities_mps: 
 
 
 def should_hold(ego_row: np.ndarray, pedestrians: np.ndarray, walk_speeds_mps: np.ndarray) -> np.ndarray:
-    """Which pedestrians (rows of lbc.sim.snapshot.ACTOR_COLUMNS) meet the ego sooner walking on at
-    ``walk_speeds_mps`` along their heading than standing where they are: its grown box, or (for one already
-    inside that) its body."""
+    """Which pedestrians (rows of lbc.sim.snapshot.ACTOR_COLUMNS) are better off standing than walking on at
+    ``walk_speeds_mps`` along their heading: standing meets the ego's body later, or as late and its grown box
+    later (a tie walks on)."""
     if len(pedestrians) == 0:
         return np.zeros(0, dtype=bool)
     points = pedestrians[:, :2]
     heading = np.stack([np.cos(pedestrians[:, 2]), np.sin(pedestrians[:, 2])], axis=1)
     walking, standing = heading * walk_speeds_mps[:, None], np.zeros_like(points)
-    hold = np.zeros(len(points), dtype=bool)
-    for margin in (YIELD_MARGIN_M if ego_row[5] >= STANDING_MPS else 0.0, 0.0):
-        hold |= first_meeting_s(ego_row, points, walking, margin) < first_meeting_s(ego_row, points, standing, margin)
-    return hold
+    walk_body, stand_body = (first_meeting_s(ego_row, points, v, 0.0) for v in (walking, standing))
+    grown = YIELD_MARGIN_M if ego_row[5] >= STANDING_MPS else 0.0
+    walk_grown, stand_grown = (first_meeting_s(ego_row, points, v, grown) for v in (walking, standing))
+    return (walk_body < stand_body) | ((walk_body == stand_body) & (walk_grown < stand_grown))
 
 
 class PedestrianYield:

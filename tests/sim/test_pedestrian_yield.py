@@ -45,10 +45,10 @@ def test_a_pedestrian_stops_before_walking_into_the_car_and_passes_one_that_stop
     crossing = _pedestrian(8.0, 3.0, -math.pi / 2)
     assert not should_hold(_ego(0.0), crossing, np.array([1.3]))[0]
     assert should_hold(_ego(4.0), crossing, np.array([1.3]))[0]
-    # already on the car's path with the car coming: standing meets it no later than walking on across, so it walks
+    # on the car's path with the car coming: walking on across it clears the car's body, standing does not
     on_path = _pedestrian(6.0, 0.0, -math.pi / 2)
     assert not should_hold(_ego(4.0), on_path, np.array([1.3]))[0]
-    # inside the grown box, both meet it at once; walking on into the car's body would meet that sooner: it stops
+    # inside the grown box already; walking on towards the car would meet its body, standing would not: it stops
     at_the_corner = _pedestrian(3.0, -1.6, math.pi * 0.75)
     assert should_hold(_ego(4.0), at_the_corner, np.array([1.3]))[0]
     assert not should_hold(_ego(4.0), _pedestrian(3.0, -1.6, -math.pi / 2), np.array([1.3]))[0]  # walking away
