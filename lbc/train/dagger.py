@@ -34,6 +34,7 @@ from lbc.errors import LbcError
 from lbc.geometry import CONTROL_DT_S
 from lbc.profiles import DaggerConfig, Profile, TrainConfig
 from lbc.sensors.weather import TRAIN_WEATHERS
+from lbc.sim.traffic import TrafficConfig
 from lbc.train.common import (build_net, fit, group_share_weights, load_init, model_payload, pick_device,
                               prepare_out, save_checkpoint, seed_everything, tensorboard)
 from lbc.train.distill import CameraLoss, check_heads, load_teacher, mean_square
@@ -102,7 +103,6 @@ def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, bu
     from lbc.data.coverage import PassageCounts
     from lbc.env.urban import EnvConfig, UrbanDriveEnv
     from lbc.sim.routes import OFF_ROUTE_M, random_route, turns_within
-    from lbc.sim.traffic import TrafficConfig
     from lbc.sim.world import WorldConfig
 
     cfg = profile.dagger
@@ -237,7 +237,8 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
                        f"{cfg.student_share}")
     check_heads(profile)
     config = {"stage": "dagger", "profile": profile.to_dict(), "data": str(data), "teacher": str(teacher_path),
-              "init": str(init), "town": town, "seed": seed}
+              "init": str(init), "town": town, "seed": seed,
+              "pedestrians_yield": TrafficConfig().pedestrians_yield}  # the rollouts' world (lbc.sim.pedestrian_yield)
     out = Path(out)
     resume = prepare_out(out, config)
     seed_everything(seed)

@@ -34,6 +34,7 @@ from lbc.geometry import CONTROL_DT_S, world_to_ego, wrap_angle
 from lbc.profiles import Profile
 from lbc.sensors.weather import TRAIN_WEATHERS
 from lbc.sim.routes import OFF_ROUTE_M
+from lbc.sim.traffic import TrafficConfig
 from lbc.train.common import (build_net, fit, group_share_weights, load_init, model_payload, pick_device,
                               prepare_out, save_checkpoint, seed_everything, tensorboard)
 from lbc.train.dagger import bound_buffer
@@ -98,7 +99,6 @@ def record_recovery_episode(job: RecoveryJob) -> dict:
     """Drive one random route, the agent and the autopilot taking turns; write it if any frame is labelled."""
     from lbc.env.urban import EnvConfig, UrbanDriveEnv
     from lbc.sim.routes import random_route
-    from lbc.sim.traffic import TrafficConfig
     from lbc.sim.world import WorldConfig
 
     torch.set_num_threads(1)  # one core per worker
@@ -235,7 +235,7 @@ def train_recover(profile: Profile, data: Path, out: Path, *, init: Path, town: 
     cfg = profile.recover
     town = town or profile.collect.town
     config = {"stage": "recover", "profile": profile.to_dict(), "data": str(data), "init": str(init), "town": town,
-              "seed": seed}
+              "seed": seed, "pedestrians_yield": TrafficConfig().pedestrians_yield}  # the rollouts' world
     out = Path(out)
     resume = prepare_out(out, config)
     if cfg.iterations < 1:

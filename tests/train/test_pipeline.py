@@ -47,6 +47,8 @@ def test_every_stage_writes_model_and_config(chain):
         cfg = json.loads((root / stage / "config.json").read_text())
         assert cfg["profile"]["name"] == "smoke"
         assert (root / stage / "tb").is_dir()
+        if stage in ("recover", "dagger"):  # on-policy stages record the world their rollouts drove in
+            assert cfg["pedestrians_yield"] is True
     hist = chain["dagger"]["history"]
     assert hist[0]["frames"] > 0 and hist[0]["student_share"] == 0.5
     assert list((root / "dagger" / "buffer" / "episodes").glob("ep_000_*"))
