@@ -11,7 +11,10 @@ own speed would bring it against the ego's body within the next ``HORIZON_S`` se
 or, body for body alike, inside the ego's grown box sooner (the ego taken on along its heading at its speed; 2 s at
 the 4.2 m/s of a turn is about CARLA's 6 m), and walks on as soon as that no longer holds. Against a standing ego
 the box is not grown: pedestrians walk past a car that stopped for them, never into it (CARLA's walkers would walk
-round it; ours wait until it moves). Standing cannot save a pedestrian the car drives into: that collision counts.
+round it; ours wait until it moves). A pedestrian held ``PATIENCE_S`` on end walks on until it would no longer be
+held, as CARLA's check times out: a car and a pedestrian that wait for each other (the expert's pedestrian guard
+holds the car for one standing at its bumper) are not stuck for good, and a contact then counts. Standing cannot
+save a pedestrian the car drives into: that collision counts.
 """
 
 from __future__ import annotations
@@ -26,6 +29,7 @@ NEAR_M = 20.0  # pedestrians farther than this from the ego's centre are never h
 HORIZON_S = 2.0
 SAMPLE_S = 0.25
 STANDING_MPS = 0.1  # an ego slower than this stands: no margin, pedestrians pass it
+PATIENCE_S = 10.0
 PEDESTRIAN_RADIUS_M = 0.25  # half the pedestrians' footprint (lbc.sim.traffic)
 _TIMES_S = np.arange(0.0, HORIZON_S + 1e-9, SAMPLE_S)
 
@@ -61,28 +65,39 @@ def should_hold(ego_row: np.ndarray, pedestrians: np.ndarray, walk_speeds_mps: n
 
 
 class PedestrianYield:
-    """Holds (SUMO speed 0) and releases the pedestrians near the ego, once per world step."""
+    """Holds (SUMO speed 0) and releases the pedestrians near the ego, once per world step of ``step_s``."""
 
-    def __init__(self) -> None:
+    def __init__(self, step_s: float) -> None:
+        self.step_s = step_s
         self.walk_speed_mps: dict[str, float] = {}  # each pedestrian's own speed, read before it is ever held
-        self.held: set[str] = set()
+        self.held_s: dict[str, float] = {}  # the pedestrians held now, and for how long
+        self.impatient: set[str] = set()  # held PATIENCE_S on end: walk on until they would not be held
+
+    @property
+    def held(self) -> set[str]:
+        return set(self.held_s)
 
     def update(self, ego_row: np.ndarray, pedestrians: np.ndarray, ids: list[str]) -> None:
         """Hold or release every pedestrian near the ego (``pedestrians``: rows of ACTOR_COLUMNS, ``ids`` theirs)."""
         near = np.hypot(pedestrians[:, 0] - ego_row[0], pedestrians[:, 1] - ego_row[1]) < NEAR_M
         near_ids = [pid for pid, n in zip(ids, near) if n]
-        if not near_ids and not self.held:
+        if not near_ids and not self.held_s and not self.impatient:
             return
         for pid in near_ids:
             if pid not in self.walk_speed_mps:
                 self.walk_speed_mps[pid] = libsumo.person.getMaxSpeed(pid)
         speeds = np.array([self.walk_speed_mps[pid] for pid in near_ids], dtype=np.float64)
         hold = {pid for pid, h in zip(near_ids, should_hold(ego_row, pedestrians[near], speeds)) if h}
-        for pid in hold - self.held:
-            libsumo.person.setSpeed(pid, 0.0)
-        for pid in self.held - hold:  # free to walk, out of range, or gone
+        self.impatient &= hold  # one that would walk on anyway is patient again
+        for pid in hold - self.impatient:
+            if pid not in self.held_s:
+                libsumo.person.setSpeed(pid, 0.0)
+            self.held_s[pid] = self.held_s.get(pid, 0.0) + self.step_s
+            if self.held_s[pid] >= PATIENCE_S:
+                self.impatient.add(pid)
+        for pid in set(self.held_s) - (hold - self.impatient):  # free to walk, out of patience, out of range, gone
+            del self.held_s[pid]
             try:
                 libsumo.person.setSpeed(pid, self.walk_speed_mps[pid])
             except libsumo.TraCIException:
                 pass  # it arrived and left the simulation
-        self.held = hold

@@ -130,7 +130,7 @@ class World:
         self.population.replenish(self._pose[:2], EGO_ID)
         self.tracker = RouteTracker(self.route)
         self.guard = PedestrianGuard(self.cfg.vehicle.length_m, self.cfg.vehicle.width_m)
-        self.yielding = PedestrianYield() if self.cfg.traffic.pedestrians_yield else None
+        self.yielding = PedestrianYield(CONTROL_DT_S) if self.cfg.traffic.pedestrians_yield else None
         self.contacts = ContactTracker()
         self.distance_m = 0.0
         self.step_count = 0

@@ -55,9 +55,10 @@ def test_a_pedestrian_stops_before_walking_into_the_car_and_passes_one_that_stop
     assert should_hold(_ego(4.0), np.zeros((0, 6)), np.zeros(0)).shape == (0,)
 
 
-def _walker_against_a_standing_ego(pedestrians_yield: bool):
-    """The ego stands on town01's crossing :a1_c2; a walker sets off along the crossing towards it. Returns the
-    world, the pedestrians hit over the next 50 s, and the walker's speed after each step (None once gone)."""
+def _walker_against_a_standing_ego(pedestrians_yield: bool, stand_steps: int, once_held: bool = False):
+    """The ego stands on town01's crossing :a1_c2; a walker sets off along the crossing towards it. The ego stands
+    ``stand_steps`` more steps (counted from when the walker is first held, with ``once_held``). Returns the world,
+    the number of the walker's contacts with the ego, and whether the walker is held at the end."""
     world = World(WorldConfig(town="town01", traffic=TrafficConfig("empty", pedestrians_yield=pedestrians_yield)))
     world.reset(seed=0, route=shortest_route(world.roadmap, "a0a1", "a1a2"))
     length = libsumo.lane.getLength(":a1_c2_0")
@@ -70,23 +71,31 @@ def _walker_against_a_standing_ego(pedestrians_yield: bool):
         world.step(Control(brake=1.0))
     libsumo.person.add("walker", ":a1_c2", 0.0)
     libsumo.person.appendWalkingStage("walker", [":a1_c2"], length)
-    hits, speeds = [], []
-    for _ in range(500):
+    hits, counted = 0, 0
+    for _ in range(stand_steps + (600 if once_held else 0)):
         ev = world.step(Control(brake=1.0))
-        hits += [c.other for c in ev.collisions if c.kind == "pedestrian"]
-        speeds.append(libsumo.person.getSpeed("walker") if "walker" in libsumo.person.getIDList() else None)
-    return world, hits, speeds
+        hits += sum(c.other == "walker" for c in ev.collisions)
+        if counted or not once_held or "walker" in world.yielding.held_s:
+            counted += 1
+        if counted == stand_steps:
+            break
+    return world, hits, world.yielding is not None and "walker" in world.yielding.held
 
 
 def test_sumo_pedestrians_walk_into_a_standing_ego_ours_wait_and_walk_on_once_it_has_gone():
-    world, hits, _ = _walker_against_a_standing_ego(pedestrians_yield=False)
-    assert hits == ["walker"]
+    world, hits, _ = _walker_against_a_standing_ego(pedestrians_yield=False, stand_steps=500)
+    assert hits == 1
     world.close()
-    world, hits, speeds = _walker_against_a_standing_ego(pedestrians_yield=True)
-    assert hits == []
-    assert speeds[-1] == 0.0 and "walker" in world.yielding.held  # still waiting beside the car after 50 s
+    world, hits, held = _walker_against_a_standing_ego(pedestrians_yield=True, stand_steps=50, once_held=True)
+    assert hits == 0 and held  # still waiting beside the car 5 s after it stopped
     for _ in range(150):
         world.step(follow(world, 6.0))
     assert "walker" not in world.yielding.held
     assert "walker" not in libsumo.person.getIDList()  # walked on to the end of its crossing and left
+    world.close()
+
+
+def test_a_pedestrian_held_by_a_car_that_does_not_move_walks_on_after_its_patience():
+    world, hits, held = _walker_against_a_standing_ego(pedestrians_yield=True, stand_steps=300, once_held=True)
+    assert not held and hits == 1  # after 10 s it walked on, into the car that stood on its crossing: a contact
     world.close()
