@@ -23,6 +23,7 @@ import libsumo
 import numpy as np
 
 from lbc.geometry import world_to_ego
+from lbc.sim.traffic import PEDESTRIAN_WIDTH_M
 
 YIELD_MARGIN_M = 1.0  # CARLA's vehicle obstacle: its box grown this much on each side
 NEAR_M = 20.0  # pedestrians farther than this from the ego's centre are never held
@@ -30,7 +31,7 @@ HORIZON_S = 2.0
 SAMPLE_S = 0.25
 STANDING_MPS = 0.1  # an ego slower than this stands: no margin, pedestrians pass it
 PATIENCE_S = 10.0
-PEDESTRIAN_RADIUS_M = 0.25  # half the pedestrians' footprint (lbc.sim.traffic)
+PEDESTRIAN_RADIUS_M = 0.5 * PEDESTRIAN_WIDTH_M
 _TIMES_S = np.arange(0.0, HORIZON_S + 1e-9, SAMPLE_S)
 
 
@@ -59,9 +60,11 @@ def should_hold(ego_row: np.ndarray, pedestrians: np.ndarray, walk_speeds_mps: n
     heading = np.stack([np.cos(pedestrians[:, 2]), np.sin(pedestrians[:, 2])], axis=1)
     walking, standing = heading * walk_speeds_mps[:, None], np.zeros_like(points)
     walk_body, stand_body = (first_meeting_s(ego_row, points, v, 0.0) for v in (walking, standing))
-    grown = YIELD_MARGIN_M if ego_row[5] >= STANDING_MPS else 0.0
-    walk_grown, stand_grown = (first_meeting_s(ego_row, points, v, grown) for v in (walking, standing))
-    return (walk_body < stand_body) | ((walk_body == stand_body) & (walk_grown < stand_grown))
+    hold = walk_body < stand_body
+    if ego_row[5] >= STANDING_MPS:  # a standing ego's box is not grown: the body alone decides
+        walk_grown, stand_grown = (first_meeting_s(ego_row, points, v, YIELD_MARGIN_M) for v in (walking, standing))
+        hold |= (walk_body == stand_body) & (walk_grown < stand_grown)
+    return hold
 
 
 class PedestrianYield:
