@@ -145,6 +145,10 @@ def test_dagger_rollouts_turn_early_and_the_student_drives_its_set_share(chain, 
     with pytest.raises(LbcError, match=r"student_share must be in \[0, 1\]"):
         train_dagger(bad, chain["data"], tmp_path / "bad", teacher_path=root / "priv" / "model.pt",
                      init=root / "distill" / "model.pt", town="town02", workers=0, progress=False)
+    bad = dataclasses.replace(SMOKE, dagger=dataclasses.replace(dagger, turn_within_m=0.0))
+    with pytest.raises(LbcError, match=r"turn_within_m metres, which must be > 0; got 0.0"):
+        train_dagger(bad, chain["data"], tmp_path / "bad", teacher_path=root / "priv" / "model.pt",
+                     init=root / "distill" / "model.pt", town="town02", workers=0, progress=False)
 
 
 def test_dagger_records_the_guards_hazards_and_labels_them_stops_when_asked(chain, tmp_path):
