@@ -50,6 +50,7 @@ def student_share(iteration: int, fixed: float | None = None) -> float:
 
 
 ROLLOUT_ROUTES = ("random", "rare_passages", "turns")
+WITHIN_FIELDS = {"rare_passages": "rare_within_m", "turns": "turn_within_m"}  # the DaggerConfig field each route kind reads
 MIXING = ("frame", "segment")
 HAZARD_FRAMES = "pedestrian_hazard_frames"  # meta.json: the frames where the expert's guard saw a pedestrian ahead
 
@@ -229,11 +230,10 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
     train_cfg = profile.distill
     if cfg.rollout_routes not in ROLLOUT_ROUTES:
         raise LbcError(f"dagger rollout_routes must be one of {', '.join(ROLLOUT_ROUTES)}; got {cfg.rollout_routes!r}")
-    within_m = {"rare_passages": cfg.rare_within_m, "turns": cfg.turn_within_m}.get(cfg.rollout_routes)
-    if within_m is not None and within_m <= 0:
+    within_field = WITHIN_FIELDS.get(cfg.rollout_routes)
+    if within_field is not None and getattr(cfg, within_field) <= 0:
         raise LbcError(f"dagger rollout_routes={cfg.rollout_routes!r} looks for its junction within the route's first "
-                       f"{'rare' if cfg.rollout_routes == 'rare_passages' else 'turn'}_within_m metres, which must be "
-                       f"> 0; got {within_m}")
+                       f"{within_field} metres, which must be > 0; got {getattr(cfg, within_field)}")
     if cfg.mixing not in MIXING or cfg.student_segment_s <= 0:
         raise LbcError(f"dagger mixing must be one of {', '.join(MIXING)} with student_segment_s > 0; got "
                        f"{cfg.mixing!r}, {cfg.student_segment_s}")
