@@ -116,6 +116,10 @@ class TrainConfig:
     pedestrian_weight: float = 1.0
     # STRAIGHT passages while moving (``lbc/data/dataset.py: straight_frames``) are drawn this many times as often
     straight_weight: float = 1.0
+    # BEV stages (privileged, recover): the range of the random rotation (+- degrees) and lateral shift (+- metres)
+    # applied to the map and its targets alike; the paper's 5 deg and 5 px (1 m at the BEV's 5 px / m) by default
+    augment_rotation_deg: float = MAX_ROTATION_DEG
+    augment_shift_m: float = MAX_SHIFT_M
     # camera stages: share of the draws that take a frame's side view (if it has one) instead of its own image
     side_view_share: float = 0.0
     # camera stages: share of the training draws whose speed input is replaced by 0 (standstill) while the teacher

@@ -62,9 +62,11 @@ def random_rotation_shift(rng: np.random.Generator, cfg: BevConfig = BevConfig()
     return random_view(rng, MAX_ROTATION_DEG, MAX_SHIFT_PX / cfg.px_per_m, cfg)
 
 
-def random_bev_transform(rng: np.random.Generator, cfg: BevConfig = BevConfig()) -> np.ndarray:
-    """Uniform rotation in +-5 deg and lateral shift in +-5 px, as an ego-frame affine."""
-    return ego_transform(*random_rotation_shift(rng, cfg))
+def random_bev_transform(rng: np.random.Generator, max_rotation_deg: float = MAX_ROTATION_DEG,
+                         max_shift_m: float = MAX_SHIFT_M, cfg: BevConfig = BevConfig()) -> np.ndarray:
+    """Uniform rotation in +-max_rotation_deg and lateral shift in +-max_shift_m (the paper's 5 deg and 5 px by
+    default), as an ego-frame affine."""
+    return ego_transform(*random_view(rng, max_rotation_deg, max_shift_m, cfg))
 
 
 def jitter_rgb(rgb: np.ndarray, rng: np.random.Generator) -> np.ndarray:

@@ -11,7 +11,8 @@ import torch
 from torch.utils.data import Dataset
 
 from lbc.agents.control import N_WAYPOINTS, WAYPOINT_GAP_S
-from lbc.data.augment import apply_affine, ego_transform, jitter_rgb, random_bev_transform, transform_bev
+from lbc.data.augment import (MAX_ROTATION_DEG, MAX_SHIFT_M, apply_affine, ego_transform, jitter_rgb,
+                              random_bev_transform, transform_bev)
 from lbc.data.episodes import Episode
 from lbc.errors import LbcError
 from lbc.fileio import read_json
@@ -195,14 +196,19 @@ class DrivingFrames(Dataset):
 
     def __init__(self, episodes: list[Episode], profile: Profile, *, bev: bool, rgb: bool, need_future: bool,
                  augment_bev: bool = False, augment_rgb: bool = False, seed: int = 0, thin_waits: bool | None = None,
-                 side_view_share: float = 0.0):
+                 side_view_share: float = 0.0,
+                 bev_augment_range: tuple[float, float] = (MAX_ROTATION_DEG, MAX_SHIFT_M)):
         if not 0.0 <= side_view_share <= 1.0:
             raise LbcError(f"side_view_share must be within [0, 1], got {side_view_share}")
         if side_view_share and (augment_bev or not rgb):
             raise LbcError("side views are for the camera stages (images, no BEV augmentation)")
+        if min(bev_augment_range) < 0.0:
+            raise LbcError(f"the BEV augmentation's range (augment_rotation_deg, augment_shift_m) must be >= 0, got "
+                           f"{bev_augment_range}")
         self.episodes, self.profile = episodes, profile
         self.use_bev, self.use_rgb, self.need_future = bev, rgb, need_future
         self.augment_bev, self.augment_rgb = augment_bev, augment_rgb
+        self.bev_augment_range = bev_augment_range  # (max rotation deg, max lateral shift m) of ``augment_bev``
         self.side_view_share = side_view_share
         self.index = FrameIndex(episodes, need_future, thin_waits)
         self.teacher_labels: Sequence[np.ndarray] | None = None
@@ -225,7 +231,8 @@ class DrivingFrames(Dataset):
         target = target_waypoints(ep, t) if self.need_future else None
         side = self.side_view_share > 0 and ep.has_side_views and rng.random() < self.side_view_share
         # the ego-frame affine of this sample: a random one (BEV augmentation), the side view's, or none
-        m = random_bev_transform(rng) if self.augment_bev else side_view_transform(ep, t) if side else None
+        m = (random_bev_transform(rng, *self.bev_augment_range) if self.augment_bev else
+             side_view_transform(ep, t) if side else None)
         if m is not None and target is not None:  # the map (or view) and its targets alike
             target = apply_affine(m, target).astype(np.float32)
         if self.use_bev:

@@ -2,7 +2,8 @@ import math
 
 import numpy as np
 
-from lbc.data.augment import apply_affine, ego_transform, jitter_rgb, random_bev_transform, transform_bev
+from lbc.data.augment import (MAX_ROTATION_DEG, MAX_SHIFT_M, apply_affine, ego_transform, jitter_rgb, random_bev_transform,
+                              random_rotation_shift, random_view, transform_bev)
 from lbc.sensors.bev import VEHICLE, ego_to_bev_pixel
 
 
@@ -36,3 +37,18 @@ def test_rgb_jitter_keeps_shape_and_is_seeded():
     img = (np.random.default_rng(0).random((64, 96, 3)) * 255).astype(np.uint8)
     a, b = jitter_rgb(img, np.random.default_rng(5)), jitter_rgb(img, np.random.default_rng(5))
     assert a.shape == img.shape and a.dtype == np.uint8 and np.array_equal(a, b)
+
+
+def test_the_bev_augmentation_draws_within_its_range_the_papers_by_default():
+    rng = np.random.default_rng(7)
+    paper = [random_view(rng) for _ in range(2000)]
+    assert max(abs(r) for r, _ in paper) <= math.radians(MAX_ROTATION_DEG) + 1e-12
+    assert max(abs(s) for _, s in paper) <= MAX_SHIFT_M + 1e-12 and MAX_SHIFT_M == 1.0
+    # the default transform is the paper's draw, bit for bit
+    assert np.array_equal(random_bev_transform(np.random.default_rng(3)),
+                          ego_transform(*random_rotation_shift(np.random.default_rng(3))))
+    wide = np.array([np.arctan2(m[1, 0], m[0, 0]) for m in
+                     (random_bev_transform(rng, 10.0, 2.0) for _ in range(2000))])
+    shifts = np.array([random_bev_transform(rng, 10.0, 2.0)[1, 2] for _ in range(2000)])
+    assert np.abs(wide).max() <= math.radians(10.0) + 1e-9 and np.abs(wide).max() > math.radians(9.0)
+    assert np.abs(shifts).max() <= 2.0 + 1e-9 and np.abs(shifts).max() > 1.8

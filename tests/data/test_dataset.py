@@ -1,9 +1,11 @@
 import numpy as np
+import pytest
 
 from lbc.data.dataset import (FUTURE_FRAMES, PATH_AHEAD_M, PATH_HALF_WIDTH_M, STANDSTILL_KEEP_EVERY, DrivingFrames,
                               FrameIndex, flagged_frame_weights, junction_frames, path_ahead, pedestrian_frames,
                               pedestrian_on_path, slowing_frames, straight_frames)
 from lbc.data.episodes import Episode, EpisodeWriter
+from lbc.errors import LbcError
 from lbc.sensors.bev import BEV_CHANNELS, ego_to_bev_pixel
 
 
@@ -136,3 +138,22 @@ def test_pedestrian_frames_are_moving_frames_with_a_pedestrian_on_the_path(tmp_p
     frames = ds.index.pairs[:, 1]
     assert np.array_equal(flags, np.array([t in on_path and speeds[t] > 0.5 for t in frames]))
     assert flags.any() and not flags.all()
+
+
+def test_the_bev_augmentation_moves_the_targets_within_its_range_and_refuses_a_negative_one(tmp_path):
+    from lbc.profiles import PROFILES
+
+    ep = _episode(tmp_path, [5.0] * 40)
+    profile = PROFILES["smoke"]
+    plain = DrivingFrames([ep], profile, bev=True, rgb=False, need_future=True)[0]["target_ego"].numpy()
+    for rotation_deg, shift_m in ((5.0, 1.0), (10.0, 2.0)):
+        ds = DrivingFrames([ep], profile, bev=True, rgb=False, need_future=True, augment_bev=True,
+                           bev_augment_range=(rotation_deg, shift_m))
+        moved = np.array([ds[i]["target_ego"].numpy() for i in range(len(ds))])
+        # the first waypoint of a car driving straight along x moves by the draw's shift and rotation alone
+        gap_m = np.abs(moved[:, 0, 1] - plain[0, 1])
+        assert gap_m.max() <= shift_m + plain[0, 0] * np.sin(np.radians(rotation_deg)) + 1e-4
+        assert gap_m.max() > 0.5 * shift_m
+    with pytest.raises(LbcError, match="augment_rotation_deg"):
+        DrivingFrames([ep], profile, bev=True, rgb=False, need_future=True, augment_bev=True,
+                      bev_augment_range=(-1.0, 1.0))
