@@ -257,7 +257,13 @@ PROFILES: dict[str, Profile] = {
         # held-out seeds 2-3: docs/RESULTS.md, session 27
         collect=CollectConfig(episodes=80, max_frames=800, min_frames=100, side_view_rotation_deg=10.0,
                               side_view_shift_m=2.0),
-        privileged=TrainConfig(epochs=3, batch_size=32, lr=1e-3, lr_schedule="cosine", junction_weight=2.0),
+        # the teacher's augmentation as wide as the side views (+-10 deg, +-2 m; the paper's +-5 deg, +-1 m): the
+        # teacher of the paper's range put its waypoints up to 0.7-1.4 m off the lane on views 2 m beside it, so it
+        # taught its student half a way back; this one 0.05-0.27 m. Its chain on session 37's data: teacher 71 / 75,
+        # student 42 / 50 and 41 / 50 on held-out seeds (with the camera controller's RIGHT kp 1.0; the paper's range
+        # on that data: 67 / 75 and 23 / 50; docs/RESULTS.md, session 38)
+        privileged=TrainConfig(epochs=3, batch_size=32, lr=1e-3, lr_schedule="cosine", junction_weight=2.0,
+                               augment_rotation_deg=10.0, augment_shift_m=2.0),
         distill=TrainConfig(epochs=2, batch_size=32, lr=5e-4, warmup_iters=300, lr_schedule="cosine",
                             side_view_share=0.5, speed_dropout=0.25),
         # four DAgger iterations (about 10 min each alone on session 21's machine, 6.4 on session 22's): on the

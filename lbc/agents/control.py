@@ -115,8 +115,12 @@ CAMERA_CONTROLLER = ControllerConfig(
     waypoint_index={1: 4, 2: 3, 3: 2, 4: 2},
     # twice the official proportional gains (0.5 / 0.7 / 1.0 / 1.0), pursuing from the rear axle: on the 25 town01
     # NoCrash-regular routes × 2 seeds the session-5 student completed 16 / 50 with the official gains from the
-    # centre, 0 / 50 with them from the rear axle, 22 / 50 with these (docs/results/cpu-session9)
-    lateral={1: PIDGains(1.0, 0.2, 0.0), 2: PIDGains(1.4, 0.1, 0.0), 3: PIDGains(2.0, 0.1, 0.0),
+    # centre, 0 / 50 with them from the rear axle, 22 / 50 with these (docs/results/cpu-session9). RIGHT's 1.0 (the
+    # teacher's; 1.4 until session 38): the students of a teacher trained on the paper's augmentation pointed wide
+    # of the right turn's exit and 1.4 made up for it by cutting the corner onto the kerb (session 27); the student
+    # of the teacher trained on the side views' range (session 38) drives 42 / 50 with 1.0 against 38 / 50 with 1.4,
+    # 41 / 50 against 40 / 50 on held-out seeds 2-3 (docs/RESULTS.md, session 38)
+    lateral={1: PIDGains(1.0, 0.2, 0.0), 2: PIDGains(1.0, 0.1, 0.0), 3: PIDGains(2.0, 0.1, 0.0),
              4: PIDGains(2.0, 0.5, 0.0)},
     pursuit_origin_m=-0.5 * VehicleModel().wheelbase_m,
     speed=PIDGains(0.8, 0.08, 0.0),

@@ -138,14 +138,14 @@ def test_controller_overrides_replace_single_fields():
 
 
 def test_controller_overrides_replace_per_command_entries():
-    overrides = parse_controller_overrides(["lateral.2.kp=1.0", "waypoint_index.2=2", "speed.ki=0.2"])
-    assert overrides == {"lateral.2.kp": 1.0, "waypoint_index.2": 2, "speed.ki": 0.2}
+    overrides = parse_controller_overrides(["lateral.2.kp=0.8", "waypoint_index.2=2", "speed.ki=0.2"])
+    assert overrides == {"lateral.2.kp": 0.8, "waypoint_index.2": 2, "speed.ki": 0.2}
     cfg = with_overrides(CAMERA_CONTROLLER, overrides)
-    assert cfg.lateral[2] == dataclasses.replace(CAMERA_CONTROLLER.lateral[2], kp=1.0)
+    assert cfg.lateral[2] == dataclasses.replace(CAMERA_CONTROLLER.lateral[2], kp=0.8)
     assert cfg.waypoint_index == {**CAMERA_CONTROLLER.waypoint_index, 2: 2}
     assert cfg.speed == dataclasses.replace(CAMERA_CONTROLLER.speed, ki=0.2)
     assert {c: cfg.lateral[c] for c in (1, 3, 4)} == {c: CAMERA_CONTROLLER.lateral[c] for c in (1, 3, 4)}
-    assert CAMERA_CONTROLLER.lateral[2].kp == 1.4 and CAMERA_CONTROLLER.waypoint_index[2] == 3  # not changed
+    assert CAMERA_CONTROLLER.lateral[2].kp == 1.0 and CAMERA_CONTROLLER.waypoint_index[2] == 3  # not changed
     # the RIGHT turn steers toward waypoint 2 with the new table, toward 3 with the default
     bend = np.array([[1.0, -0.05], [2.0, -0.3], [3.0, -0.8], [3.8, -1.6], [4.3, -2.6]])
     assert np.allclose(WaypointController(cfg).steer_target(bend, Command.RIGHT),

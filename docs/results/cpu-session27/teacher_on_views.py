@@ -35,9 +35,11 @@ def main() -> int:
     ap.add_argument("--data", required=True)
     ap.add_argument("--episodes", type=int, default=20)
     ap.add_argument("--every", type=int, default=10)
+    ap.add_argument("--teacher", default=TEACHER, help="privileged checkpoint (session 38's flag; default the one of "
+                    "session 27)")
     ap.add_argument("--out", required=True)
     args = ap.parse_args()
-    net, profile = net_from_checkpoint(load_checkpoint(Path(TEACHER), "privileged"))
+    net, profile = net_from_checkpoint(load_checkpoint(Path(args.teacher), "privileged"))
     episodes = load_episodes(Path(args.data), profile)[: args.episodes]
     frames = [(ep, t) for ep in episodes for t in range(0, len(ep) - 26, args.every) if ep["speed_mps"][t] >= 2.0]
     result = {"command": " ".join(sys.argv), "frames": len(frames), "views": []}
