@@ -51,15 +51,10 @@ def transform_bev(bev: np.ndarray, ego_m: np.ndarray, cfg: BevConfig = BevConfig
 def random_view(rng: np.random.Generator, max_rotation_deg: float = MAX_ROTATION_DEG,
                 max_shift_m: float = MAX_SHIFT_M, cfg: BevConfig = BevConfig()) -> tuple[float, float]:
     """(rotation rad, lateral shift m), uniform in +-max_rotation_deg and +-max_shift_m (the shift drawn in the
-    BEV's pixels, so the defaults draw what :func:`random_rotation_shift` draws, bit for bit)."""
+    BEV's pixels: the defaults are the paper's +-5 deg and +-5 px)."""
     rot = math.radians(rng.uniform(-max_rotation_deg, max_rotation_deg))
     shift_px = max_shift_m * cfg.px_per_m
     return rot, rng.uniform(-shift_px, shift_px) / cfg.px_per_m
-
-
-def random_rotation_shift(rng: np.random.Generator, cfg: BevConfig = BevConfig()) -> tuple[float, float]:
-    """(rotation rad, lateral shift m): uniform in +-5 deg and +-5 px of the BEV."""
-    return random_view(rng, MAX_ROTATION_DEG, MAX_SHIFT_PX / cfg.px_per_m, cfg)
 
 
 def random_bev_transform(rng: np.random.Generator, max_rotation_deg: float = MAX_ROTATION_DEG,

@@ -2,8 +2,8 @@ import math
 
 import numpy as np
 
-from lbc.data.augment import (MAX_ROTATION_DEG, MAX_SHIFT_M, apply_affine, ego_transform, jitter_rgb, random_bev_transform,
-                              random_rotation_shift, random_view, transform_bev)
+from lbc.data.augment import (MAX_ROTATION_DEG, MAX_SHIFT_M, apply_affine, ego_transform, jitter_rgb,
+                              random_bev_transform, random_view, transform_bev)
 from lbc.sensors.bev import VEHICLE, ego_to_bev_pixel
 
 
@@ -44,9 +44,11 @@ def test_the_bev_augmentation_draws_within_its_range_the_papers_by_default():
     paper = [random_view(rng) for _ in range(2000)]
     assert max(abs(r) for r, _ in paper) <= math.radians(MAX_ROTATION_DEG) + 1e-12
     assert max(abs(s) for _, s in paper) <= MAX_SHIFT_M + 1e-12 and MAX_SHIFT_M == 1.0
-    # the default transform is the paper's draw, bit for bit
+    # the default transform is the paper's draw: +-5 deg, then +-5 px of the BEV's 5 px / m
+    rng_paper = np.random.default_rng(3)
+    rotation_rad = math.radians(rng_paper.uniform(-5.0, 5.0))
     assert np.array_equal(random_bev_transform(np.random.default_rng(3)),
-                          ego_transform(*random_rotation_shift(np.random.default_rng(3))))
+                          ego_transform(rotation_rad, rng_paper.uniform(-5.0, 5.0) / 5.0))
     wide = np.array([np.arctan2(m[1, 0], m[0, 0]) for m in
                      (random_bev_transform(rng, 10.0, 2.0) for _ in range(2000))])
     shifts = np.array([random_bev_transform(rng, 10.0, 2.0)[1, 2] for _ in range(2000)])
