@@ -157,6 +157,11 @@ class TrainConfig:
     precision: str = "fp32"
     log_every: int = 50
 
+    @property
+    def bev_augment_range(self) -> tuple[float, float]:
+        """(max rotation deg, max lateral shift m) of the BEV stages' augmentation."""
+        return self.augment_rotation_deg, self.augment_shift_m
+
 
 @dataclass(frozen=True)
 class DaggerConfig:

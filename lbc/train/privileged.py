@@ -49,7 +49,7 @@ def train_privileged(profile: Profile, data: Path, out: Path, seed: int = 0, wor
     episodes = load_episodes(data, profile)
     train_eps, val_eps = split_by_episode(episodes, cfg.val_fraction, seed)
     train_ds = DrivingFrames(train_eps, profile, bev=True, rgb=False, need_future=True, augment_bev=True, seed=seed,
-                            bev_augment_range=(cfg.augment_rotation_deg, cfg.augment_shift_m))
+                            bev_augment_range=cfg.bev_augment_range)
     val_ds = DrivingFrames(val_eps, profile, bev=True, rgb=False, need_future=True)
     net = build_net("privileged", profile).to(pick_device())
     opt = torch.optim.Adam(net.parameters(), lr=cfg.lr)

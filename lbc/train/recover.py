@@ -269,7 +269,7 @@ def train_recover(profile: Profile, data: Path, out: Path, *, init: Path, town: 
         net.train()
         recovered = load_episodes(buffer, profile)
         ds = DrivingFrames(expert + recovered, profile, bev=True, rgb=False, need_future=True, augment_bev=True,
-                           seed=seed, bev_augment_range=(train_cfg.augment_rotation_deg, train_cfg.augment_shift_m))
+                           seed=seed, bev_augment_range=train_cfg.bev_augment_range)
         n_recover = int((ds.index.pairs[:, 0] >= len(expert)).sum())
         result = fit(net, opt, ds, train_cfg, seed=seed, workers=workers, progress=progress,
                      desc=f"recover train {it + 1}/{cfg.iterations}", epoch_offset=1000 * (it + 1),

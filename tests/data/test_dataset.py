@@ -6,6 +6,7 @@ from lbc.data.dataset import (FUTURE_FRAMES, PATH_AHEAD_M, PATH_HALF_WIDTH_M, ST
                               pedestrian_on_path, slowing_frames, straight_frames)
 from lbc.data.episodes import Episode, EpisodeWriter
 from lbc.errors import LbcError
+from lbc.profiles import PROFILES
 from lbc.sensors.bev import BEV_CHANNELS, ego_to_bev_pixel
 
 
@@ -141,8 +142,6 @@ def test_pedestrian_frames_are_moving_frames_with_a_pedestrian_on_the_path(tmp_p
 
 
 def test_the_bev_augmentation_moves_the_targets_within_its_range_and_refuses_a_negative_one(tmp_path):
-    from lbc.profiles import PROFILES
-
     ep = _episode(tmp_path, [5.0] * 40)
     profile = PROFILES["smoke"]
     plain = DrivingFrames([ep], profile, bev=True, rgb=False, need_future=True)[0]["target_ego"].numpy()
