@@ -1,9 +1,8 @@
-"""Gymnasium env composing the SUMO world and the sensors; registry of env ids; wrappers."""
+"""Gymnasium env composing the SUMO world and the sensors; its entry point; wrappers.
 
-import gymnasium
+``import lbc`` registers ``lbc/UrbanDrive-v0`` (entry point :func:`lbc.env.factory.make_env`)."""
 
-from lbc.env.urban import UrbanDriveEnv, EnvConfig, SENSORS  # noqa: F401
-
-ENV_ID = "lbc/UrbanDrive-v0"
-if ENV_ID not in gymnasium.registry:
-    gymnasium.register(ENV_ID, entry_point="lbc.env.urban:UrbanDriveEnv")
+from lbc import ENV_ID  # noqa: F401
+from lbc.env.factory import make_env  # noqa: F401
+from lbc.env.urban import ENV_KWARGS, SENSORS, EnvConfig, UrbanDriveEnv, env_config  # noqa: F401
+from lbc.env.wrappers import AgentDriver, RLReady  # noqa: F401

@@ -4,8 +4,12 @@ agent asked for plus measurements; ``info`` carries every event of the step."""
 from __future__ import annotations
 
 import dataclasses
+import difflib
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass, field
+from numbers import Real
+from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
@@ -17,8 +21,9 @@ from lbc.geometry import CONTROL_DT_S
 from lbc.sensors.bev import BEV_CHANNELS, BevConfig, BevRenderer
 from lbc.sensors.camera import CameraConfig, CameraRenderer
 from lbc.sensors.weather import WEATHERS
-from lbc.sim.ego import Control
+from lbc.sim.ego import Control, VehicleModel
 from lbc.sim.routes import Command, Route, build_route, shortest_route
+from lbc.sim.traffic import TrafficConfig
 from lbc.sim.world import World, WorldConfig
 
 SENSORS: tuple[str, ...] = ("bev", "rgb")
@@ -46,25 +51,170 @@ class EnvConfig:
     terminate_on_collision: bool = False
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "sensors", tuple(choose("sensor", s, SENSORS) for s in self.sensors))
+        sensors = (self.sensors,) if isinstance(self.sensors, str) else tuple(self.sensors)
+        object.__setattr__(self, "sensors", tuple(dict.fromkeys(choose("sensor", s, SENSORS) for s in sensors)))
         choose("weather", self.world.weather, WEATHERS)
+
+
+# The keyword arguments of ``UrbanDriveEnv(...)`` / ``gymnasium.make("lbc/UrbanDrive-v0", ...)``: what each takes.
+ENV_KWARGS: dict[str, str] = {
+    "town": "a built-in town (town01, town02) or the path of a SUMO .net.xml",
+    "weather": f"one of {', '.join(WEATHERS)}",
+    "traffic": "a traffic level (empty, regular, dense) or a lbc.sim.traffic.TrafficConfig",
+    "vehicles": "an NPC vehicle count >= 0 replacing the traffic level's (None: the level's)",
+    "pedestrians": "a pedestrian count >= 0 replacing the traffic level's (None: the level's)",
+    "jaywalk_share": "the share in [0, 1] of pedestrians crossing against the signal",
+    "sensors": f"a tuple of sensor names from {', '.join(SENSORS)} (or one name; () for measurements only)",
+    "ego_driver": "'agent' (the action drives the ego) or 'autopilot' (SUMO drives it, the action is ignored)",
+    "max_steps": "a step limit per episode (an int > 0; None: route length at 5 km/h + 20 s)",
+    "terminate_on_collision": "True / False: end the episode at the first collision",
+    "camera": "a lbc.sensors.camera.CameraConfig, a 'WIDTHxHEIGHT' string or a (width, height) pair",
+    "bev": "a lbc.sensors.bev.BevConfig",
+    "add_signals": "True / False: signalise 3+-leg junctions of a net without traffic lights",
+    "vehicle": "a lbc.sim.ego.VehicleModel",
+    "autopilot_max_speed_mps": "a speed > 0 in m/s",
+    "autopilot_turn_speed_mps": "a speed > 0 in m/s",
+    "autopilot_curve_accel_mps2": "a lateral acceleration >= 0 in m/s^2 (0: SUMO's own curve speeds)",
+}
+
+
+def _bad(name: str, value: Any) -> LbcError:
+    return LbcError(f"invalid {name}={value!r}; {name} must be {ENV_KWARGS[name]}")
+
+
+def _check_kwargs(kwargs: dict[str, Any], valid: Iterable[str], what: str) -> None:
+    valid = list(valid)
+    unknown = [k for k in kwargs if k not in valid]
+    if unknown:
+        hints = [f"{k!r} (did you mean {close[0]!r}?)" if (close := difflib.get_close_matches(k, valid, 1)) else
+                 repr(k) for k in unknown]
+        raise LbcError(f"unknown keyword argument{'s' if len(unknown) > 1 else ''} {', '.join(hints)} for {what}; "
+                       f"valid: {', '.join(valid)} (and config, render_mode; gymnasium.make also takes agent, "
+                       "checkpoint, rl_ready)")
+
+
+def _number(name: str, value: Any, minimum: float, strict: bool = False) -> float:
+    if isinstance(value, bool) or not isinstance(value, Real) or value < minimum or (strict and value == minimum):
+        raise _bad(name, value)
+    return float(value)
+
+
+def _flag(name: str, value: Any) -> bool:
+    if not isinstance(value, (bool, np.bool_)):
+        raise _bad(name, value)
+    return bool(value)
+
+
+def _count(name: str, value: Any, minimum: int) -> int | None:
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
+        raise _bad(name, value)
+    return int(value)
+
+
+def _camera(value: Any) -> CameraConfig:
+    if isinstance(value, CameraConfig):
+        return value
+    try:
+        if isinstance(value, str):
+            width, height = (int(v) for v in value.lower().split("x"))
+        else:
+            width, height = (_count("camera", v, 1) for v in value)
+    except (TypeError, ValueError, LbcError):
+        raise _bad("camera", value) from None
+    return CameraConfig(width_px=width, height_px=height)
+
+
+def env_config(**kwargs: Any) -> EnvConfig:
+    """The :class:`EnvConfig` of natural keyword arguments (:data:`ENV_KWARGS`; every one optional, the
+    defaults are :class:`EnvConfig`'s: town01, ClearNoon, regular traffic, BEV and camera). A wrong name or
+    value raises one :class:`~lbc.errors.LbcError` saying what was wrong and what is valid."""
+    _check_kwargs(kwargs, ENV_KWARGS, "lbc/UrbanDrive-v0")
+    world: dict[str, Any] = {}
+    for name in ("town", "weather", "ego_driver"):
+        if name in kwargs:
+            value = kwargs[name]
+            if not isinstance(value, (str, Path)) or (name != "town" and isinstance(value, Path)):
+                raise _bad(name, value)
+            world[name] = str(value)
+    if "weather" in world:
+        world["weather"] = choose("weather", world["weather"], WEATHERS)
+    traffic = kwargs.get("traffic", TrafficConfig())
+    if isinstance(traffic, str):
+        traffic = TrafficConfig(level=traffic)
+    elif not isinstance(traffic, TrafficConfig):
+        raise _bad("traffic", traffic)
+    counts = {k: _count(k, kwargs[k], 0) for k in ("vehicles", "pedestrians") if k in kwargs}
+    if "jaywalk_share" in kwargs:
+        counts["jaywalk_share"] = _number("jaywalk_share", kwargs["jaywalk_share"], 0.0)
+    world["traffic"] = dataclasses.replace(traffic, **counts) if counts else traffic
+    if "add_signals" in kwargs:
+        world["add_signals"] = _flag("add_signals", kwargs["add_signals"])
+    if "vehicle" in kwargs:
+        if not isinstance(kwargs["vehicle"], VehicleModel):
+            raise _bad("vehicle", kwargs["vehicle"])
+        world["vehicle"] = kwargs["vehicle"]
+    for name in ("autopilot_max_speed_mps", "autopilot_turn_speed_mps"):
+        if name in kwargs:
+            world[name] = _number(name, kwargs[name], 0.0, strict=True)
+    if "autopilot_curve_accel_mps2" in kwargs:
+        world["autopilot_curve_accel_mps2"] = _number("autopilot_curve_accel_mps2",
+                                                      kwargs["autopilot_curve_accel_mps2"], 0.0)
+    env: dict[str, Any] = {"world": WorldConfig(**world)}
+    if "sensors" in kwargs:
+        sensors = kwargs["sensors"]
+        if sensors is None:
+            sensors = ()
+        if isinstance(sensors, str):
+            sensors = (sensors,)
+        sensors = tuple(sensors) if isinstance(sensors, Iterable) else None
+        if sensors is None or not all(isinstance(s, str) for s in sensors):
+            raise _bad("sensors", kwargs["sensors"])
+        env["sensors"] = sensors
+    if "max_steps" in kwargs:
+        env["max_steps"] = _count("max_steps", kwargs["max_steps"], 1)
+    if "terminate_on_collision" in kwargs:
+        env["terminate_on_collision"] = _flag("terminate_on_collision", kwargs["terminate_on_collision"])
+    if "camera" in kwargs:
+        env["camera"] = _camera(kwargs["camera"])
+    if "bev" in kwargs:
+        if not isinstance(kwargs["bev"], BevConfig):
+            raise _bad("bev", kwargs["bev"])
+        env["bev"] = kwargs["bev"]
+    return EnvConfig(**env)
 
 
 class UrbanDriveEnv(gym.Env):
     """Action: ``[steer, throttle, brake]`` (ignored while the autopilot drives the ego).
 
-    Reward: metres of route progress, minus penalties for collisions and red lights (LBC itself
-    learns by imitation and ignores it). Terminated on arrival (or collision when configured),
-    truncated at the time limit or if SUMO loses the ego.
+    Observation (a dict; the image keys only for the sensors asked for): ``speed_mps`` (1,) float32,
+    ``command`` int 1..4 (LEFT, RIGHT, STRAIGHT, FOLLOW: the official LBC ids), ``pose`` (x, y, yaw) float64,
+    ``applied_control`` (3,) float32, ``bev`` (7, N, N) uint8 0/1 (N = 320), ``rgb`` (H, W, 3) uint8. The learned
+    agents and the data paths read it as it is; :class:`lbc.env.wrappers.RLReady` gives RL libraries' spaces.
+
+    Reward: metres of route progress this step, minus ``COLLISION_PENALTY`` (10) per collision and
+    ``RED_LIGHT_PENALTY`` (5) per red light run, all read from the step's events (LBC itself learns by
+    imitation and ignores it). Terminated on arrival (or collision when configured), truncated at the time
+    limit or if SUMO loses the ego.
+
+    ``UrbanDriveEnv(config)`` takes an :class:`EnvConfig`; ``UrbanDriveEnv(town="town02", sensors=("bev",),
+    traffic="regular", ...)`` takes the keyword arguments of :func:`env_config` instead. libsumo runs one
+    simulation per process: one env per process (vectorise with subprocesses).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": int(round(1 / CONTROL_DT_S))}
 
-    def __init__(self, config: EnvConfig | None = None, render_mode: str | None = None, **world_kwargs: Any):
+    def __init__(self, config: EnvConfig | None = None, render_mode: str | None = None, **kwargs: Any):
         if config is None:
-            config = EnvConfig(world=WorldConfig(**world_kwargs))
-        elif world_kwargs:
-            raise TypeError("pass either config or world keyword arguments, not both")
+            config = env_config(**kwargs)
+        elif kwargs:
+            raise LbcError(f"pass either config= or keyword arguments ({', '.join(kwargs)}), not both")
+        elif not isinstance(config, EnvConfig):
+            raise LbcError(f"config must be a lbc.env.urban.EnvConfig, got {type(config).__name__}")
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise LbcError(f"unknown render_mode {render_mode!r}; valid choices: "
+                           f"{', '.join(self.metadata['render_modes'])} or None")
         self.config = config
         self.render_mode = render_mode
         self.world = World(config.world)
@@ -154,6 +304,8 @@ class UrbanDriveEnv(gym.Env):
         return obs, info
 
     def step(self, action):
+        if action is None:
+            raise LbcError("step() needs an action [steer, throttle, brake] (None only where an AgentDriver drives)")
         a = np.asarray(action, dtype=np.float64).reshape(3)
         events = self.world.step(Control(*a))
         self._steps += 1
