@@ -15,6 +15,8 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
+from lbc.errors import LbcError
+
 FAILURE_REASONS: tuple[str, ...] = ("timeout", "collision", "stuck", "off_route", "error")
 # an episode that made no route progress for ``lbc.bench.suites.STUCK_S`` ends "off_route" where the ego is farther
 # than this from its route or drove farther than this since its last progress (it took a wrong turn and drives
@@ -53,20 +55,10 @@ class EpisodeRecord:
     collisions: list[dict[str, Any]] = field(default_factory=list)
     red_lights: list[dict[str, Any]] = field(default_factory=list)
     error: str | None = None
-    # distance of the ego from its route when the episode ended (records before "off_route" existed called an
-    # episode that took a wrong turn and found no way back "stuck"; ``failure_reason`` reads them as "off_route")
-    end_off_route_m: float | None = None
-    # distance the ego drove after its last route progress (None in records before session 24)
-    no_progress_driven_m: float | None = None
+    end_off_route_m: float | None = None  # distance of the ego from its route when the episode ended
+    no_progress_driven_m: float | None = None  # distance the ego drove after its last route progress
     # when a learned agent's controller began a creep (ControllerConfig.creep_after_s; None when creeping is off)
     creep_times_s: list[float] | None = None
-
-    @property
-    def failure_reason(self) -> str | None:
-        """``failure``, with a "stuck" episode of a record written before "off_route" existed read as "off_route"
-        where it ended off its route."""
-        return no_progress_failure(self.end_off_route_m, self.no_progress_driven_m) if self.failure == "stuck" \
-            else self.failure
 
     @property
     def key(self) -> tuple:
@@ -76,11 +68,10 @@ class EpisodeRecord:
         return json.dumps(asdict(self), sort_keys=True)
 
 
-def no_progress_failure(end_off_route_m: float | None, no_progress_driven_m: float | None = None) -> str:
+def no_progress_failure(end_off_route_m: float, no_progress_driven_m: float) -> str:
     """The failure of an episode without route progress: "off_route" where it ended beyond ``OFF_ROUTE_FAILURE_M``
     from its route or drove farther than that without progress, else "stuck"."""
-    return "off_route" if any(m is not None and m > OFF_ROUTE_FAILURE_M
-                              for m in (end_off_route_m, no_progress_driven_m)) else "stuck"
+    return "off_route" if max(end_off_route_m, no_progress_driven_m) > OFF_ROUTE_FAILURE_M else "stuck"
 
 
 def episode_key(task: str, weather: str, seed: int, route_id: int) -> tuple:
@@ -97,13 +88,31 @@ def append_record(path: Path, record: EpisodeRecord) -> None:
 
 
 def read_records(path: Path) -> list[EpisodeRecord]:
-    """All complete lines of an episodes file (a torn last line from a kill is ignored)."""
+    """The records of an episodes file's complete lines; a torn last line (no newline: a kill while it was written)
+    is not read. A complete line that is no record is one clear error."""
+    path = Path(path)
+    if not path.exists():
+        return []
+    text = path.read_bytes().decode("utf-8", errors="replace")
     records = []
-    if not Path(path).exists():
-        return records
-    for line in Path(path).read_text().splitlines():
+    for number, line in enumerate(text.split("\n")[:-1], start=1):
         try:
             records.append(EpisodeRecord(**json.loads(line)))
-        except (json.JSONDecodeError, TypeError):
-            continue
+        except (json.JSONDecodeError, TypeError) as exc:
+            raise LbcError(f"{path}, line {number}, is no episode record ({type(exc).__name__}: {exc}); delete that "
+                           "line and rerun the benchmark to drive its episode again") from None
     return records
+
+
+def resume_records(path: Path) -> list[EpisodeRecord]:
+    """The finished records of an episodes file about to be appended to: a torn last line is cut off first, so that
+    the next record starts on a line of its own (its episode is driven again)."""
+    path = Path(path)
+    if path.exists():
+        data = path.read_bytes()
+        if data and not data.endswith(b"\n"):
+            with open(path, "r+b") as f:
+                f.truncate(data.rfind(b"\n") + 1)
+                f.flush()
+                os.fsync(f.fileno())
+    return read_records(path)
