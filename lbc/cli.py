@@ -37,13 +37,6 @@ def _add_world_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--pedestrians", type=int, default=None, help="number of pedestrians (overrides --traffic)")
     p.add_argument("--jaywalk-share", type=float, default=0.1,
                    help="share of pedestrians that cross against the signal (default: 0.1)")
-    _add_pedestrians_arg(p)
-
-
-def _add_pedestrians_arg(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--pedestrians-ignore-ego", action="store_true",
-                   help="SUMO's own pedestrians, who walk on into the ego car, instead of pedestrians that stop where "
-                        "walking on would meet it (as CARLA's walkers do); the world of sessions 1-35")
 
 
 def _add_controller_arg(parser: argparse.ArgumentParser) -> None:
@@ -58,8 +51,7 @@ def _world_config(args: argparse.Namespace):
     from lbc.sim.traffic import TrafficConfig
     from lbc.sim.world import WorldConfig
 
-    traffic = TrafficConfig(args.traffic, args.vehicles, args.pedestrians, args.jaywalk_share,
-                            pedestrians_yield=not args.pedestrians_ignore_ego)
+    traffic = TrafficConfig(args.traffic, args.vehicles, args.pedestrians, args.jaywalk_share)
     return WorldConfig(town=args.town, weather=args.weather, traffic=traffic, add_signals=not args.keep_net)
 
 
@@ -87,15 +79,6 @@ def cmd_drive(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    if args.bench == "controller":
-        from lbc.agents.control import CAMERA_CONTROLLER, PRIVILEGED_CONTROLLER
-        from lbc.bench.controller_tuning import tune
-
-        base = PRIVILEGED_CONTROLLER if args.controller == "privileged" else CAMERA_CONTROLLER
-        rows = tune(args.town, args.routes, args.seed, base, tuple(args.turn_kp), tuple(args.follow_kp))
-        print(json.dumps([{"controller": args.controller, "town": args.town, "routes": args.routes, **r}
-                          for r in rows], indent=None if args.json else 2))
-        return 0
     if args.bench == "train":
         from lbc.bench.train_speed import run_train_benchmark
         from lbc.profiles import get_profile
@@ -183,7 +166,6 @@ def cmd_benchmark(args: argparse.Namespace) -> int:
                           checkpoint=str(args.checkpoint) if args.checkpoint else None, label=args.label,
                           tasks=args.tasks, weathers=args.weathers, seeds=args.seeds, add_signals=not args.keep_net,
                           routes=args.routes, weather_mode=args.weather_mode,
-                          pedestrians_yield=not args.pedestrians_ignore_ego,
                           controller_overrides=parse_controller_overrides(args.controller or ()))
     print(json.dumps(run_benchmark(cfg, args.out, workers=args.workers, episodes=args.episodes,
                                    progress=not args.quiet)))
@@ -273,7 +255,6 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("--tasks", default=None, help="comma list of the suite's tasks (default: all)")
     k.add_argument("--town", default="town02", help="built-in town or a SUMO .net.xml")
     k.add_argument("--keep-net", action="store_true", help="do not add signals to a net that has none")
-    _add_pedestrians_arg(k)
     k.add_argument("--weathers", default="test", help="train, test, all, or a comma list of weather names")
     k.add_argument("--seeds", type=int, default=3, help="seeds per route and weather")
     k.add_argument("--routes", type=int, default=None, help="only the first N of the 25 routes of each task")
@@ -322,19 +303,6 @@ def build_parser() -> argparse.ArgumentParser:
                     help="the training steps' precision: the profile's per stage, or this one for every stage")
     tr.add_argument("--json", action="store_true", help="print the JSON list on one line")
     tr.set_defaults(func=cmd_bench)
-    ct = bsub.add_parser("controller", help="score lateral gains: the car follows ideal waypoints on random routes "
-                         "of an empty training town (lateral error, off-road contacts; JSON)",
-                         formatter_class=_DefaultsHelp)
-    ct.add_argument("--controller", choices=("privileged", "camera"), default="privileged",
-                    help="whose defaults (waypoint choice, integral gains, speed PID) are varied")
-    ct.add_argument("--town", default="town01", help="town name or .net.xml path")
-    ct.add_argument("--routes", type=int, default=6, help="random routes (300-800 m) per gain pair")
-    ct.add_argument("--seed", type=int, default=0, help="route seed")
-    ct.add_argument("--turn-kp", type=float, nargs="+", default=[0.8, 1.0, 1.3], help="LEFT/RIGHT proportional gains")
-    ct.add_argument("--follow-kp", type=float, nargs="+", default=[0.8, 1.2, 1.6],
-                    help="STRAIGHT/FOLLOW proportional gains")
-    ct.add_argument("--json", action="store_true", help="print the JSON list on one line")
-    ct.set_defaults(func=cmd_bench)
     return parser
 
 

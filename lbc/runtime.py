@@ -2,9 +2,8 @@
 recorded beside benchmark and training results.
 
 A learned agent's closed-loop episodes are chaotic: float differences of the CPU kernels torch picks (AVX2 against
-AVX-512, say) flip some of them, so the same checkpoint and code can score differently on another machine
-(docs/RESULTS.md, session 20). Wall times too: the same privileged training stage took 1,064 s on session 20's
-machine and 669 s on session 22's, so a time is comparable only with the CPU named."""
+AVX-512, say) flip some of them, so the same checkpoint and code can score differently on another machine. Wall
+times too depend on the machine, so a time is comparable only with the CPU named."""
 
 from __future__ import annotations
 

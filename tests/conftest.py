@@ -1,4 +1,4 @@
-"""Shared fixtures: small built-in towns and their road maps (built once per session)."""
+"""Shared fixtures: small built-in towns and their road maps (built once per test run)."""
 
 from pathlib import Path
 

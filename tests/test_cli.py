@@ -39,17 +39,6 @@ def test_drive_autopilot_writes_video_and_metrics(tmp_path):
     reader.close()
 
 
-def test_a_benchmark_with_sumos_own_pedestrians_records_it(tmp_path):
-    out = tmp_path / "b"
-    r = _lbc("benchmark", "--agent", "autopilot", "--suite", "corl2017", "--tasks", "straight", "--town", "town02",
-             "--seeds", "1", "--episodes", "1", "--pedestrians-ignore-ego", "--out", str(out), "--quiet")
-    assert r.returncode == 0, r.stderr
-    assert json.loads((out / "config.json").read_text())["pedestrians_yield"] is False
-    r = _lbc("benchmark", "--agent", "autopilot", "--suite", "corl2017", "--tasks", "straight", "--town", "town02",
-             "--seeds", "1", "--episodes", "2", "--out", str(out), "--quiet")
-    assert r.returncode == 2 and "pedestrians_yield: False there, True now" in r.stderr.strip().splitlines()[-1]
-
-
 @pytest.mark.parametrize("args, expected", [
     (["drive", "--town", "town99"], "unknown town 'town99'; valid choices: town01, town02"),
     (["drive", "--weather", "Sunny"], "unknown weather 'Sunny'; valid choices: ClearNoon"),

@@ -61,7 +61,7 @@ class ControllerConfig:
     steer_input: str = "pure_pursuit"
     # where pure pursuit looks from, metres along the car's axis from its centre (the waypoints' origin).
     # 0 = the centre; -wheelbase/2 = the rear axle, the textbook choice: it moves along the heading, while our
-    # centre moves at the slip angle to it, so pursuit from the centre over-steers in turns (docs/RESULTS.md)
+    # centre moves at the slip angle to it, so pursuit from the centre over-steers in turns
     pursuit_origin_m: float = 0.0
     wheelbase_m: float = VehicleModel().wheelbase_m
     max_steer_rad: float = VehicleModel().max_steer_rad
@@ -74,11 +74,8 @@ class ControllerConfig:
     creep_mps: float = 2.0
     # Our fourth addition, off by default (0 = none): under a LEFT or RIGHT command the target speed is at most this.
     # The expert drives its junction turns at WorldConfig.autopilot_turn_speed_mps (15 km/h); a student's waypoint
-    # gaps may ask for more there, and a turn driven faster swings wider or cuts deeper (docs/RESULTS.md, session 27).
+    # gaps may ask for more there, and a turn driven faster swings wider or cuts deeper.
     turn_max_mps: float = 0.0
-    # Our fifth addition, for camera nets with a brake head (``NetConfig.brake_head``; nets without one ignore it): the
-    # car brakes where the commanded branch's stop probability exceeds this, whatever its waypoints' gaps ask
-    brake_head_threshold: float = 0.5
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "steer_input", choose("controller steer input", self.steer_input, STEER_INPUTS))
@@ -88,9 +85,6 @@ class ControllerConfig:
         if any(not 1 <= i <= N_WAYPOINTS for i in self.waypoint_index.values()):
             raise LbcError(f"controller waypoint_index entries must be waypoints 1 to {N_WAYPOINTS}, "
                            f"got {self.waypoint_index}")
-        if not 0.0 < self.brake_head_threshold <= 1.0:
-            raise LbcError(f"controller brake_head_threshold must be in (0, 1] (1 = the brake head never brakes), got "
-                           f"{self.brake_head_threshold}")
         if self.turn_max_mps < 0.0:
             raise LbcError(f"controller turn_max_mps must be >= 0 m/s (0 = no limit), got {self.turn_max_mps}")
         if min(self.creep_after_s, self.creep_for_s) < 0.0:
@@ -102,36 +96,23 @@ class ControllerConfig:
 
 
 # The privileged agent pursues from the rear axle, with the official turn gain and a raised lane gain (the teacher's
-# waypoints bend late in town01's sharp FOLLOW bends). On the 25 town01 NoCrash-regular routes × 3 seeds (the
-# training town) the session-4 teacher completed 56 / 75 with session 2's 2.0 / 1.8 from the centre, 60 with
-# 1.5 / 1.3, 43 with the official 1.0 / 0.8; from the rear axle 51 with 1.5 / 1.3, 63 with 1.0 / 1.8, 66 with
-# 1.0 / 2.2 (docs/results/cpu-session9/sweep_*.json; session 2's one-seed sweep on an older teacher:
-# docs/results/cpu-session2/privileged_gain_sweep.json).
+# waypoints bend late in town01's sharp FOLLOW bends).
 PRIVILEGED_CONTROLLER = ControllerConfig(
     lateral={1: PIDGains(1.0, 0.1, 0.0), 2: PIDGains(1.0, 0.1, 0.0), 3: PIDGains(2.2, 0.1, 0.0),
              4: PIDGains(2.2, 0.1, 0.0)},
     pursuit_origin_m=-0.5 * VehicleModel().wheelbase_m)
 CAMERA_CONTROLLER = ControllerConfig(
     waypoint_index={1: 4, 2: 3, 3: 2, 4: 2},
-    # twice the official proportional gains (0.5 / 0.7 / 1.0 / 1.0), pursuing from the rear axle: on the 25 town01
-    # NoCrash-regular routes × 2 seeds the session-5 student completed 16 / 50 with the official gains from the
-    # centre, 0 / 50 with them from the rear axle, 22 / 50 with these (docs/results/cpu-session9). RIGHT's 1.0 (the
-    # teacher's; 1.4 until session 38): the students of a teacher trained on the paper's augmentation pointed wide
-    # of the right turn's exit and 1.4 made up for it by cutting the corner onto the kerb (session 27); the student
-    # of the teacher trained on the side views' range (session 38) drives 42 / 50 with 1.0 against 38 / 50 with 1.4,
-    # 41 / 50 against 40 / 50 on held-out seeds 2-3 (docs/RESULTS.md, session 38)
+    # twice the official proportional gains (0.5 / 0.7 / 1.0 / 1.0) for LEFT, STRAIGHT and FOLLOW, the teacher's 1.0
+    # for RIGHT, pursuing from the rear axle
     lateral={1: PIDGains(1.0, 0.2, 0.0), 2: PIDGains(1.0, 0.1, 0.0), 3: PIDGains(2.0, 0.1, 0.0),
              4: PIDGains(2.0, 0.5, 0.0)},
     pursuit_origin_m=-0.5 * VehicleModel().wheelbase_m,
     speed=PIDGains(0.8, 0.08, 0.0),
-    # official code: 2 m/s (the paper's text: 2 km/h). With 2 m/s our standing student stayed braked where it
-    # asked for 1-2 m/s to set off: on the 25 town01 NoCrash-regular routes the session-5 student completed
-    # 5 / 25 (6 stuck) with 2.0, 6 / 25 (3 stuck) with 1.0 (docs/results/cpu-session5/camera_controller_sweep.*)
+    # official code: 2 m/s (the paper's text: 2 km/h); with 2 m/s a standing student that asks for 1-2 m/s to set off
+    # stays braked
     brake_below_mps=1.0,
-    # creep after 50 s standing (longer than the longest red of the built-in towns' signals, LONGEST_RED_S = 45 s;
-    # 45 s before session 23's signal programs, whose longest red was 38 s): on the 25 town01 NoCrash-regular routes
-    # x 4 seeds the shipped student completed 47 / 100 without (15 stuck), 59 / 100 with a creep after 45 s (1 stuck);
-    # after 20 s, 32 / 50 on seeds 0-1 against 35 (it crossed reds: 1.8 / 10 km; docs/RESULTS.md, session 20)
+    # creep after 50 s standing: longer than the longest red of the built-in towns' signals (LONGEST_RED_S = 45 s)
     creep_after_s=LONGEST_RED_S + 5.0,
 )
 
@@ -321,11 +302,10 @@ class WaypointController:
         lookahead = max(float(np.hypot(*target)), 1.0)
         return math.atan(2.0 * self.cfg.wheelbase_m * math.sin(alpha) / lookahead) / self.cfg.max_steer_rad
 
-    def step(self, waypoints: np.ndarray, command: int, speed_mps: float, stop_prob: float = 0.0) -> Control:
-        """One control step; ``stop_prob``: a brake head's stop probability for the command (0 = none)."""
+    def step(self, waypoints: np.ndarray, command: int, speed_mps: float) -> Control:
+        """One control step."""
         command = int(command) if int(command) in self.cfg.lateral else int(Command.FOLLOW)
-        target = 0.0 if stop_prob > self.cfg.brake_head_threshold else target_speed_mps(waypoints)
-        target = self._creep_target(target, speed_mps)
+        target = self._creep_target(target_speed_mps(waypoints), speed_mps)
         if self.cfg.turn_max_mps > 0.0 and command in TURN_COMMANDS:
             target = min(target, self.cfg.turn_max_mps)
         self.steps += 1

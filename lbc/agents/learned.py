@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from collections import deque
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -13,7 +12,7 @@ import torch
 from lbc.agents.control import (CAMERA_CONTROLLER, PRIVILEGED_CONTROLLER, ControllerConfig, WaypointController,
                                 controller_from_dict, with_overrides)
 from lbc.agents.projection import GroundProjection, crop_norm_to_ego, norm_to_pixel
-from lbc.data.dataset import bev_input, history_frames, stacked_rgb_input
+from lbc.data.dataset import bev_input, rgb_input
 from lbc.profiles import Profile
 from lbc.sensors.bev import ego_to_bev_pixel
 from lbc.sensors.camera import PIXEL_CENTRE_OFFSET, CameraConfig
@@ -35,23 +34,17 @@ class _WaypointAgent:
     def reset(self) -> None:
         self.controller.reset()
 
-    def _control(self, waypoints_ego: np.ndarray, obs: dict[str, Any], stop_prob: float = 0.0) -> np.ndarray:
+    def _control(self, waypoints_ego: np.ndarray, obs: dict[str, Any]) -> np.ndarray:
         self.waypoints_ego = waypoints_ego
         self.waypoints_bev_px = ego_to_bev_pixel(waypoints_ego)
-        c = self.controller.step(waypoints_ego, int(obs["command"]), float(obs["speed_mps"][0]), stop_prob)
+        c = self.controller.step(waypoints_ego, int(obs["command"]), float(obs["speed_mps"][0]))
         return np.array([c.steer, c.throttle, c.brake], np.float32)
 
     @torch.no_grad()
-    def predict_heads(self, image: np.ndarray, speed_mps: float) -> tuple[torch.Tensor, torch.Tensor | None]:
-        """All branches (C, K, 2) in the net's normalised frame for one input array (C, H, W) and, for a camera net
-        with a brake head, each branch's stop probability (C,)."""
-        x = torch.from_numpy(image)[None].to(self.device)
-        waypoints, _, brake = self.net.forward_heads(x, torch.tensor([speed_mps], device=self.device))
-        return waypoints[0].cpu(), None if brake is None else torch.sigmoid(brake[0]).cpu()
-
     def predict_all(self, image: np.ndarray, speed_mps: float) -> torch.Tensor:
         """All branches (C, K, 2) in the net's normalised frame for one input array (C, H, W)."""
-        return self.predict_heads(image, speed_mps)[0]
+        x = torch.from_numpy(image)[None].to(self.device)
+        return self.net(x, torch.tensor([speed_mps], device=self.device))[0].cpu()
 
 
 class PrivilegedAgent(_WaypointAgent):
@@ -81,30 +74,12 @@ class CameraAgent(_WaypointAgent):
     def __init__(self, net: torch.nn.Module, profile: Profile, controller: ControllerConfig | None = None):
         super().__init__(net, profile, controller)
         self.camera_config = profile.camera
-        self.projection = GroundProjection.for_net(profile.camera, net.cfg)
-        cfg = net.cfg
-        # this episode's latest images, the newest last: as many as the net's stack reaches back
-        self.images: deque[np.ndarray] = deque(maxlen=(cfg.frames - 1) * cfg.frame_gap + 1)
-        self.stop_prob = 0.0  # the brake head's stop probability for the last command (0 without a head)
-
-    def reset(self) -> None:
-        super().reset()
-        self.images.clear()
-
-    def stacked_input(self, rgb: np.ndarray) -> np.ndarray:
-        """The net's input for the newest image: it alone, or stacked with earlier ones as in training."""
-        self.images.append(rgb)
-        cfg = self.net.cfg
-        return stacked_rgb_input([self.images[j] for j in history_frames(len(self.images) - 1, cfg.frames,
-                                                                          cfg.frame_gap)])
+        self.projection = GroundProjection(profile.camera)
 
     def act(self, obs: dict[str, Any]) -> np.ndarray:
-        command = int(obs["command"])
-        allb, stop = self.predict_heads(self.stacked_input(obs["rgb"]), float(obs["speed_mps"][0]))
-        branch = allb[command - 1]
-        self.stop_prob = 0.0 if stop is None else float(stop[command - 1])
+        branch = self.predict_all(rgb_input(obs["rgb"]), float(obs["speed_mps"][0]))[int(obs["command"]) - 1]
         self.waypoints_rgb_px = (norm_to_pixel(branch, self.projection.size) + PIXEL_CENTRE_OFFSET).numpy()
-        return self._control(self.projection.image_norm_to_ego(branch).numpy(), obs, self.stop_prob)
+        return self._control(self.projection.image_norm_to_ego(branch).numpy(), obs)
 
 
 def agent_controller(name: str, payload: dict[str, Any],

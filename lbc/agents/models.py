@@ -18,8 +18,6 @@ from lbc.errors import LbcError
 from lbc.profiles import NetConfig
 
 _BLOCKS = {"resnet18": (2, 2, 2, 2), "resnet34": (3, 4, 6, 3)}
-FEATURE_GRID = (3, 6)  # rows, columns the camera net's backbone features are pooled to for its feature/brake heads
-BRAKE_HIDDEN = 64  # hidden units of the brake head
 
 
 class ResNetBackbone(nn.Module):
@@ -56,20 +54,6 @@ class ResNetBackbone(nn.Module):
         return self.body(x)
 
 
-class BrakeHead(nn.Module):
-    """Backbone features pooled to ``FEATURE_GRID`` + speed -> one stop logit per command (B, C)."""
-
-    def __init__(self, channels: int, n_commands: int):
-        super().__init__()
-        self.pool = nn.Sequential(nn.AdaptiveAvgPool2d(FEATURE_GRID), nn.Flatten())
-        self.mlp = nn.Sequential(nn.Linear(channels * FEATURE_GRID[0] * FEATURE_GRID[1] + 1, BRAKE_HIDDEN),
-                                 nn.ReLU(inplace=True), nn.Linear(BRAKE_HIDDEN, n_commands))
-
-    def forward(self, features: torch.Tensor, speed_mps: torch.Tensor) -> torch.Tensor:
-        pooled = self.pool(features).float()
-        return self.mlp(torch.cat([pooled, speed_mps.reshape(-1, 1).float() / 10.0], dim=1))
-
-
 def _upsample_x2(kind: str, c_in: int, c_out: int) -> list[nn.Module]:
     """Doubling of the feature map: the paper's transposed convolution, or resize + convolution."""
     if kind == "transpose":
@@ -99,9 +83,7 @@ class WaypointNet(nn.Module):
     def __init__(self, cfg: NetConfig):
         super().__init__()
         self.cfg = cfg
-        if cfg.frames < 1 or cfg.frame_gap < 1:
-            raise LbcError(f"frames and frame_gap must be at least 1, got {cfg.frames} and {cfg.frame_gap}")
-        self.backbone = ResNetBackbone(cfg.backbone, cfg.width, cfg.in_channels * cfg.frames)
+        self.backbone = ResNetBackbone(cfg.backbone, cfg.width, cfg.in_channels)
         c = self.backbone.out_channels + cfg.speed_channels
         ups_out = tuple(cfg.up_channels) or (c * 2 // 5, c // 5, c // 10)  # 640 -> 256 -> 128 -> 64 at the paper's size
         if not 3 <= len(ups_out) <= 5:  # the backbone's stride is 32: at most 5 doublings, back to the input's size
@@ -115,61 +97,27 @@ class WaypointNet(nn.Module):
         self.heads = nn.ModuleList(
             nn.Sequential(nn.BatchNorm2d(widths[-1]), nn.Conv2d(widths[-1], cfg.n_waypoints, 1))
             for _ in range(cfg.n_commands))
-        self.feature_head = None if not cfg.feature_head else nn.Sequential(
-            nn.AdaptiveAvgPool2d(FEATURE_GRID), nn.Flatten(),
-            nn.Linear(self.backbone.out_channels * FEATURE_GRID[0] * FEATURE_GRID[1], cfg.feature_head))
-        self.brake_head = BrakeHead(self.backbone.out_channels, cfg.n_commands) if cfg.brake_head else None
 
     def prepare(self, x: torch.Tensor) -> torch.Tensor:
         """The input as the backbone reads it (as given; the camera net normalises its images)."""
         return x
 
-    def _decode(self, x: torch.Tensor, speed_mps: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """All branches' waypoints (B, C, K, 2) and the backbone's features (B, width * 8, H / 32, W / 32)."""
+    def forward(self, x: torch.Tensor, speed_mps: torch.Tensor) -> torch.Tensor:
         features = self.backbone(self.prepare(x))
-        s = self.net_speed(speed_mps).reshape(-1, 1, 1, 1).to(features.dtype)
+        s = speed_mps.reshape(-1, 1, 1, 1).to(features.dtype)
         s = s.expand(-1, self.cfg.speed_channels, features.shape[2], features.shape[3])
         f = self.up(torch.cat([features, s], dim=1))
-        return torch.stack([spatial_softargmax(head(f)) for head in self.heads], dim=1), features
-
-    def net_speed(self, speed_mps: torch.Tensor) -> torch.Tensor:
-        """The speed the net reads: the ego's, or zeros where the config has no speed input."""
-        return speed_mps if self.cfg.speed_input else torch.zeros_like(speed_mps)
-
-    def forward(self, x: torch.Tensor, speed_mps: torch.Tensor) -> torch.Tensor:
-        return self._decode(x, speed_mps)[0]
-
-    def forward_heads(self, x: torch.Tensor, speed_mps: torch.Tensor
-                      ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
-        """All branches' waypoints; the feature head's output (B, ``feature_head``), or the backbone's features
-        (B, width * 8, H / 32, W / 32) where the net has no feature head; the brake head's stop logits (B, C), or None
-        where the net has none. ``forward`` skips both heads."""
-        waypoints, features = self._decode(x, speed_mps)
-        brake = None if self.brake_head is None else self.brake_head(features, self.net_speed(speed_mps))
-        return waypoints, features if self.feature_head is None else self.feature_head(features), brake
-
-    def forward_with_features(self, x: torch.Tensor, speed_mps: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """All branches' waypoints and the feature head's output (or the backbone's features; see ``forward_heads``)."""
-        return self.forward_heads(x, speed_mps)[:2]
+        return torch.stack([spatial_softargmax(head(f)) for head in self.heads], dim=1)
 
 
 def select_branch(all_branches: torch.Tensor, command: torch.Tensor) -> torch.Tensor:
-    """(B, C, ...) + commands 1..C -> (B, ...), the commanded branch (waypoints (B, C, K, 2), stop logits (B, C))."""
+    """(B, C, ...) + commands 1..C -> (B, ...), the commanded branch (e.g. waypoints (B, C, K, 2) -> (B, K, 2))."""
     idx = (command.long() - 1).clamp(0, all_branches.shape[1] - 1)
     return all_branches[torch.arange(len(idx), device=all_branches.device), idx]
 
 
 class PrivilegedNet(WaypointNet):
     """BEV crop (7 channels) + speed -> waypoints in the crop's normalised pixel frame."""
-
-    def __init__(self, cfg: NetConfig):
-        if cfg.frames != 1:  # the BEV shows motion itself (pedestrians swept along their velocity)
-            raise LbcError(f"the privileged net reads one BEV; frames must be 1, got {cfg.frames}")
-        if cfg.feature_head:
-            raise LbcError("the privileged net has no feature head (feature_head is for the camera net)")
-        if cfg.brake_head:
-            raise LbcError("the privileged net has no brake head (brake_head is for the camera net)")
-        super().__init__(cfg)
 
 
 class CameraNet(WaypointNet):
@@ -180,7 +128,7 @@ class CameraNet(WaypointNet):
 
     def __init__(self, cfg: NetConfig, imagenet_weights: Path | None = None):
         super().__init__(cfg)
-        mean, std = torch.tensor(self.IMAGENET_MEAN * cfg.frames), torch.tensor(self.IMAGENET_STD * cfg.frames)
+        mean, std = torch.tensor(self.IMAGENET_MEAN), torch.tensor(self.IMAGENET_STD)
         self.register_buffer("mean", mean.reshape(1, -1, 1, 1), persistent=False)
         self.register_buffer("std", std.reshape(1, -1, 1, 1), persistent=False)
         if imagenet_weights is not None:
@@ -203,13 +151,11 @@ class CameraNet(WaypointNet):
             head = key.split(".", 1)[0]
             if head in names:
                 mapped[f"{names.index(head)}.{key.split('.', 1)[1]}"] = value
-        if self.cfg.frames > 1 and "conv1.weight" in state:  # stacked images: each gets the filters / frames
-            mapped["0.weight"] = state["conv1.weight"].repeat(1, self.cfg.frames, 1, 1) / self.cfg.frames
         missing, unexpected = self.backbone.body.load_state_dict(mapped, strict=False)
         if missing:
             raise LbcError(f"{str(path)!r} is not a torchvision {self.cfg.backbone} state dict "
                            f"({len(missing)} backbone tensors missing)")
 
     def prepare(self, image: torch.Tensor) -> torch.Tensor:
-        """``image``: (B, 3 * frames, H, W) float in [0, 1], the current image first; normalised as ImageNet's."""
+        """``image``: (B, 3, H, W) float in [0, 1]; normalised as ImageNet's."""
         return (image - self.mean) / self.std

@@ -5,22 +5,18 @@
   u = i + 0.5 (see ``lbc.sensors.camera.PIXEL_CENTRE_OFFSET``);
 - BEV crop pixels <-> ego metres (through the BEV sensor's convention);
 - camera pixels <-> ego ground plane (pinhole at the camera mount, any pitch; the paper's is 0) with LBC's
-  4 m offset: the camera is treated as further back, so waypoints close to the car stay in view
-  (``GroundProjection.for_net``: where the camera net's config puts it).
+  4 m offset: the camera is treated as 4 m behind its mount, so waypoints close to the car stay in view.
 """
 
 from __future__ import annotations
 
 import torch
 
-from lbc.errors import LbcError
-from lbc.profiles import NetConfig
 from lbc.sensors import camera_geometry as cg
 from lbc.sensors.bev import CROP_COLS, CROP_ROWS, BevConfig
 from lbc.sensors.camera import PIXEL_CENTRE_OFFSET, CameraConfig, camera_intrinsics
 
-PROJECTION_OFFSET_M = 4.0  # LBC's: how far behind the ego origin (official) or the camera mount the virtual camera is
-PROJECTION_OFFSET_FROM = ("ego", "mount")
+PROJECTION_OFFSET_M = 4.0  # LBC's: how far behind the camera mount the virtual camera stands
 _MIN_DEPTH_M = 0.5  # clamp so a point at/above the horizon does not project to infinity
 CROP_SIZE_PX = CROP_ROWS[1] - CROP_ROWS[0]
 
@@ -57,7 +53,7 @@ class GroundProjection:
     A pixel's ray, scaled so its camera-frame depth is ``f``, is ``du * right + dv * down + f * forward`` (ego frame,
     the renderer's axes: ``lbc.sensors.camera_geometry.camera_axes``); it meets the ground at ``h / (dv cos p - f sin
     p)`` times itself (p the pitch). At pitch 0 this is the paper's ``x = f h / dv``, ``y = -du h / dv``, bit for bit
-    (the terms in sin p vanish exactly), so nets trained before pitch was supported see the same waypoints."""
+    (the terms in sin p vanish exactly)."""
 
     def __init__(self, camera: CameraConfig, offset_m: float = PROJECTION_OFFSET_M):
         """``offset_m``: how far behind the camera mount the virtual camera stands."""
@@ -67,17 +63,6 @@ class GroundProjection:
         self.offset_m = offset_m
         axes = cg.camera_axes(camera.pitch_deg)  # rows: right, down, forward in the ego frame
         self.cos_p, self.sin_p = float(axes[2, 0]), float(axes[2, 2])
-
-    @classmethod
-    def for_net(cls, camera: CameraConfig, net: NetConfig) -> GroundProjection:
-        """The projection a camera net of config ``net`` was trained with: its virtual camera ``PROJECTION_OFFSET_M``
-        behind the ego origin (``net.projection_offset_from`` "ego") or behind the camera mount ("mount")."""
-        if net.projection_offset_from not in PROJECTION_OFFSET_FROM:
-            raise LbcError(f"projection_offset_from must be one of {', '.join(PROJECTION_OFFSET_FROM)}, got "
-                           f"{net.projection_offset_from!r}")
-        if net.projection_offset_from == "mount":
-            return cls(camera, PROJECTION_OFFSET_M)
-        return cls(camera, camera.mount_x_m + PROJECTION_OFFSET_M)
 
     @property
     def size(self) -> tuple[int, int]:

@@ -233,7 +233,7 @@ def infractions(records: list[EpisodeRecord]) -> Infractions:
 
 def outcomes(records: list[EpisodeRecord]) -> dict[str, float]:
     """Episodes, successes, mean route completion (percent) and counts per failure reason."""
-    failures = Counter(r.failure_reason for r in records if r.failure is not None)
+    failures = Counter(r.failure for r in records if r.failure is not None)
     out: dict[str, float] = {"episodes": len(records), "successes": sum(bool(r.success) for r in records),
                              "completion_pct": 100.0 * float(np.mean([r.route_completion for r in records]))}
     out.update({reason: failures.get(reason, 0) for reason in FAILURE_REASONS})

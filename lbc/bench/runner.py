@@ -16,7 +16,7 @@ from pathlib import Path
 from tqdm import tqdm
 
 from lbc.bench.records import (CONFIG_FILE, EPISODES_FILE, EpisodeRecord, append_record, episode_key,
-                               no_progress_failure, read_records)
+                               no_progress_failure, resume_records)
 from lbc.bench.suites import STUCK_S, Task, get_tasks, get_weathers, load_routes, route_from_entry
 from lbc.errors import LbcError
 from lbc.fileio import write_json_atomic
@@ -40,7 +40,6 @@ class BenchmarkConfig:
     routes: int | None = None  # first N routes of each task (None: all 25)
     weather_mode: str = "all"  # all: every weather x seed x route; cycle: one weather per (route, seed)
     max_steps: int | None = None  # cap on every episode's time limit (smoke runs only)
-    pedestrians_yield: bool = True  # lbc.sim.traffic.TrafficConfig.pedestrians_yield
     # single controller fields replaced for this run (``--controller KEY=VALUE``; lbc.agents.control)
     controller_overrides: dict[str, float | int | str] = field(default_factory=dict)
 
@@ -105,7 +104,7 @@ class EpisodeRunner:
         self.agent = agent or make_agent(cfg.agent, Path(cfg.checkpoint) if cfg.checkpoint else None,
                                          cfg.controller_overrides)
         camera = getattr(self.agent, "camera_config", None)
-        traffic = TrafficConfig("empty", pedestrians_yield=cfg.pedestrians_yield)
+        traffic = TrafficConfig("empty")
         env_cfg = EnvConfig(world=WorldConfig(town=cfg.town, traffic=traffic, add_signals=cfg.add_signals,
                                               ego_driver=self.agent.ego_driver), sensors=self.agent.sensors)
         if camera is not None:
@@ -216,17 +215,21 @@ def prepare_folder(cfg: BenchmarkConfig, out: Path) -> tuple[dict, list[EpisodeR
     path = out / CONFIG_FILE
     if path.exists():
         old = json.loads(path.read_text())
-        old.setdefault("controller_overrides", {})  # folders written before the option
-        old.setdefault("pedestrians_yield", False)  # folders written before it: SUMO's own pedestrians
-        for k in ("suite", "town", "agent", "checkpoint", "label", "controller_overrides", "pedestrians_yield"):
-            if old.get(k) != config.get(k):
-                raise LbcError(f"{out} holds results of another run ({k}: {old.get(k)!r} there, {config.get(k)!r} "
+        for k in ("suite", "town", "agent", "checkpoint", "label", "controller_overrides"):
+            if k not in old:
+                raise LbcError(f"{out} holds results of another lbc ({k} not recorded there); use another --out")
+            if old[k] != config.get(k):
+                raise LbcError(f"{out} holds results of another run ({k}: {old[k]!r} there, {config.get(k)!r} "
                                "now); use another --out")
+        unknown = sorted(set(old) - set(config))
+        if unknown:
+            raise LbcError(f"{out} holds results of another lbc ({', '.join(unknown)} recorded there, not now); use "
+                           "another --out")
         config["tasks"], config["weathers"] = old.get("tasks"), sorted(set(old["weathers"]) | set(config["weathers"]))
         config["seeds"] = max(old.get("seeds", 0), cfg.seeds)
     write_json_atomic(path, config)
     write_json_atomic(out / "routes.json", routes)
-    return routes, read_records(out / EPISODES_FILE), town.name
+    return routes, resume_records(out / EPISODES_FILE), town.name
 
 
 def run_benchmark(cfg: BenchmarkConfig, out: Path, workers: int = 1, episodes: int | None = None,

@@ -31,7 +31,6 @@ from lbc.sim.traffic import TrafficConfig
 
 DROP_BEFORE_COLLISION = 5  # frames kept out of the data before a collision
 SIDE_VIEW_STREAM = 7  # the side views' random stream of an episode: (episode seed, this)
-STRAIGHT_ROUTE_STREAM = 11  # the draw of whether an episode's route must pass a junction straight: (seed, this)
 WEATHER_SPLITS: dict[str, tuple[str, ...]] = {"train": TRAIN_WEATHERS, "all": WEATHERS}
 
 
@@ -63,18 +62,12 @@ class EpisodeJob:
     max_route_m: float
     side_views: bool  # also render a side view per frame (lbc/data/side_views.py)
     side_view_range: tuple[float, float]  # the side views' max rotation (deg) and lateral shift (m)
-    straight_within_m: float | None = None  # the route asks STRAIGHT at a junction within its first this many m
-
-
-def wants_straight_route(seed: int, share: float) -> bool:
-    """Whether the episode of ``seed`` drives a route with an early STRAIGHT passage (``share`` of episodes)."""
-    return share > 0 and np.random.default_rng((seed, STRAIGHT_ROUTE_STREAM)).random() < share
 
 
 def record_expert_episode(job: EpisodeJob) -> dict:
     """Drive one episode with the autopilot and write it; returns a summary (kept or dropped)."""
     from lbc.env.urban import EnvConfig, UrbanDriveEnv
-    from lbc.sim.routes import passes_straight_within, random_route
+    from lbc.sim.routes import random_route
     from lbc.sim.world import WorldConfig
 
     warnings.filterwarnings("ignore", message=".*no sidewalks.*")
@@ -84,9 +77,7 @@ def record_expert_episode(job: EpisodeJob) -> dict:
     start = time.perf_counter()
     writer = None
     try:
-        within = job.straight_within_m
-        route = random_route(env.world.roadmap, np.random.default_rng(job.seed), job.min_route_m, job.max_route_m,
-                             accept=None if within is None else (lambda r: passes_straight_within(r, within)))
+        route = random_route(env.world.roadmap, np.random.default_rng(job.seed), job.min_route_m, job.max_route_m)
         obs, info = env.reset(seed=job.seed, options={"route": route})
         meta = {"kind": "expert", "index": job.index, "seed": job.seed, "town": info["town"], "weather": job.weather,
                 "traffic": job.traffic, "route_edges": list(route.edges), "route_length_m": route.length_m,
@@ -142,9 +133,7 @@ def _dataset_manifest(profile: Profile, town: str, weathers: tuple[str, ...], tr
     return {"format_version": FORMAT_VERSION, "kind": "expert", "profile": profile.name,
             "camera": dataclasses.asdict(profile.camera), "town": town, "weathers": list(weathers),
             "traffic": traffic, "seed": seed, "side_views": profile.collect.side_views, "bev": bev_record(),
-            "straight_routes": _straight_routes_record(profile), "signals": dict(SIGNAL_PROGRAMS),
-            "side_view_range": _side_view_range_record(profile),
-            "pedestrians_yield": TrafficConfig().pedestrians_yield}
+            "signals": dict(SIGNAL_PROGRAMS), "side_view_range": _side_view_range_record(profile)}
 
 
 def _side_view_range_record(profile: Profile) -> dict:
@@ -152,30 +141,17 @@ def _side_view_range_record(profile: Profile) -> dict:
     return {"rotation_deg": c.side_view_rotation_deg, "shift_m": c.side_view_shift_m}
 
 
-def _straight_routes_record(profile: Profile) -> dict:
-    c = profile.collect
-    return {"share": c.straight_route_share, "within_m": c.straight_within_m if c.straight_route_share > 0 else None}
-
-
-# the values of keys that manifests written before the key existed lack (lbc then had only plain random routes, its
-# signals gave opposite roads green together, its side views came from the teacher's augmentation range, and its
-# pedestrians walked into the ego)
-_MANIFEST_BEFORE = {"straight_routes": {"share": 0.0, "within_m": None},
-                    "signals": {"layout": "opposites", "cycle_s": 60, "yellow_s": 3},
-                    "side_view_range": {"rotation_deg": 5.0, "shift_m": 1.0},
-                    "pedestrians_yield": False}
-
-
 def check_manifest(out: Path, manifest: dict) -> None:
-    """Refuse to mix data collected with other settings into one folder."""
+    """Refuse to mix data collected with other settings into one folder (a setting recorded on one side only
+    differs too)."""
     path = out / "dataset.json"
     old = read_json(path, "delete it (the episodes are kept) or use another --out")
     if old is not None:
-        old = {**_MANIFEST_BEFORE, **old}
-        diff = sorted(k for k in manifest if old.get(k) != manifest[k])
+        diff = sorted(k for k in set(old) | set(manifest) if old.get(k) != manifest.get(k))
         if diff:
-            there = ", ".join(f"{k}: {old[k]!r} there, {manifest[k]!r} now" if k in old else
-                              f"{k}: not recorded there (an older lbc), {manifest[k]!r} now" for k in diff)
+            there = ", ".join(f"{k}: {old[k]!r} there, not recorded now" if k not in manifest else
+                              f"{k}: not recorded there, {manifest[k]!r} now" if k not in old else
+                              f"{k}: {old[k]!r} there, {manifest[k]!r} now" for k in diff)
             raise LbcError(f"{out} holds a dataset collected with other settings ({there}); use another --out")
     write_json_atomic(path, manifest)
 
@@ -218,8 +194,7 @@ def collect(out: Path, profile: Profile, *, town: str | None = None, weathers: s
         s = episode_seed(seed, i)
         return EpisodeJob(str(ep_dir), i, s, town, weather_list[i % len(weather_list)], traffic, profile.camera,
                           c.max_frames, c.min_frames, c.min_route_m, c.max_route_m, c.side_views,
-                          (c.side_view_rotation_deg, c.side_view_shift_m),
-                          c.straight_within_m if wants_straight_route(s, c.straight_route_share) else None)
+                          (c.side_view_rotation_deg, c.side_view_shift_m))
 
     jobs = (job(i) for i in range(max_index) if done(i) is None)
     frames = 0

@@ -17,8 +17,9 @@ from lbc.data.episodes import Episode
 from lbc.errors import LbcError
 from lbc.fileio import read_json
 from lbc.geometry import CONTROL_DT_S, world_to_ego
-from lbc.profiles import Profile, TrainConfig, camera_from_record, config_difference
-from lbc.sensors.bev import BEV_CHANNELS, CROP_COLS, CROP_ROWS, bev_pixel_to_ego, check_bev_record, crop
+from lbc.profiles import Profile, TrainConfig, config_difference, config_from_dict
+from lbc.sensors.bev import CROP_COLS, CROP_ROWS, check_bev_record, crop
+from lbc.sensors.camera import CameraConfig
 from lbc.sim.routes import Command
 
 GAP_FRAMES = int(round(WAYPOINT_GAP_S / CONTROL_DT_S))  # 5
@@ -46,7 +47,7 @@ def load_episodes(data_dir: Path, profile: Profile, need_future: bool = True) ->
         raise LbcError(f"{str(root)!r} was collected with profile {manifest.get('profile')!r}, not "
                        f"{profile.name!r}; collect with --profile {profile.name} or train with "
                        f"--profile {manifest.get('profile')}")
-    if manifest is not None and manifest.get("kind", "expert") == "expert":
+    if manifest is not None:
         check_bev_record(manifest.get("bev"), f"dataset {str(root)!r}", "collect it again (`lbc collect --out DIR`)")
     episodes = [Episode(d) for d in dirs]
     cam = (profile.camera.height_px, profile.camera.width_px, 3)
@@ -54,7 +55,8 @@ def load_episodes(data_dir: Path, profile: Profile, need_future: bool = True) ->
         if tuple(ep.meta["rgb_shape"]) != cam:
             raise LbcError(f"episode {ep.path} has camera images of shape {tuple(ep.meta['rgb_shape'])}, profile "
                            f"{profile.name!r} expects {cam}; it belongs to another profile")
-        recorded = camera_from_record(ep.meta["camera"], f"episode {ep.path}", "collect it again") \
+        # expert episodes record their camera; DAgger's and recovery's buffer episodes are the profile's own
+        recorded = config_from_dict(CameraConfig, ep.meta["camera"], f"episode {ep.path}", "collect it again") \
             if "camera" in ep.meta else profile.camera
         if recorded != profile.camera:
             raise LbcError(f"episode {ep.path} was recorded by another camera than profile {profile.name!r}'s: "
@@ -97,22 +99,6 @@ def side_view_transform(ep: Episode, t: int) -> np.ndarray:
 def rgb_input(rgb: np.ndarray) -> np.ndarray:
     """(H, W, 3) uint8 -> (3, H, W) float32 in [0, 1]."""
     return np.ascontiguousarray(rgb.transpose(2, 0, 1), dtype=np.float32) / 255.0
-
-
-def history_frames(t: int, frames: int, gap: int) -> list[int]:
-    """The frames a camera input of frame t stacks, the current one first: t, t - gap, ... (the episode's first
-    frame where the history would start before it, as the driving agent repeats its first image)."""
-    return [max(t - j * gap, 0) for j in range(frames)]
-
-
-def stacked_rgb_input(images: list[np.ndarray]) -> np.ndarray:
-    """(H, W, 3) uint8 images -> (3 * n, H, W) float32 in [0, 1], the first image's channels first."""
-    return np.concatenate([rgb_input(img) for img in images], axis=0)
-
-
-def jitter_together(images: list[np.ndarray], rng: np.random.Generator) -> list[np.ndarray]:
-    """One colour jitter for the images of a stack (side by side, so the noise differs as a camera's does)."""
-    return np.split(jitter_rgb(np.concatenate(images, axis=1), rng), len(images), axis=1)
 
 
 def future_waypoints(ep: Episode, t: int) -> np.ndarray:
@@ -212,7 +198,6 @@ class DrivingFrames(Dataset):
         self.side_view_share = side_view_share
         self.index = FrameIndex(episodes, need_future, thin_waits)
         self.teacher_labels: Sequence[np.ndarray] | None = None
-        self.teacher_features: Sequence[np.ndarray] | None = None  # alike: the teacher's features, ``teacher_features``
         self.seed = seed
         self.epoch = 0
 
@@ -239,16 +224,11 @@ class DrivingFrames(Dataset):
             out["bev"] = torch.from_numpy(view_bev_input(ep.bev(t), m, self.profile))
         if self.teacher_labels is not None:
             out["teacher"] = torch.from_numpy(self.teacher_labels[e][t, int(side)])
-        if self.teacher_features is not None:
-            out["teacher_features"] = torch.from_numpy(self.teacher_features[e][t, int(side)].astype(np.float32))
         if self.use_rgb:
-            net = self.profile.camera_net
-            # a side view has no earlier views of its own pose: its stack repeats it (a still scene)
-            images = ([ep.side_rgb(t)] * net.frames if side else
-                      [ep.rgb(j) for j in history_frames(int(t), net.frames, net.frame_gap)])
+            image = ep.side_rgb(t) if side else ep.rgb(t)
             if self.augment_rgb:
-                images = jitter_together(images, rng)
-            out["rgb"] = torch.from_numpy(stacked_rgb_input(images))
+                image = jitter_rgb(image, rng)
+            out["rgb"] = torch.from_numpy(rgb_input(image))
         if target is not None:
             out["target_ego"] = torch.from_numpy(target)
         return out
@@ -265,14 +245,6 @@ def junction_frames(ds: "DrivingFrames") -> np.ndarray:
                          & (ep["speed_mps"][t] > MOVING_MPS))
 
 
-def straight_frames(ds: "DrivingFrames") -> np.ndarray:
-    """Which samples of ``ds`` are STRAIGHT passages while the car moves: 3 % of the cpu data's frames against
-    10 % for each turn (town01 asks STRAIGHT only through the top of a T), and the branch that a teacher
-    followed into a left turn in 5 of its 8 failures (docs/RESULTS.md, session 13)."""
-    return _flag_samples(ds, lambda ep, t: (ep["command"][t] == int(Command.STRAIGHT))
-                         & (ep["speed_mps"][t] > MOVING_MPS))
-
-
 def _flag_samples(ds: "DrivingFrames", flag) -> np.ndarray:
     """``flag(episode, frames) -> bool array`` evaluated for every sample of ``ds``, in sample order."""
     pairs = ds.index.pairs
@@ -283,81 +255,15 @@ def _flag_samples(ds: "DrivingFrames", flag) -> np.ndarray:
     return out
 
 
-SLOWING_RATIO = 0.5  # a slowing frame: the expert's speed 2.5 s later is below this share of its speed now
-SLOWING_FROM_MPS = 1.0  # ... and it moves at least this fast now
-
-
-def slowing_frames(ds: "DrivingFrames") -> np.ndarray:
-    """Which samples of ``ds`` are the expert slowing down: moving, and 2.5 s later at less than half the
-    speed (for a pedestrian, a car ahead, a red light; 12 % of the cpu data's training frames). Drawn twice as
-    often, they cut the teacher's red lights six-fold but not its failures (docs/RESULTS.md, session 8)."""
-
-    def slowing(ep: Episode, t: np.ndarray) -> np.ndarray:
-        speed = ep["speed_mps"]
-        later = speed[np.minimum(t + FUTURE_FRAMES, len(speed) - 1)]
-        return (speed[t] > SLOWING_FROM_MPS) & (later < SLOWING_RATIO * speed[t])
-
-    return _flag_samples(ds, slowing)
-
-
-PATH_AHEAD_M = 12.0  # a pedestrian frame: a pedestrian within the next this many metres of the expert's path ...
-PATH_HALF_WIDTH_M = 1.6  # ... and within this distance of it (half a lane plus a pedestrian's reach)
-PATH_STEP_M = 0.5  # the path is sampled this densely
-
-
-def path_ahead(ep: Episode, t: int, ahead_m: float = PATH_AHEAD_M) -> np.ndarray:
-    """The ground the expert drives over from frame t on, up to ``ahead_m`` (however long it waits on the
-    way), in frame t's ego frame, sampled every ``PATH_STEP_M`` (N, 2); shorter where the episode ends."""
-    pose = ep["pose"]
-    travelled = np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(pose[t:, :2], axis=0), axis=1))]
-    s = np.arange(0.0, min(ahead_m, travelled[-1]) + 1e-9, PATH_STEP_M)
-    xy = np.stack([np.interp(s, travelled, pose[t:, 0]), np.interp(s, travelled, pose[t:, 1])], axis=1)
-    return world_to_ego(xy, tuple(pose[t]))
-
-
-def pedestrian_on_path(ep: Episode, t: int) -> bool:
-    """Whether frame t's BEV shows a pedestrian on the path the expert drives next (:func:`path_ahead`)."""
-    rows, cols = np.nonzero(ep.bev_channel(t, BEV_CHANNELS.index("pedestrian")))
-    if not len(rows):
-        return False
-    path = path_ahead(ep, t)
-    peds = bev_pixel_to_ego(np.stack([cols, rows], axis=1))
-    lo, hi = path.min(axis=0) - PATH_HALF_WIDTH_M, path.max(axis=0) + PATH_HALF_WIDTH_M
-    peds = peds[((peds >= lo) & (peds <= hi)).all(axis=1)]
-    if not len(peds):
-        return False
-    gaps = np.linalg.norm(peds[:, None] - path[None], axis=2)
-    return bool((gaps < PATH_HALF_WIDTH_M).any())
-
-
-def pedestrian_frames(ds: "DrivingFrames") -> np.ndarray:
-    """Which samples of ``ds`` are the expert moving with a pedestrian on the path it drives next (within
-    ``PATH_HALF_WIDTH_M`` of its next ``PATH_AHEAD_M``): the moments it must yield to one or may pass before
-    it (6.6 % of the cpu data's training samples, 15 % of those in left turns; docs/RESULTS.md, session 11)."""
-
-    def on_path(ep: Episode, t: np.ndarray) -> np.ndarray:
-        moving = ep["speed_mps"][t] > MOVING_MPS
-        return np.array([m and pedestrian_on_path(ep, int(k)) for k, m in zip(t, moving)], dtype=bool)
-
-    return _flag_samples(ds, on_path)
-
-
 def flagged_frame_weights(ds: "DrivingFrames", cfg: TrainConfig) -> np.ndarray | None:
-    """Each sample's relative draw probability from ``cfg``'s frame weights (junction, slowing, pedestrian and
-    STRAIGHT frames; they multiply), or None when every weight is 1 (uniform draws). Every stage draws with them;
-    DAgger multiplies them with its loss weights."""
-    flagged = ((junction_frames, cfg.junction_weight), (slowing_frames, cfg.slowing_weight),
-               (pedestrian_frames, cfg.pedestrian_weight), (straight_frames, cfg.straight_weight))
-    if all(weight == 1.0 for _, weight in flagged):
+    """Each sample's relative draw probability from ``cfg.junction_weight`` (junction passages drawn that many times
+    as often), or None when it is 1 (uniform draws). Every stage draws with them; DAgger multiplies them with its
+    loss weights."""
+    if cfg.junction_weight == 1.0:
         return None
-    if not all(weight > 0.0 for _, weight in flagged):
-        raise LbcError(f"frame weights must be positive (1 = uniform), got junction {cfg.junction_weight}, slowing "
-                       f"{cfg.slowing_weight}, pedestrian {cfg.pedestrian_weight}, straight {cfg.straight_weight}")
-    weights = np.ones(len(ds))
-    for flags, weight in flagged:
-        if weight != 1.0:
-            weights *= np.where(flags(ds), weight, 1.0)
-    return weights
+    if not cfg.junction_weight > 0.0:
+        raise LbcError(f"junction_weight must be positive (1 = uniform), got {cfg.junction_weight}")
+    return np.where(junction_frames(ds), float(cfg.junction_weight), 1.0)
 
 
 def split_by_episode(episodes: list[Episode], val_fraction: float, seed: int = 0) -> tuple[list, list]:

@@ -36,7 +36,7 @@ CROP_COLS: tuple[int, int] = (64, 256)
 
 STATIC_MARGIN_M = 20.0  # free border around the town in the pre-rendered static image
 # a pedestrian is drawn at least this wide and long: at the cpu profile's 0.4 m per pixel a true-size
-# pedestrian (0.5 m) was one faint pixel of the pooled map, and the net drove into them (docs/RESULTS.md)
+# pedestrian (0.5 m) is one faint pixel of the pooled map
 MIN_PEDESTRIAN_M = 1.0
 DEFAULT_LIGHT_RADIUS_M = 1.75  # light disc radius when the net has no stop lines
 _SHIFT = 4  # fixed-point bits for sub-pixel polygon/circle drawing
@@ -56,12 +56,8 @@ class BevConfig:
     # this many seconds (0 = the paper's box at its position). The expert's pedestrian guard
     # (lbc/sim/autopilot.py) brakes for pedestrians it predicts on its path over the same horizon; a single
     # frame of boxes cannot show which way a pedestrian walks, so the privileged net could not tell those
-    # frames from ones where the expert drives on (docs/RESULTS.md, session 12)
+    # frames from ones where the expert drives on
     pedestrian_sweep_s: float = max(PREDICT_S)
-
-
-# what lbc rendered before datasets and checkpoints recorded their BEV (sessions 1-11): no pedestrian sweep
-UNRECORDED_BEV = BevConfig(pedestrian_sweep_s=0.0)
 
 
 def bev_record(cfg: BevConfig = BevConfig()) -> dict[str, Any]:
@@ -70,15 +66,15 @@ def bev_record(cfg: BevConfig = BevConfig()) -> dict[str, Any]:
 
 
 def check_bev_record(record: dict[str, Any] | None, what: str, fix: str) -> None:
-    """One clear error when ``what`` was made with another BEV than this lbc renders (``None``: not recorded,
-    :data:`UNRECORDED_BEV`)."""
-    then = bev_record(UNRECORDED_BEV) if record is None else record
-    if not isinstance(then, dict):
-        raise LbcError(f"{what} holds an unreadable BEV record ({then!r}); {fix}")
+    """One clear error when ``what`` records no BEV, or was made with another BEV than this lbc renders."""
+    if record is None:
+        raise LbcError(f"{what} records no BEV; {fix}")
+    if not isinstance(record, dict):
+        raise LbcError(f"{what} holds an unreadable BEV record ({record!r}); {fix}")
     now = bev_record()
-    diff = sorted(k for k in set(then) | set(now) if then.get(k) != now.get(k))
+    diff = sorted(k for k in set(record) | set(now) if record.get(k) != now.get(k))
     if diff:
-        there = ", ".join(f"{k}: {then.get(k)!r} there, {now.get(k)!r} now" for k in diff)
+        there = ", ".join(f"{k}: {record.get(k)!r} there, {now.get(k)!r} now" for k in diff)
         raise LbcError(f"{what} was made with another BEV ({there}); {fix}")
 
 

@@ -1,7 +1,7 @@
 """Pedestrians yield to the ego car, as CARLA's walkers do.
 
 SUMO's pedestrians know SUMO's vehicles only through the junction rules, so they walk on into the ego where it
-stands or turns across their way (docs/RESULTS.md, session 35: 6 of 16 pedestrian collisions with the car standing).
+stands or turns across their way.
 CARLA's walker navigation, on which the paper's benchmarks ran, does not: every vehicle is an obstacle in the
 walkers' crowd, its box grown by 1 m on each side (LibCarla ``Navigation::AddOrUpdateVehicle``; 0.8 m in later
 releases), and a walker about to cross a road waits while a vehicle is within 6 m (``WalkerEventStopAndCheck``).

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 from dataclasses import dataclass
 from enum import IntEnum
 
@@ -25,8 +24,7 @@ class Command(IntEnum):
 
 COMMAND_LOOKAHEAD_M = 15.0  # a junction's command is given from this far before its stop line
 # ... and kept this far past the junction's end: a car leaving a turn is not yet aligned with its new lane, and a
-# FOLLOW branch asked there (mid-turn) steered the session-10 teacher into cars standing in the oncoming lane
-# (docs/RESULTS.md, session 10)
+# FOLLOW branch asked there (mid-turn) steers it into the oncoming lane
 COMMAND_HOLD_M = 8.0
 OFF_ROUTE_M = 4.0  # further than this from its route, a car took a wrong way: its route's commands no longer apply
 REJOIN_HEADING_RAD = math.radians(45.0)  # a car back on its route heads along it within this (RouteTracker)
@@ -249,26 +247,10 @@ def shortest_route(roadmap: RoadMap, start_edge: str, goal_edge: str, start_pos_
     return build_route(roadmap, [e.getID() for e in path], start_pos_m, goal_pos_m)
 
 
-def asks_within(route: Route, commands: tuple[Command, ...], within_m: float) -> bool:
-    """Whether ``route`` asks one of ``commands`` at a junction whose stop line lies within its first ``within_m``."""
-    return any(j.command in commands and j.s_entry_m <= within_m for j in route.junctions)
-
-
-def passes_straight_within(route: Route, within_m: float) -> bool:
-    """Whether ``route`` asks STRAIGHT at a junction whose stop line lies within its first ``within_m``."""
-    return asks_within(route, (Command.STRAIGHT,), within_m)
-
-
-def turns_within(route: Route, within_m: float) -> bool:
-    """Whether ``route`` turns (LEFT or RIGHT) at a junction whose stop line lies within its first ``within_m``."""
-    return asks_within(route, (Command.LEFT, Command.RIGHT), within_m)
-
-
 def random_route(roadmap: RoadMap, rng: np.random.Generator, min_length_m: float = 200.0,
-                 max_length_m: float = 800.0, tries: int = 200,
-                 accept: Callable[[Route], bool] | None = None) -> Route:
-    """A random route whose length lies in [min_length_m, max_length_m] (seeded by ``rng``) and, when ``accept``
-    is given, that ``accept`` takes (else, after ``tries``, the nearest in length among those it takes, then any)."""
+                 max_length_m: float = 800.0, tries: int = 200) -> Route:
+    """A random route whose length lies in [min_length_m, max_length_m] (seeded by ``rng``; after ``tries``, the
+    nearest in length)."""
     edges = [e.getID() for e in roadmap.car_edges if e.getLength() > 12.0]
     best, best_key = None, None
     for _ in range(tries):
@@ -277,10 +259,9 @@ def random_route(roadmap: RoadMap, rng: np.random.Generator, min_length_m: float
             route = shortest_route(roadmap, edges[a], edges[b])
         except LbcError:
             continue
-        taken = accept is None or accept(route)
-        if taken and min_length_m <= route.length_m <= max_length_m:
+        if min_length_m <= route.length_m <= max_length_m:
             return route
-        key = (not taken, abs(route.length_m - min_length_m))  # taken ones first, then the nearest in length
+        key = abs(route.length_m - min_length_m)
         if best_key is None or key < best_key:
             best, best_key = route, key
     if best is None:

@@ -41,6 +41,6 @@ LANE_WIDTH_M = 3.5
 SIDEWALK_WIDTH_M = 2.0
 # netconvert starts a crossing at the road's edge, and SUMO's pedestrians wait for their signal at its start:
 # with their centre on the kerb line, half of their body stood in the lane, 0.3 m from the side of a car on the
-# lane centre, and the learned agents drove into them (docs/RESULTS.md, session 9). Every prepared net's
+# lane centre, and the learned agents drove into them. Every prepared net's
 # crossings are lengthened (lbc/sim/towns.py) by this much at both ends, so a waiting pedestrian stands on the kerb.
 CROSSING_SETBACK_M = 0.5

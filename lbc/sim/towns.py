@@ -30,7 +30,7 @@ TEST_TOWN = "town02"
 # ("incoming" layout), as CARLA's junction groups cycle their lights (the paper's towns). SUMO's default
 # ("opposites") gives opposite roads green together and their left turns a yielding minor green: a left turn then
 # waits for a gap in oncoming traffic, which neither agent can judge (the BEV and the camera show no velocities);
-# such turns were among the teachers' vehicle collisions at junctions (docs/RESULTS.md, session 23). With a 60 s
+# such turns end in collisions at junctions. With a 60 s
 # cycle an approach has 7 s green, 5 s green with its crossings closed and 3 s yellow at four legs (red 45 s), 12, 5
 # and 3 s at three (red 40 s); shorter cycles do not fit a four-leg junction's crossings (netconvert then falls back
 # to its 31 s greens).

@@ -38,9 +38,6 @@ class TrafficConfig:
     vehicles: int | None = None
     pedestrians: int | None = None
     jaywalk_share: float = 0.1  # share of pedestrians that cross against the signal
-    # pedestrians near the ego stop where walking on would meet it, as CARLA's walkers do (lbc.sim.pedestrian_yield);
-    # False: SUMO's own pedestrians, who walk into the ego (the world of sessions 1-35)
-    pedestrians_yield: bool = True
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "level", choose("traffic level", self.level, TRAFFIC_LEVELS))

@@ -65,8 +65,7 @@ class WorldConfig:
     autopilot_turn_speed_mps: float = 15.0 / 3.6
     # ... and outside those turns no faster than sqrt(a * R) in a curve of radius R ahead, though never below the
     # turn speed (0 = off: SUMO's own). SUMO drove town01's corner curves (lane centre R ~ 4 m, no junction,
-    # FOLLOW) at the 25 km/h cruise speed, where the teachers' departures from the road clustered; a teacher of
-    # this expert completed 67 / 75 routes, none leaving the road there (docs/RESULTS.md, session 12)
+    # FOLLOW) at the 25 km/h cruise speed, where the teachers' departures from the road clustered
     autopilot_curve_accel_mps2: float = CURVE_LATERAL_ACCEL_MPS2
 
     def __post_init__(self) -> None:
@@ -130,7 +129,7 @@ class World:
         self.population.replenish(self._pose[:2], EGO_ID)
         self.tracker = RouteTracker(self.route)
         self.guard = PedestrianGuard(self.cfg.vehicle.length_m, self.cfg.vehicle.width_m)
-        self.yielding = PedestrianYield(CONTROL_DT_S) if self.cfg.traffic.pedestrians_yield else None
+        self.yielding = PedestrianYield(CONTROL_DT_S)
         self.contacts = ContactTracker()
         self.distance_m = 0.0
         self.step_count = 0
@@ -268,7 +267,7 @@ class World:
         step_m = math.dist(prev_xy, self._pose[:2])
         self.distance_m += step_m
         events = self._events(step_m, lost, prev_s, s_now, off_route_m)
-        if self.yielding is not None and not lost:
+        if not lost:
             self.yielding.update(self._ego_row(), self._pedestrians, self._ped_ids)
         if self.step_count % REPLENISH_EVERY_STEPS == 0:
             self.population.clear_jams(EGO_ID)
@@ -361,12 +360,6 @@ class World:
     @property
     def speed_mps(self) -> float:
         return self._speed
-
-    def pedestrian_hazard(self) -> bool:
-        """Whether the expert's pedestrian guard (lbc.sim.autopilot) sees a pedestrian in, or about to enter, the
-        ego's path along its route now, whoever drives (DAgger's stop labels read it on the student's states)."""
-        return self.guard.hazard(self.route, self.tracker.s_m, self._speed, self._pedestrians, self.roadmap,
-                                 self._ped_waiting)
 
     def _index_signals(self) -> None:
         """Precompute where each stop line's links sit in the concatenated signal state strings."""

@@ -12,22 +12,21 @@ from typing import Any
 
 import numpy as np
 import torch
-from torch.optim.swa_utils import AveragedModel
 from torch.utils.data import DataLoader, Dataset
 from tqdm import tqdm
 
 from lbc.agents.models import CameraNet, PrivilegedNet
 from lbc.errors import LbcError
 from lbc.fileio import atomic_path, write_json_atomic
-from lbc.profiles import NetConfig, Profile, camera_from_record, config_difference, config_from_dict, get_profile
+from lbc.profiles import NetConfig, Profile, config_difference, config_from_dict, get_profile
 from lbc.runtime import runtime_environment
 from lbc.sensors.bev import bev_record, check_bev_record
 from lbc.sensors.camera import CameraConfig
 
 CHECKPOINT_VERSION = 1
 NET_KINDS: dict[str, type] = {"privileged": PrivilegedNet, "camera": CameraNet}
-# Training keeps nets and image batches channels-last (NHWC): oneDNN's CPU convolutions run faster so
-# (docs/RESULTS.md, session 20). Driving agents keep PyTorch's default layout, which their benchmarks were run with.
+# Training keeps nets and image batches channels-last (NHWC): oneDNN's CPU convolutions run faster so. Driving agents
+# keep PyTorch's default layout.
 TRAIN_MEMORY_FORMAT = torch.channels_last
 
 
@@ -55,7 +54,8 @@ def save_checkpoint(path: Path, payload: dict[str, Any]) -> None:
 
 
 def load_checkpoint(path: Path, kind: str | None = None) -> dict[str, Any]:
-    """Load an lbc checkpoint; one clear error if missing, unreadable or of another model kind."""
+    """Load an lbc checkpoint; one clear error if missing, unreadable, of another model kind, or with a net, camera
+    or BEV record that this lbc does not build (a field missing or unknown)."""
     path = Path(path)
     if not path.is_file():
         raise LbcError(f"checkpoint {str(path)!r} not found")
@@ -67,8 +67,12 @@ def load_checkpoint(path: Path, kind: str | None = None) -> dict[str, Any]:
         raise LbcError(f"{str(path)!r} is not an lbc checkpoint")
     if kind is not None and payload["kind"] != kind:
         raise LbcError(f"{str(path)!r} holds a {payload['kind']} model, but a {kind} model is needed here")
+    where, fix = f"checkpoint {str(path)!r}", "train it again with this lbc"
+    config_from_dict(NetConfig, payload.get("net"), where, fix)
+    if payload["kind"] == "camera":  # the camera its images came from
+        config_from_dict(CameraConfig, payload.get("camera"), where, fix)
     if payload["kind"] == "privileged":  # its input is the BEV: one rendered otherwise would mislead it
-        check_bev_record(payload.get("bev"), f"checkpoint {str(path)!r}", "train it again with `lbc train privileged`")
+        check_bev_record(payload.get("bev"), where, "train it again with `lbc train privileged`")
     return payload
 
 
@@ -78,23 +82,18 @@ def build_net(kind: str, profile: Profile) -> torch.nn.Module:
 
 
 def saved_net_config(payload: dict[str, Any]) -> NetConfig:
-    """The net config a checkpoint was built with (fields it predates at their defaults)."""
+    """The net config of a checkpoint :func:`load_checkpoint` read."""
     return NetConfig(**payload["net"])
 
 
 def checkpoint_camera(payload: dict[str, Any]) -> CameraConfig:
-    """The camera a camera-kind checkpoint's images came from: its record; a checkpoint written before the record
-    has its profile's camera, level (no profile pitched its camera then)."""
-    record = payload.get("camera")
-    if record is None:
-        return dataclasses.replace(get_profile(payload["profile"]).camera, pitch_deg=0.0)
-    return camera_from_record(record, f"a {payload['kind']} checkpoint of profile {payload['profile']!r}",
-                              "train it again with this lbc")
+    """The camera a camera-kind checkpoint :func:`load_checkpoint` read was trained with."""
+    return CameraConfig(**payload["camera"])
 
 
 def load_init(net: torch.nn.Module, path: Path, kind: str, camera: CameraConfig | None = None) -> None:
     """Start ``net`` from the weights of checkpoint ``path`` (``--init``); one clear error when that net was
-    built otherwise (another width, up-sampling or image stack) than this profile's, or (``camera`` given, for
+    built otherwise (another width or up-sampling) than this profile's, or (``camera`` given, for
     the camera stages) trained on the images of another camera."""
     payload = load_checkpoint(path, kind)
     if camera is not None and (trained_camera := checkpoint_camera(payload)) != camera:
@@ -102,11 +101,10 @@ def load_init(net: torch.nn.Module, path: Path, kind: str, camera: CameraConfig 
                        f"{config_difference(trained_camera, camera)}; start from a checkpoint trained with "
                        "this profile's camera")
     theirs, ours = saved_net_config(payload), net.cfg
-    adds_brake_head = ours.brake_head and not theirs.brake_head  # allowed: the brake head alone starts afresh
-    if (dataclasses.replace(theirs, brake_head=True) if adds_brake_head else theirs) != ours:
+    if theirs != ours:
         raise LbcError(f"--init {str(path)!r} holds a {kind} net that differs from this profile's: "
                        f"{config_difference(theirs, ours)}; start from a checkpoint trained with this profile's net")
-    net.load_state_dict(payload["model"], strict=not adds_brake_head)
+    net.load_state_dict(payload["model"])
 
 
 def net_from_checkpoint(payload: dict[str, Any]) -> tuple[torch.nn.Module, Profile]:
@@ -126,16 +124,6 @@ def model_payload(kind: str, profile: Profile, net: torch.nn.Module, stage: str,
             "net": dataclasses.asdict(net.cfg), "model": {k: v.detach().cpu() for k, v in net.state_dict().items()},
             "bev": bev_record(), **({"camera": dataclasses.asdict(profile.camera)} if kind == "camera" else {}),
             **(extra or {})}
-
-
-def _with_new_defaults(config: dict[str, Any]) -> dict[str, Any]:
-    """``config`` with the profile fields it lacks (written by an older lbc) at their defaults, which keep the
-    behaviour it ran with; as written when its profile does not parse."""
-    try:
-        profile = config_from_dict(Profile, config["profile"])
-    except (KeyError, TypeError, AttributeError):  # no profile, unknown fields, a profile not a dict: as written
-        return config
-    return {**config, "profile": json.loads(json.dumps(profile.to_dict()))}
 
 
 def _differing_keys(old: Any, new: Any, prefix: str = "") -> list[str]:
@@ -161,7 +149,7 @@ def prepare_out(out: Path, config: dict[str, Any]) -> dict[str, Any] | None:
         except json.JSONDecodeError:
             old = None
         new = json.loads(json.dumps(config))
-        old = _with_new_defaults(old) if isinstance(old, dict) else None  # not a config: rewritten, as a corrupt one
+        old = old if isinstance(old, dict) else None  # not a config: rewritten, as a corrupt one
         if old is not None and old != new:
             diff = _differing_keys(old, new)
             shown = ", ".join(diff[:4]) + (f" and {len(diff) - 4} more" if len(diff) > 4 else "")
@@ -264,21 +252,6 @@ def optimisation_step(opt: torch.optim.Optimizer, autocast, per_sample_loss) -> 
     return per_sample, loss
 
 
-@contextlib.contextmanager
-def averaged_weights(net: torch.nn.Module, average: AveragedModel | None):
-    """Within the block ``net`` holds the average's weights (``average`` None or not begun: its own), afterwards its
-    own again."""
-    if average is None or not int(average.n_averaged):
-        yield
-        return
-    own = {k: v.detach().clone() for k, v in net.state_dict().items()}
-    net.load_state_dict(average.module.state_dict())
-    try:
-        yield
-    finally:
-        net.load_state_dict(own)
-
-
 def fit(net: torch.nn.Module, opt: torch.optim.Optimizer, ds: Any, cfg: Any, *, seed: int, workers: int,
         progress: bool, desc: str, sample_loss, validate, publish, log, state_path: Path | None,
         resume: dict[str, Any] | None = None, epochs: int | None = None, epoch_offset: int = 0,
@@ -288,10 +261,7 @@ def fit(net: torch.nn.Module, opt: torch.optim.Optimizer, ds: Any, cfg: Any, *, 
     ``sample_loss(batch, step)`` -> per-sample losses; ``validate()`` -> validation loss;
     ``publish(val_loss, step)`` writes the stage's model; ``state_path`` (when given) receives a
     resumable state every few hundred batches and at each epoch end; ``weights`` resample the data
-    (loss-weighted); ``record_losses(indices, losses)`` sees every sample's loss. With
-    ``cfg.average_last_epochs`` = n the steps of the last n epochs also update a uniform average of the weights and
-    batch-norm statistics, which the validation and the published model use from then on; the training itself runs
-    on the net's own weights, as without it.
+    (loss-weighted); ``record_losses(indices, losses)`` sees every sample's loss.
     """
     device = next(net.parameters()).device
     autocast = training_autocast(cfg, device)
@@ -302,10 +272,6 @@ def fit(net: torch.nn.Module, opt: torch.optim.Optimizer, ds: Any, cfg: Any, *, 
         net.load_state_dict(resume["model"])
         opt.load_state_dict(resume["optimizer"])
         epoch, batch_in_epoch, step = resume["epoch"], resume["batch_in_epoch"], resume["step"]
-    average_from_epoch = epochs - getattr(cfg, "average_last_epochs", 0)
-    average = AveragedModel(net, use_buffers=True) if average_from_epoch < epochs else None
-    if average is not None and resume is not None and "average" in resume:
-        average.load_state_dict(resume["average"])
     start, samples, val_loss = time.perf_counter(), 0, float("nan")
     base_lrs = [g.get("initial_lr", g["lr"]) for g in opt.param_groups]
     for g, lr in zip(opt.param_groups, base_lrs):
@@ -316,16 +282,12 @@ def fit(net: torch.nn.Module, opt: torch.optim.Optimizer, ds: Any, cfg: Any, *, 
 
     def save_state() -> None:
         if state_path is not None:
-            state = {"model": net.state_dict(), "optimizer": opt.state_dict(), "epoch": epoch,
-                     "batch_in_epoch": batch_in_epoch, "step": step}
-            if average is not None:
-                state["average"] = average.state_dict()
-            save_checkpoint(state_path, state)
+            save_checkpoint(state_path, {"model": net.state_dict(), "optimizer": opt.state_dict(), "epoch": epoch,
+                                         "batch_in_epoch": batch_in_epoch, "step": step})
 
     def validate_and_publish() -> float:
-        with averaged_weights(net, average):
-            loss = validate()
-            publish(loss, step)
+        loss = validate()
+        publish(loss, step)
         return loss
 
     finished = not (epoch < epochs and (cfg.max_iters is None or step < cfg.max_iters))
@@ -341,8 +303,6 @@ def fit(net: torch.nn.Module, opt: torch.optim.Optimizer, ds: Any, cfg: Any, *, 
             for g, lr in zip(opt.param_groups, base_lrs):
                 g["lr"] = lr * lr_factor(cfg, step, total_steps)
             per_sample, loss = optimisation_step(opt, autocast, lambda: sample_loss(batch, step))
-            if average is not None and epoch >= average_from_epoch:
-                average.update_parameters(net)
             if record_losses is not None:
                 record_losses(batch["index"].cpu().numpy(), per_sample.detach().cpu().numpy())
             step += 1

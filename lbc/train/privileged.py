@@ -1,7 +1,8 @@
 """Stage 1, ``lbc train privileged``: behaviour cloning of the expert from the BEV.
 
 L1 between the taken command's branch and the expert's future positions (BEV-crop frame),
-with random rotation +-5 deg and lateral shift +-5 px applied to map and targets alike.
+with a random rotation and lateral shift (``TrainConfig.augment_rotation_deg`` / ``augment_shift_m``; the paper's
++-5 deg and +-5 px by default) applied to map and targets alike.
 """
 
 from __future__ import annotations

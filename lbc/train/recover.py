@@ -235,7 +235,7 @@ def train_recover(profile: Profile, data: Path, out: Path, *, init: Path, town: 
     cfg = profile.recover
     town = town or profile.collect.town
     config = {"stage": "recover", "profile": profile.to_dict(), "data": str(data), "init": str(init), "town": town,
-              "seed": seed, "pedestrians_yield": TrafficConfig().pedestrians_yield}  # the rollouts' world
+              "seed": seed}
     out = Path(out)
     resume = prepare_out(out, config)
     if cfg.iterations < 1:

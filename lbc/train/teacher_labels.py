@@ -3,8 +3,7 @@
 The teacher of ``lbc train distill`` and ``lbc train dagger`` is frozen and sees each frame's BEV without
 augmentation, so its output for a frame is the same at every draw: the stages label every (frame, view) of their
 training set once, before training, and the loader then reads no BEV at all. Per draw that saves the teacher's
-forward pass and the BEV's decoding, about a fifth of a camera training step on 2 CPU cores (docs/RESULTS.md,
-session 21). The expert frames' labels (320 bytes a frame) are saved beside the stage's checkpoint
+forward pass and the BEV's decoding. The expert frames' labels (320 bytes a frame) are saved beside the stage's checkpoint
 (``LABELS_FILE``), for its resumption and for a DAgger stage started (``--init``) from a distilled checkpoint
 with the same teacher and data; a saved file is used only where its key (the teacher file's SHA-256, the data
 folder, the profile and its BEV crop size) matches.
@@ -20,20 +19,17 @@ from typing import Sequence
 
 import numpy as np
 import torch
-import torch.nn.functional as F
 from torch.utils.data import DataLoader, Dataset
 
 from lbc.data.dataset import side_view_transform, view_bev_input
 from lbc.data.episodes import Episode
 from lbc.fileio import atomic_path
 from lbc.profiles import Profile
-from lbc.sensors.bev import PEDESTRIAN, VEHICLE
 from lbc.train.common import to_device
 
 OWN_VIEW, SIDE_VIEW = 0, 1
 LABEL_BATCH = 128
 LABELS_FILE = "teacher_labels.npz"
-FEATURES_FILE = "teacher_features.npz"  # the feature targets of the same views (``feature_weight``)
 LABELS_FORMAT = 1  # raise when the teacher's input (lbc.data.dataset.view_bev_input) changes
 _KEY = "__key__"
 
@@ -80,33 +76,6 @@ class _TeacherInputs(Dataset):
                 "speed": torch.tensor(float(ep["speed_mps"][t]))}
 
 
-FEATURE_TARGETS = ("teacher", "bev_agents")
-AGENT_GRID = 12  # cells per side of the "bev_agents" target's grid over the BEV crop
-AGENT_CHANNELS = (VEHICLE, PEDESTRIAN)
-
-
-def feature_size(profile: Profile) -> int:
-    """Length of the feature target of one view (what a camera feature head fits): the teacher's flattened backbone
-    features for one BEV crop, or the agent grid's cells."""
-    if profile.distill.feature_target == "bev_agents":
-        return len(AGENT_CHANNELS) * AGENT_GRID ** 2
-    side = -(-profile.bev_crop_px // 32)  # the backbone's stride
-    return profile.privileged_net.width * 8 * side * side
-
-
-def features_key(teacher_path: Path, data: Path, profile: Profile) -> dict[str, str | int]:
-    """What saved feature targets must have been computed from to be reused: the labels' key and the target's kind."""
-    return {**labels_key(teacher_path, data, profile), "feature_target": profile.distill.feature_target}
-
-
-def feature_targets(profile: Profile, bev: torch.Tensor, backbone_features: torch.Tensor) -> torch.Tensor:
-    """(B, ``feature_size``) targets of a batch of views: the teacher's backbone features, or the teacher input's
-    vehicle and pedestrian channels (occupancy shares of its pixels) max-pooled to ``AGENT_GRID`` cells a side."""
-    if profile.distill.feature_target == "bev_agents":
-        return F.adaptive_max_pool2d(bev[:, list(AGENT_CHANNELS)].float(), AGENT_GRID).flatten(1)
-    return backbone_features.flatten(1)
-
-
 def _per_episode(known: dict[str, np.ndarray], episodes: Sequence[Episode], shape: tuple[int, ...],
                  dtype: type) -> list[np.ndarray]:
     """Per episode the array ``known`` holds for it (one of ``len(ep)`` rows), else a new one of NaN (kept there);
@@ -124,27 +93,22 @@ def _per_episode(known: dict[str, np.ndarray], episodes: Sequence[Episode], shap
 
 def label_frames(teacher: torch.nn.Module, episodes: Sequence[Episode], pairs: np.ndarray, profile: Profile, *,
                  side_views: bool, known: dict[str, np.ndarray] | None = None, workers: int = 1,
-                 progress: bool = True, features: dict[str, np.ndarray] | None = None) -> tuple[list[np.ndarray], int]:
+                 progress: bool = True) -> tuple[list[np.ndarray], int]:
     """Per episode, an array (n_frames, 2, C, K, 2) float32 of the teacher's crop-frame waypoints on all branches,
     ``[:, OWN_VIEW]`` from the frame's pose and ``[:, SIDE_VIEW]`` from its side view's (with ``side_views`` and
     where the episode has them), for every (episode, frame) row of ``pairs``; NaN elsewhere. ``known`` (episode
     folder name -> array) holds labels computed before: only what it lacks is computed; it is updated to hold
-    the labels of ``episodes`` alone. ``features`` (episode folder name -> array, given to ask for them) is filled
-    alike with the views' feature targets (``feature_targets``), (n_frames, 2, ``feature_size``) float16.
-    Returns the labels and how many views were computed."""
+    the labels of ``episodes`` alone. Returns the labels and how many views were computed."""
     from tqdm import tqdm
 
     known = {} if known is None else known
     device = next(teacher.parameters()).device
     n_cmd, n_wp = profile.privileged_net.n_commands, profile.privileged_net.n_waypoints
     labels = _per_episode(known, episodes, (2, n_cmd, n_wp, 2), np.float32)
-    feats = None if features is None else _per_episode(features, episodes, (2, feature_size(profile)),
-                                                       np.float16)
     todo = []
     for e, t in np.asarray(pairs, np.int64).reshape(-1, 2):
         views = (OWN_VIEW, SIDE_VIEW) if side_views and episodes[e].has_side_views else (OWN_VIEW,)
-        todo += [(e, t, v) for v in views
-                 if np.isnan(labels[e][t, v, 0, 0, 0]) or (feats is not None and np.isnan(feats[e][t, v, 0]))]
+        todo += [(e, t, v) for v in views if np.isnan(labels[e][t, v, 0, 0, 0])]
     if not todo:
         return labels, 0
     items = np.asarray(todo, np.int64)
@@ -155,12 +119,9 @@ def label_frames(teacher: torch.nn.Module, episodes: Sequence[Episode], pairs: n
     with torch.no_grad(), tqdm(total=len(items), disable=not progress, desc="teacher labels", unit="view") as bar:
         for batch in loader:
             batch = to_device(batch, device)
-            out, f = teacher.forward_with_features(batch["bev"], batch["speed"])
-            out, f = out.float().cpu().numpy(), feature_targets(profile, batch["bev"], f).float().cpu().numpy()
-            for (e, t, v), y, y_f in zip(items[done:done + len(out)], out, f):
+            out = teacher(batch["bev"], batch["speed"]).float().cpu().numpy()
+            for (e, t, v), y in zip(items[done:done + len(out)], out):
                 labels[e][t, v] = y
-                if feats is not None:
-                    feats[e][t, v] = y_f
             done += len(out)
             bar.update(len(out))
     return labels, len(items)

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from lbc.agents.control import (CAMERA_CONTROLLER, PRIVILEGED_CONTROLLER, WAYPOINT_GAP_S, ControllerConfig, PIDGains,
-                                WaypointController, controller_from_dict, controller_to_dict, gap_speed_mps,
+                                WaypointController, controller_from_dict, controller_to_dict,
                                 fit_circle_through_origin, parse_controller_overrides, target_speed_mps,
                                 with_overrides)
 from lbc.errors import LbcError
@@ -53,19 +53,6 @@ def test_brakes_when_waypoints_bunch_up():
     for cfg in (PRIVILEGED_CONTROLLER, CAMERA_CONTROLLER):
         c = WaypointController(cfg).step(stop, Command.FOLLOW, 3.0)
         assert c.brake == 1.0 and c.throttle == 0.0
-
-
-def test_a_brake_heads_stop_brakes_over_going_waypoints_above_its_threshold():
-    go = _straight(5.0)
-    ctrl = WaypointController(CAMERA_CONTROLLER)
-    assert ctrl.step(go, Command.RIGHT, 4.0, stop_prob=0.4).brake == 0.0  # the default threshold 0.5
-    c = ctrl.step(go, Command.RIGHT, 4.0, stop_prob=0.6)
-    assert c.brake == 1.0 and c.throttle == 0.0
-    strict = WaypointController(dataclasses.replace(CAMERA_CONTROLLER, brake_head_threshold=0.9))
-    assert strict.step(go, Command.RIGHT, 4.0, stop_prob=0.6).brake == 0.0
-    assert gap_speed_mps(go) == pytest.approx(5.0)
-    with pytest.raises(LbcError, match="brake_head_threshold"):
-        dataclasses.replace(CAMERA_CONTROLLER, brake_head_threshold=0.0)
 
 
 def test_creep_sets_off_after_standing_and_only_for_its_time():

@@ -85,13 +85,10 @@ def test_unknown_upsampling_is_refused():
         PrivilegedNet(cfg)
 
 
-def test_speed_free_net_ignores_speed():
-    cfg = dataclasses.replace(PROFILES["smoke"].privileged_net, speed_input=False)
-    net = PrivilegedNet(cfg).eval()
+def test_the_net_reads_the_speed():
+    net = PrivilegedNet(PROFILES["smoke"].privileged_net).eval()
     bev = torch.rand(2, 7, 64, 64)
-    assert torch.equal(net(bev, torch.tensor([0.0, 0.0])), net(bev, torch.tensor([3.0, 9.0])))
-    with_speed = PrivilegedNet(PROFILES["smoke"].privileged_net).eval()
-    assert not torch.equal(with_speed(bev, torch.tensor([0.0, 0.0])), with_speed(bev, torch.tensor([3.0, 9.0])))
+    assert not torch.equal(net(bev, torch.tensor([0.0, 0.0])), net(bev, torch.tensor([3.0, 9.0])))
 
 
 def test_up_channels_set_the_head_width():
@@ -113,54 +110,11 @@ def test_a_fourth_up_sampling_stage_doubles_the_heatmap_resolution():
     assert net.heads[0][1].in_channels == 8 and out.abs().max() <= 1
 
 
-def test_stacked_frames_widen_the_camera_input_only():
-    cfg = dataclasses.replace(PROFILES["smoke"].camera_net, frames=2)
-    net = CameraNet(cfg)
-    assert net.backbone.body[0].in_channels == 6
-    assert net(torch.rand(2, 6, 64, 96), torch.zeros(2)).shape == (2, 4, 5, 2)
-    with pytest.raises(LbcError, match="at least 1"):
-        CameraNet(dataclasses.replace(cfg, frame_gap=0))
-    with pytest.raises(LbcError, match="one BEV"):
-        PrivilegedNet(dataclasses.replace(PROFILES["smoke"].privileged_net, frames=2))
-
-
-def test_imagenet_filters_are_shared_by_stacked_frames(tmp_path):
+def test_imagenet_filters_load_into_the_camera_backbone(tmp_path):
     import torchvision
 
     path = tmp_path / "resnet18.pth"
     torch.save(torchvision.models.resnet18(weights=None).state_dict(), path)
-    cfg = dataclasses.replace(PROFILES["paper"].camera_net, backbone="resnet18", frames=2)
+    cfg = dataclasses.replace(PROFILES["paper"].camera_net, backbone="resnet18")
     net = CameraNet(cfg, imagenet_weights=path)
-    w = torch.load(path, weights_only=True)["conv1.weight"]
-    assert torch.allclose(net.backbone.body[0].weight, torch.cat([w, w], dim=1) / 2)
-
-
-def test_a_camera_net_with_a_feature_head_drives_as_one_without():
-    p = PROFILES["cpu"]
-    torch.manual_seed(0)
-    plain = CameraNet(p.camera_net).eval()
-    torch.manual_seed(0)
-    headed = CameraNet(dataclasses.replace(p.camera_net, feature_head=1152)).eval()
-    rgb, speed = torch.rand(2, 3, p.camera.height_px, p.camera.width_px), torch.tensor([0.0, 4.0])
-    waypoints, features = headed.forward_with_features(rgb, speed)
-    assert features.shape == (2, 1152)
-    assert torch.equal(headed(rgb, speed), waypoints)
-    assert torch.equal(plain(rgb, speed), waypoints)  # the head is built last: the same draws for the rest
-    assert plain.forward_with_features(rgb, speed)[1].shape == (2, plain.backbone.out_channels, 3, 6)
-    with pytest.raises(LbcError, match="feature head"):
-        PrivilegedNet(dataclasses.replace(p.privileged_net, feature_head=1152))
-
-
-def test_a_camera_net_with_a_brake_head_gives_one_stop_logit_per_command_and_the_same_waypoints():
-    p = PROFILES["cpu"]
-    torch.manual_seed(0)
-    plain = CameraNet(p.camera_net).eval()
-    torch.manual_seed(0)
-    braking = CameraNet(dataclasses.replace(p.camera_net, brake_head=True)).eval()
-    rgb, speed = torch.rand(2, 3, p.camera.height_px, p.camera.width_px), torch.tensor([0.0, 4.0])
-    waypoints, _, logits = braking.forward_heads(rgb, speed)
-    assert logits.shape == (2, p.camera_net.n_commands)
-    assert torch.equal(plain(rgb, speed), waypoints)  # the head is built last: the same draws for the rest
-    assert plain.forward_heads(rgb, speed)[2] is None
-    with pytest.raises(LbcError, match="brake head"):
-        PrivilegedNet(dataclasses.replace(p.privileged_net, brake_head=True))
+    assert torch.equal(net.backbone.body[0].weight, torch.load(path, weights_only=True)["conv1.weight"])

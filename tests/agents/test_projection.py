@@ -3,7 +3,6 @@ import pytest
 import torch
 
 from lbc.agents.projection import GroundProjection, crop_norm_to_ego, ego_to_crop_norm
-from lbc.errors import LbcError
 from lbc.sensors.bev import crop_pixel_to_ego
 from lbc.sensors.camera import CameraConfig, camera_intrinsics, ego_to_pixel, pixel_to_ground
 
@@ -56,19 +55,10 @@ def test_crop_frame_round_trip_and_matches_bev_sensor():
     assert np.allclose(crop_pixel_to_ego(colrow), GROUND.numpy(), atol=1e-9)
 
 
-def test_the_nets_projection_puts_its_virtual_camera_behind_the_ego_origin_as_lbc_does():
-    from lbc.profiles import NetConfig
-
+def test_the_virtual_camera_stands_4_m_behind_the_camera_mount():
     cam = CameraConfig(width_px=192, height_px=96)
-    lbc = GroundProjection.for_net(cam, NetConfig(projection_offset_from="ego"))
+    proj = GroundProjection(cam)
     f_px, _, c_y = camera_intrinsics(cam)
     uv = torch.tensor([[96.0, 60.0], [30.0, 80.0], [150.0, 95.0]], dtype=torch.float64)
-    depth_m = f_px * cam.mount_z_m / (uv[:, 1] - c_y)  # the official unprojection: forward = depth - 4
-    assert torch.allclose(lbc.image_to_ego(uv)[:, 0], depth_m - 4.0, atol=1e-9)
-    standing = torch.zeros(1, 2, dtype=torch.float64)  # a standing car's waypoints: at the origin
-    assert (lbc.ego_to_image_norm(standing).abs() <= 1).all()
-    mount = GroundProjection.for_net(cam, NetConfig())  # nets from before the field: 4 m behind the mount
-    assert mount.offset_m == GroundProjection(cam).offset_m == 4.0
-    assert mount.ego_to_image_norm(standing)[0, 1] > 1  # below the image's bottom edge
-    with pytest.raises(LbcError, match="projection_offset_from must be one of ego, mount, got 'car'"):
-        GroundProjection.for_net(cam, NetConfig(projection_offset_from="car"))
+    depth_m = f_px * cam.mount_z_m / (uv[:, 1] - c_y)
+    assert torch.allclose(proj.image_to_ego(uv)[:, 0], depth_m + cam.mount_x_m - 4.0, atol=1e-9)

@@ -123,6 +123,20 @@ def test_resume_after_kill_never_double_counts(tmp_path):
     assert json.loads(r.stdout)["new_episodes"] == 5 - before
 
 
+def test_resume_after_a_torn_last_line_drives_that_episode_again_on_a_line_of_its_own(tmp_path):
+    cfg = BenchmarkConfig(suite="corl2017", town="town02", agent="autopilot", tasks="straight", seeds=1)
+    run_benchmark(cfg, tmp_path, episodes=3, progress=False)
+    episodes = tmp_path / "episodes.jsonl"
+    lines = episodes.read_text().splitlines(keepends=True)
+    episodes.write_text("".join(lines[:2]) + lines[2][:40])  # a kill while the third record was written
+    summary = run_benchmark(cfg, tmp_path, episodes=3, progress=False)
+    assert summary["new_episodes"] == 1 and summary["episodes"] == 3
+    again = [json.loads(line) for line in episodes.read_text().splitlines()]  # every line whole
+    for record in again:
+        record.pop("wall_s")
+    assert again == [{k: v for k, v in json.loads(line).items() if k != "wall_s"} for line in lines]
+
+
 def _pool_workers(pid: int) -> list[int]:
     """The multiprocessing pool workers among a process's children (Linux /proc)."""
     try:
@@ -179,21 +193,20 @@ def test_results_folder_of_another_run_is_refused(tmp_path):
     other = BenchmarkConfig(suite="nocrash", town="town02", agent="autopilot", seeds=1)
     with pytest.raises(LbcError, match="holds results of another run"):
         run_benchmark(other, tmp_path, episodes=1, progress=False)
-    sumo_pedestrians = dataclasses.replace(cfg, pedestrians_yield=False)
-    with pytest.raises(LbcError, match="pedestrians_yield: True there, False now"):
-        run_benchmark(sumo_pedestrians, tmp_path, episodes=1, progress=False)
 
 
-def test_folders_written_before_the_pedestrians_yielded_resume_only_without_it(tmp_path):
-    cfg = BenchmarkConfig(suite="corl2017", town="town02", agent="autopilot", tasks="straight", seeds=1,
-                          pedestrians_yield=False)
+def test_a_results_folder_whose_config_lacks_a_compared_key_or_has_an_unknown_one_is_refused(tmp_path):
+    cfg = BenchmarkConfig(suite="corl2017", town="town02", agent="autopilot", tasks="straight", seeds=1)
     run_benchmark(cfg, tmp_path, episodes=1, progress=False)
     config = json.loads((tmp_path / "config.json").read_text())
-    del config["pedestrians_yield"]  # as sessions 1-35 wrote it
+    (tmp_path / "config.json").write_text(json.dumps({k: v for k, v in config.items() if k != "controller_overrides"}))
+    with pytest.raises(LbcError, match=r"another lbc \(controller_overrides not recorded there\)"):
+        run_benchmark(cfg, tmp_path, episodes=2, progress=False)
+    (tmp_path / "config.json").write_text(json.dumps({**config, "pedestrians_yield": True}))
+    with pytest.raises(LbcError, match=r"another lbc \(pedestrians_yield recorded there, not now\)"):
+        run_benchmark(cfg, tmp_path, episodes=2, progress=False)
     (tmp_path / "config.json").write_text(json.dumps(config))
     assert run_benchmark(cfg, tmp_path, episodes=2, progress=False)["new_episodes"] == 1
-    with pytest.raises(LbcError, match="pedestrians_yield: False there, True now"):
-        run_benchmark(dataclasses.replace(cfg, pedestrians_yield=True), tmp_path, episodes=1, progress=False)
 
 
 def test_missing_checkpoint_is_one_clear_line(tmp_path):

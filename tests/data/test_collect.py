@@ -11,7 +11,7 @@ import time
 import numpy as np
 import pytest
 
-from lbc.data.collect import collect, episode_seed, wants_straight_route
+from lbc.data.collect import collect
 from lbc.data.dataset import load_episodes
 from lbc.errors import LbcError
 from lbc.profiles import get_profile
@@ -66,15 +66,11 @@ def test_refuses_to_mix_settings(tmp_path):
     collect(tmp_path, SMOKE, episodes=1, progress=False)
     with pytest.raises(LbcError, match="collected with other settings"):
         collect(tmp_path, SMOKE, episodes=1, traffic="dense", progress=False)
-    straight = dataclasses.replace(SMOKE, collect=dataclasses.replace(SMOKE.collect, straight_route_share=0.5))
-    with pytest.raises(LbcError, match="straight_routes"):
-        collect(tmp_path, straight, episodes=1, progress=False)
 
 
 def test_side_views_are_drawn_from_the_profiles_range_and_it_is_recorded(tmp_path):
     """CollectConfig's side-view range: every view within it (and beyond the default +-5 deg, +-1 m somewhere),
-    recorded in dataset.json; a folder of another range is not resumed; one from before the record (the
-    default range then) is."""
+    recorded in dataset.json; a folder of another range, or one that records none, is not resumed."""
     wide = dataclasses.replace(SMOKE, collect=dataclasses.replace(SMOKE.collect, side_view_rotation_deg=20.0,
                                                                  side_view_shift_m=3.0))
     collect(tmp_path / "wide", wide, episodes=1, progress=False)
@@ -88,9 +84,10 @@ def test_side_views_are_drawn_from_the_profiles_range_and_it_is_recorded(tmp_pat
     collect(tmp_path / "plain", SMOKE, episodes=1, progress=False)
     manifest = json.loads((tmp_path / "plain" / "dataset.json").read_text())
     assert manifest["side_view_range"] == {"rotation_deg": 5.0, "shift_m": 1.0}
-    del manifest["side_view_range"]  # as lbc wrote it before session 27: the teacher's augmentation range
+    del manifest["side_view_range"]
     (tmp_path / "plain" / "dataset.json").write_text(json.dumps(manifest))
-    assert collect(tmp_path / "plain", SMOKE, episodes=1, progress=False)["episodes"] == 1
+    with pytest.raises(LbcError, match=r"side_view_range: not recorded there, \{'rotation_deg': 5.0"):
+        collect(tmp_path / "plain", SMOKE, episodes=2, progress=False)
 
 
 def test_a_refused_folder_is_left_as_it_was(tmp_path):
@@ -102,36 +99,18 @@ def test_a_refused_folder_is_left_as_it_was(tmp_path):
     assert [p.name for p in (tmp_path / "b").iterdir()] == ["dataset.json"]  # no episodes/ made before the refusal
 
 
-def test_a_dataset_from_before_the_straight_routes_record_still_resumes(tmp_path):
+def test_a_dataset_without_the_signal_record_is_not_resumed(tmp_path):
     collect(tmp_path, SMOKE, episodes=1, progress=False)
     manifest = json.loads((tmp_path / "dataset.json").read_text())
-    del manifest["straight_routes"]  # as lbc wrote it before the record existed: plain random routes
+    del manifest["signals"]
     (tmp_path / "dataset.json").write_text(json.dumps(manifest))
-    assert collect(tmp_path, SMOKE, episodes=1, progress=False)["episodes"] == 1
-
-
-def test_a_dataset_collected_under_the_earlier_signal_programs_is_not_resumed(tmp_path):
-    collect(tmp_path, SMOKE, episodes=1, progress=False)
-    manifest = json.loads((tmp_path / "dataset.json").read_text())
-    del manifest["signals"]  # as lbc wrote it before session 23: opposite roads green together
-    (tmp_path / "dataset.json").write_text(json.dumps(manifest))
-    with pytest.raises(LbcError, match="signals: {'layout': 'opposites'"):
+    with pytest.raises(LbcError, match="signals: not recorded there, {'layout': 'incoming'"):
         collect(tmp_path, SMOKE, episodes=2, progress=False)
 
 
-def test_a_dataset_collected_with_pedestrians_that_ignored_the_ego_is_not_resumed(tmp_path):
+def test_a_dataset_recording_a_setting_this_lbc_does_not_know_is_not_resumed(tmp_path):
     collect(tmp_path, SMOKE, episodes=1, progress=False)
     manifest = json.loads((tmp_path / "dataset.json").read_text())
-    assert manifest["pedestrians_yield"] is True
-    del manifest["pedestrians_yield"]  # as lbc wrote it before session 36: SUMO's pedestrians walked into the ego
-    (tmp_path / "dataset.json").write_text(json.dumps(manifest))
-    with pytest.raises(LbcError, match="pedestrians_yield: False there, True now"):
+    (tmp_path / "dataset.json").write_text(json.dumps({**manifest, "pedestrians_yield": True}))
+    with pytest.raises(LbcError, match="pedestrians_yield: True there, not recorded now"):
         collect(tmp_path, SMOKE, episodes=2, progress=False)
-
-
-def test_a_share_of_the_episodes_asks_for_a_straight_route():
-    seeds = [episode_seed(0, i) for i in range(400)]
-    assert not any(wants_straight_route(s, 0.0) for s in seeds)
-    assert all(wants_straight_route(s, 1.0) for s in seeds)
-    assert 0.2 < np.mean([wants_straight_route(s, 0.3) for s in seeds]) < 0.4
-    assert [wants_straight_route(s, 0.3) for s in seeds] == [wants_straight_route(s, 0.3) for s in seeds]

@@ -1,5 +1,5 @@
 """Pedestrians yield to the ego: the rule on known geometry, and on real SUMO a walker that stops short of a
-car standing on its crossing (SUMO's own walks into it) and walks on once the car has gone."""
+car standing on its crossing and walks on once the car has gone."""
 
 import math
 
@@ -55,11 +55,11 @@ def test_a_pedestrian_stops_before_walking_into_the_car_and_passes_one_that_stop
     assert should_hold(_ego(4.0), np.zeros((0, 6)), np.zeros(0)).shape == (0,)
 
 
-def _walker_against_a_standing_ego(pedestrians_yield: bool, stand_steps: int, once_held: bool = False):
+def _walker_against_a_standing_ego(stand_steps: int, once_held: bool = False):
     """The ego stands on town01's crossing :a1_c2; a walker sets off along the crossing towards it. The ego stands
     ``stand_steps`` more steps (counted from when the walker is first held, with ``once_held``). Returns the world,
     the number of the walker's contacts with the ego, and whether the walker is held at the end."""
-    world = World(WorldConfig(town="town01", traffic=TrafficConfig("empty", pedestrians_yield=pedestrians_yield)))
+    world = World(WorldConfig(town="town01", traffic=TrafficConfig("empty")))
     world.reset(seed=0, route=shortest_route(world.roadmap, "a0a1", "a1a2"))
     length = libsumo.lane.getLength(":a1_c2_0")
     target = libsumo.simulation.convert2D(":a1_c2", 5.2)  # in the ego's lane
@@ -79,14 +79,11 @@ def _walker_against_a_standing_ego(pedestrians_yield: bool, stand_steps: int, on
             counted += 1
         if counted == stand_steps:
             break
-    return world, hits, world.yielding is not None and "walker" in world.yielding.held
+    return world, hits, "walker" in world.yielding.held
 
 
-def test_sumo_pedestrians_walk_into_a_standing_ego_ours_wait_and_walk_on_once_it_has_gone():
-    world, hits, _ = _walker_against_a_standing_ego(pedestrians_yield=False, stand_steps=500)
-    assert hits == 1
-    world.close()
-    world, hits, held = _walker_against_a_standing_ego(pedestrians_yield=True, stand_steps=50, once_held=True)
+def test_pedestrians_wait_for_a_standing_ego_and_walk_on_once_it_has_gone():
+    world, hits, held = _walker_against_a_standing_ego(stand_steps=50, once_held=True)
     assert hits == 0 and held  # still waiting beside the car 5 s after it stopped
     for _ in range(150):
         world.step(follow(world, 6.0))
@@ -96,6 +93,6 @@ def test_sumo_pedestrians_walk_into_a_standing_ego_ours_wait_and_walk_on_once_it
 
 
 def test_a_pedestrian_held_by_a_car_that_does_not_move_walks_on_after_its_patience():
-    world, hits, held = _walker_against_a_standing_ego(pedestrians_yield=True, stand_steps=300, once_held=True)
+    world, hits, held = _walker_against_a_standing_ego(stand_steps=300, once_held=True)
     assert not held and hits == 1  # after 10 s it walked on, into the car that stood on its crossing: a contact
     world.close()

@@ -2,8 +2,7 @@ import numpy as np
 import pytest
 
 from lbc.errors import LbcError
-from lbc.sim.routes import (COMMAND_HOLD_M, OFF_ROUTE_M, Command, RouteTracker, passes_straight_within, random_route,
-                            shortest_route, turns_within)
+from lbc.sim.routes import COMMAND_HOLD_M, OFF_ROUTE_M, Command, RouteTracker, random_route, shortest_route
 
 
 def test_commands_on_a_route_with_left_and_right_turns(town01_map):
@@ -39,31 +38,6 @@ def test_random_route_is_seeded(town01_map):
     a = random_route(town01_map, np.random.default_rng(7))
     b = random_route(town01_map, np.random.default_rng(7))
     assert a.edges == b.edges
-
-
-def test_random_route_takes_only_what_accept_takes(town01_map):
-    for seed in range(6):
-        plain = random_route(town01_map, np.random.default_rng(seed), 300.0, 1000.0)
-        assert random_route(town01_map, np.random.default_rng(seed), 300.0, 1000.0, accept=None).edges == plain.edges
-        route = random_route(town01_map, np.random.default_rng(seed), 300.0, 1000.0,
-                             accept=lambda r: passes_straight_within(r, 250.0))
-        assert 300.0 <= route.length_m <= 1000.0
-        early = [j for j in route.junctions if j.s_entry_m <= 250.0]
-        assert Command.STRAIGHT in [j.command for j in early]
-        assert passes_straight_within(route, early[-1].s_entry_m)
-        first_straight = next(j for j in route.junctions if j.command == Command.STRAIGHT)
-        assert not passes_straight_within(route, first_straight.s_entry_m - 0.1)
-
-
-def test_turns_within_takes_routes_whose_first_turn_comes_early(town01_map):
-    for seed in range(6):
-        route = random_route(town01_map, np.random.default_rng(seed), 300.0, 1000.0,
-                             accept=lambda r: turns_within(r, 100.0))
-        first_turn = next(j for j in route.junctions if j.command in (Command.LEFT, Command.RIGHT))
-        assert first_turn.s_entry_m <= 100.0
-        assert turns_within(route, first_turn.s_entry_m) and not turns_within(route, first_turn.s_entry_m - 0.1)
-    plain = [random_route(town01_map, np.random.default_rng(s), 300.0, 1000.0) for s in range(20)]
-    assert not all(turns_within(r, 100.0) for r in plain)  # the filter is not a no-op on town01
 
 
 def test_tracker_projects_progress(town01_map):

@@ -76,34 +76,6 @@ def test_crash_into_pedestrian_detected():
     assert hits and hits[0].other == "standing"
 
 
-def _hazard_flags(world, steps):
-    """The guard's verdict after each step at 8 m/s, until the first pedestrian contact; and whether there was one."""
-    flags = []
-    for _ in range(steps):
-        ev = world.step(follow(world, 8.0))
-        flags.append(world.pedestrian_hazard())
-        if any(c.kind == "pedestrian" for c in ev.collisions):
-            return flags, True
-    return flags, False
-
-
-def test_the_guard_sees_a_pedestrian_ahead_of_an_agent_driven_ego():
-    """DAgger's stop labels read the expert's guard on whoever drives: a pedestrian standing on the crossing
-    ahead is a hazard from some distance on, before the contact; the same road without one is none."""
-    world = World(WorldConfig(town="town01", traffic=TrafficConfig("empty")))
-    route = shortest_route(world.roadmap, "a0a1", "a1a2")
-    world.reset(seed=0, route=route)
-    flags, hit = _hazard_flags(world, 30)
-    assert not any(flags) and not hit
-    world.reset(seed=0, route=route)
-    libsumo.person.add("standing", ":a1_c2", 5.2)  # on the crossing, in the ego's lane
-    libsumo.person.appendWaitingStage("standing", 1000)
-    flags, hit = _hazard_flags(world, 250)
-    assert not flags[0] and hit
-    first = flags.index(True)
-    assert len(flags) - first >= 10  # at least 1 s before the contact, at 8 m/s
-
-
 def test_pedestrians_wait_for_their_signal_on_the_kerb():
     """Clearance between a waiting pedestrian and a car on the centre of the nearest car lane (junction lanes
     included). Measured on this run: median 0.89 m, 3 of 45 below 0.5 m; without the crossing setback
@@ -287,17 +259,18 @@ def test_agent_ego_remapped_off_its_route_keeps_driving():
     """Regression: following ideal waypoints through a town01 junction, SUMO's moveToXY once mapped the ego
     onto another road's route (('d1d0', 'd0c0')) while its road was still on ours; putting our route back
     raised TraCIException ("current edge not found in new route") and ended the run with a traceback."""
-    from lbc.agents.control import PRIVILEGED_CONTROLLER, WaypointController
-    from lbc.bench.controller_tuning import ideal_waypoints, scaled
+    from lbc.agents.control import PRIVILEGED_CONTROLLER, PIDGains, WaypointController
     from lbc.sim.routes import curve_speed_profile, random_route
+    from tests.sim.follow import ideal_waypoints
 
     world = World(WorldConfig(town="town01", traffic=TrafficConfig("empty")))
     rng = np.random.default_rng(0)
     route = [random_route(world.roadmap, rng, 300.0, 800.0) for _ in range(6)][5]
     world.reset(seed=5, route=route)
-    profile = curve_speed_profile(route)  # once, as the tuner's score does
-    # the controller it was seen with (pursuit from the centre, before session 9): independent of today's defaults
-    controller = WaypointController(dataclasses.replace(scaled(PRIVILEGED_CONTROLLER, 1.5, 1.8), pursuit_origin_m=0.0))
+    profile = curve_speed_profile(route)
+    # the controller it was seen with (turn kp 1.5, lane kp 1.8, pursuit from the centre): independent of the defaults
+    lateral = {c: PIDGains(1.5 if c in (1, 2) else 1.8, g.ki, g.kd) for c, g in PRIVILEGED_CONTROLLER.lateral.items()}
+    controller = WaypointController(dataclasses.replace(PRIVILEGED_CONTROLLER, lateral=lateral, pursuit_origin_m=0.0))
     for _ in range(700):  # the remap happened at step 653
         snap = world.snapshot()
         wp = ideal_waypoints(route, world.tracker.s_m, snap.ego.pose, world.cfg.autopilot_max_speed_mps, profile)

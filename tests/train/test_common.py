@@ -1,5 +1,6 @@
 import dataclasses
 import json
+import re
 
 import numpy as np
 import pytest
@@ -40,24 +41,14 @@ def _config(profile) -> dict:
     return {"stage": "dagger", "profile": profile.to_dict(), "seed": 0}
 
 
-def test_prepare_out_resumes_a_run_whose_config_predates_a_profile_field(tmp_path):
+def test_prepare_out_refuses_a_run_whose_config_lacks_a_profile_field(tmp_path):
     profile = get_profile("cpu")
     written = json.loads(json.dumps(_config(profile)))
-    del written["profile"]["collect"]["straight_route_share"]  # as an lbc before that field wrote it
+    del written["profile"]["collect"]["side_views"]  # written by another lbc
     (tmp_path / "config.json").write_text(json.dumps(written))
-    assert prepare_out(tmp_path, _config(profile)) is None
-    assert json.loads((tmp_path / "config.json").read_text()) == json.loads(json.dumps(_config(profile)))
-
-
-def test_prepare_out_refuses_a_run_whose_missing_field_would_now_change(tmp_path):
-    profile = get_profile("cpu")
-    written = json.loads(json.dumps(_config(profile)))
-    del written["profile"]["collect"]["straight_route_share"]  # the older run drove plain routes
-    (tmp_path / "config.json").write_text(json.dumps(written))
-    (tmp_path / "model.pt").write_bytes(b"")  # the older run trained something
-    straight = dataclasses.replace(profile, collect=dataclasses.replace(profile.collect, straight_route_share=0.3))
-    with pytest.raises(LbcError, match=r"profile\.collect\.straight_route_share differ"):
-        prepare_out(tmp_path, _config(straight))
+    (tmp_path / "model.pt").write_bytes(b"")  # that run trained something
+    with pytest.raises(LbcError, match=r"profile\.collect\.side_views differ"):
+        prepare_out(tmp_path, _config(profile))
 
 
 def test_prepare_out_names_the_profile_field_that_differs(tmp_path):
@@ -82,12 +73,12 @@ def test_an_init_checkpoint_of_another_net_is_one_clear_error(tmp_path):
     from lbc.train.common import build_net, load_init, model_payload, save_checkpoint
 
     smoke = PROFILES["smoke"]
-    stacked = dataclasses.replace(smoke, camera_net=dataclasses.replace(smoke.camera_net, frames=2))
-    path = tmp_path / "two_images.pt"
-    save_checkpoint(path, model_payload("camera", stacked, build_net("camera", stacked), "distill"))
-    with pytest.raises(LbcError, match=r"frames 2 \(this profile: 1\)"):
+    wider = dataclasses.replace(smoke, camera_net=dataclasses.replace(smoke.camera_net, width=16))
+    path = tmp_path / "wider.pt"
+    save_checkpoint(path, model_payload("camera", wider, build_net("camera", wider), "distill"))
+    with pytest.raises(LbcError, match=r"width 16 \(this profile: 8\)"):
         load_init(build_net("camera", smoke), path, "camera")
-    net = build_net("camera", stacked)
+    net = build_net("camera", wider)
     load_init(net, path, "camera")  # the same net loads
     same = torch.load(path, weights_only=False)["model"]
     assert all(torch.equal(v, same[k]) for k, v in net.state_dict().items())
@@ -114,59 +105,10 @@ class _NoLog:
         pass
 
 
-def _fit_points(cfg: TrainConfig, state_path=None, fail_at_step=None):
-    """``fit`` on ``_Points`` with a small net with batch norm; returns the net, the published weights, and the
-    net's weights (parameters and buffers) as each training step began."""
-    torch.manual_seed(0)
-    net = torch.nn.Sequential(torch.nn.Linear(3, 8), torch.nn.BatchNorm1d(8), torch.nn.ReLU(), torch.nn.Linear(8, 1))
-    opt = torch.optim.Adam(net.parameters(), lr=cfg.lr)
-    seen, published = [], []
-    resume = torch.load(state_path, weights_only=False) if state_path is not None and state_path.exists() else None
-
-    def sample_loss(batch, step):
-        if step == fail_at_step:
-            raise KeyboardInterrupt
-        seen.append({k: v.detach().clone() for k, v in net.state_dict().items()})
-        return (net(batch["x"]) - batch["y"]).abs().mean(dim=1)
-
-    fit(net, opt, _Points(), cfg, seed=0, workers=0, progress=False, desc="points", sample_loss=sample_loss,
-        validate=lambda: 0.0, publish=lambda loss, step: published.append(
-            {k: v.detach().clone() for k, v in net.state_dict().items()}), log=_NoLog(), state_path=state_path,
-        resume=resume)
-    return net, published, seen
-
-
-def test_the_published_model_averages_the_weights_after_each_step_of_the_last_epoch():
-    cfg = TrainConfig(epochs=2, batch_size=8, lr=1e-2, average_last_epochs=1, log_every=1000)
-    net, published, seen = _fit_points(cfg)
-    after_steps = seen[1:] + [net.state_dict()]  # the weights after step 1, 2, ... 8
-    last_epoch = after_steps[4:]
-    for key, value in published[-1].items():
-        if value.is_floating_point():
-            expected = torch.stack([w[key] for w in last_epoch]).mean(dim=0)
-            assert torch.allclose(value, expected, atol=1e-6), key
-    assert not torch.equal(published[-1]["0.weight"], net.state_dict()["0.weight"])  # the net keeps its own
-    # the first epoch's end published the own weights (the average had not begun); the training ran as without it
-    assert torch.equal(published[0]["0.weight"], after_steps[3]["0.weight"])
-    plain_net, plain_published, _ = _fit_points(dataclasses.replace(cfg, average_last_epochs=0))
-    assert all(torch.equal(plain_net.state_dict()[k], v) for k, v in net.state_dict().items())
-    assert torch.equal(plain_published[-1]["0.weight"], net.state_dict()["0.weight"])
-
-
-def test_a_resumed_run_publishes_the_same_average(tmp_path, monkeypatch):
-    monkeypatch.setattr(common, "CHECKPOINT_EVERY_BATCHES", 1)  # a resume state after every step
-    cfg = TrainConfig(epochs=2, batch_size=8, lr=1e-2, average_last_epochs=1, log_every=1000)
-    _, whole, _ = _fit_points(cfg, tmp_path / "whole.pt")
-    with pytest.raises(KeyboardInterrupt):
-        _fit_points(cfg, tmp_path / "killed.pt", fail_at_step=6)  # killed in the last epoch, 2 of its steps done
-    _, resumed, _ = _fit_points(cfg, tmp_path / "killed.pt")
-    assert all(torch.equal(resumed[-1][k], v) for k, v in whole[-1].items())
-
-
 def test_a_camera_checkpoint_keeps_the_camera_it_was_trained_with(tmp_path):
     from lbc.agents.learned import load_learned_agent
     from lbc.profiles import PROFILES
-    from lbc.train.common import build_net, checkpoint_camera, load_init, model_payload, save_checkpoint
+    from lbc.train.common import build_net, load_init, model_payload, save_checkpoint
 
     smoke = PROFILES["smoke"]
     pitched = dataclasses.replace(smoke, camera=dataclasses.replace(smoke.camera, pitch_deg=-10.0))
@@ -179,10 +121,23 @@ def test_a_camera_checkpoint_keeps_the_camera_it_was_trained_with(tmp_path):
     with pytest.raises(LbcError, match=r"trained on the images of another camera: pitch_deg -10.0 \(this profile: 0.0\)"):
         load_init(build_net("camera", smoke), tmp_path / "pitched.pt", "camera", smoke.camera)
     load_init(build_net("camera", pitched), tmp_path / "pitched.pt", "camera", pitched.camera)
-    with pytest.raises(LbcError, match=r"holds an unreadable camera record \(\{'lens': 3\}\); train it again"):
-        checkpoint_camera({**payload, "camera": {"lens": 3}})
-    del payload["camera"]  # written before the record: every profile's camera was level then
-    assert checkpoint_camera(payload) == smoke.camera
+
+
+@pytest.mark.parametrize("record, change, message", [
+    ("camera", lambda r: {**r, "lens": 3}, "holds a CameraConfig record that has unknown fields lens; train it again"),
+    ("camera", lambda r: None, r"holds an unreadable CameraConfig record \(None\); train it again"),
+    ("net", lambda r: {**r, "frames": 1}, "holds a NetConfig record that has unknown fields frames; train it again"),
+    ("net", lambda r: {k: v for k, v in r.items() if k != "upsample"}, "holds a NetConfig record that lacks upsample"),
+])
+def test_a_checkpoint_whose_records_this_lbc_does_not_build_is_one_clear_error(tmp_path, record, change, message):
+    from lbc.profiles import PROFILES
+    from lbc.train.common import build_net, load_checkpoint, model_payload, save_checkpoint
+
+    smoke = PROFILES["smoke"]
+    payload = model_payload("camera", smoke, build_net("camera", smoke), "distill")
+    save_checkpoint(tmp_path / "model.pt", {**payload, record: change(payload[record])})
+    with pytest.raises(LbcError, match=re.escape(f"checkpoint '{tmp_path / 'model.pt'}' ") + message):
+        load_checkpoint(tmp_path / "model.pt")
 
 
 def test_bf16_precision_runs_the_forward_in_bfloat16_and_keeps_float32_weights():

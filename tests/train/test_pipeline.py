@@ -47,8 +47,6 @@ def test_every_stage_writes_model_and_config(chain):
         cfg = json.loads((root / stage / "config.json").read_text())
         assert cfg["profile"]["name"] == "smoke"
         assert (root / stage / "tb").is_dir()
-        if stage in ("recover", "dagger"):  # on-policy stages record the world their rollouts drove in
-            assert cfg["pedestrians_yield"] is True
     hist = chain["dagger"]["history"]
     assert hist[0]["frames"] > 0 and hist[0]["student_share"] == 0.5
     assert list((root / "dagger" / "buffer" / "episodes").glob("ep_000_*"))
@@ -88,81 +86,6 @@ def test_the_train_benchmark_times_every_stage_at_the_precision_asked(chain, cap
                  "--precision", "bf16", "--json"]) == 0
     records = json.loads(capsys.readouterr().out)
     assert [r["precision"] for r in records] == ["bf16"] * 3 and all(r["samples_per_s"] > 0 for r in records)
-
-
-def test_dagger_rollouts_aim_at_rare_passages_when_asked(chain, tmp_path):
-    from lbc.agents.learned import load_learned_agent
-    from lbc.data.coverage import route_passages, town_passages
-    from lbc.data.dataset import episode_dirs
-    from lbc.sim.roadmap import RoadMap
-    from lbc.sim.routes import build_route
-    from lbc.sim.towns import resolve_town
-    from lbc.train.dagger import rollout
-
-    profile = dataclasses.replace(SMOKE, dagger=dataclasses.replace(SMOKE.dagger, rollout_routes="rare_passages"))
-    root = chain["root"]
-    student = load_learned_agent("camera", root / "distill" / "model.pt")
-    teacher = load_learned_agent("privileged", root / "priv" / "model.pt")
-    roadmap = RoadMap(resolve_town("town02").net_path)
-    target = ("f1f2", "f2g2")
-    driven = [{"route_edges": list(p), "route_completion": 1.0} for p in town_passages(roadmap) if p != target]
-    stats = rollout(student, teacher, profile, tmp_path / "buffer", 0, "town02", 0, False, driven)
-    assert stats["frames"] == profile.dagger.frames_per_iteration
-    first = json.loads((episode_dirs(tmp_path / "buffer")[0] / "meta.json").read_text())
-    route = build_route(roadmap, first["route_edges"])
-    k = route_passages(route).index(target)  # the one passage nobody drove ...
-    assert route.junctions[k].s_entry_m <= profile.dagger.rare_within_m  # ... entered early
-    train_dagger(profile, chain["data"], tmp_path / "dagger", teacher_path=root / "priv" / "model.pt",
-                 init=root / "distill" / "model.pt", town="town02", workers=0, progress=False)
-    bad = dataclasses.replace(SMOKE, dagger=dataclasses.replace(SMOKE.dagger, rollout_routes="nearest"))
-    with pytest.raises(LbcError, match="rollout_routes must be one of random, rare_passages, turns"):
-        train_dagger(bad, chain["data"], tmp_path / "bad", teacher_path=root / "priv" / "model.pt",
-                     init=root / "distill" / "model.pt", town="town02", workers=0, progress=False)
-
-
-def test_dagger_rollouts_turn_early_and_the_student_drives_its_set_share(chain, tmp_path):
-    from lbc.agents.learned import load_learned_agent
-    from lbc.data.dataset import episode_dirs
-    from lbc.sim.roadmap import RoadMap
-    from lbc.sim.routes import build_route, turns_within
-    from lbc.sim.towns import resolve_town
-    from lbc.train.dagger import rollout
-
-    dagger = dataclasses.replace(SMOKE.dagger, rollout_routes="turns", student_share=1.0, max_episode_frames=10)
-    profile = dataclasses.replace(SMOKE, dagger=dagger)
-    root = chain["root"]
-    student = load_learned_agent("camera", root / "distill" / "model.pt")
-    teacher = load_learned_agent("privileged", root / "priv" / "model.pt")
-    stats = rollout(student, teacher, profile, tmp_path / "buffer", 0, "town02", 0, False)
-    assert stats["frames"] == dagger.frames_per_iteration and stats["episodes"] >= 3
-    assert stats["student_share"] == 1.0 and stats["student_steps"] == stats["frames"]
-    roadmap = RoadMap(resolve_town("town02").net_path)
-    for d in episode_dirs(tmp_path / "buffer"):
-        meta = json.loads((d / "meta.json").read_text())
-        assert meta["student_share"] == 1.0
-        assert turns_within(build_route(roadmap, meta["route_edges"]), dagger.turn_within_m)
-    bad = dataclasses.replace(SMOKE, dagger=dataclasses.replace(SMOKE.dagger, student_share=1.5))
-    with pytest.raises(LbcError, match=r"student_share must be in \[0, 1\]"):
-        train_dagger(bad, chain["data"], tmp_path / "bad", teacher_path=root / "priv" / "model.pt",
-                     init=root / "distill" / "model.pt", town="town02", workers=0, progress=False)
-    bad = dataclasses.replace(SMOKE, dagger=dataclasses.replace(dagger, turn_within_m=0.0))
-    with pytest.raises(LbcError, match=r"turn_within_m metres, which must be > 0; got 0.0"):
-        train_dagger(bad, chain["data"], tmp_path / "bad", teacher_path=root / "priv" / "model.pt",
-                     init=root / "distill" / "model.pt", town="town02", workers=0, progress=False)
-
-
-def test_dagger_records_the_guards_hazards_and_labels_them_stops_when_asked(chain, tmp_path):
-    from lbc.data.dataset import episode_dirs
-    from lbc.train.dagger import HAZARD_FRAMES
-
-    root = chain["root"]
-    profile = dataclasses.replace(SMOKE, dagger=dataclasses.replace(SMOKE.dagger, pedestrian_stop_labels=True))
-    result = train_dagger(profile, chain["data"], tmp_path / "dagger", teacher_path=root / "priv" / "model.pt",
-                          init=root / "distill" / "model.pt", town="town02", workers=0, progress=False)
-    metas = [json.loads((d / "meta.json").read_text()) for d in episode_dirs(tmp_path / "dagger" / "buffer")]
-    assert metas and all(all(0 <= t < m["n_frames"] for t in m[HAZARD_FRAMES]) for m in metas)
-    assert 0 <= result["history"][0]["stop_labels"] <= sum(len(m[HAZARD_FRAMES]) for m in metas)
-    assert "stop_labels" not in chain["dagger"]["history"][0]  # off by default: no hazards read
 
 
 def test_training_moves_the_weights(chain):
@@ -224,25 +147,25 @@ def test_a_finished_stage_rerun_publishes_its_model_again(chain, tmp_path):
     assert all(torch.equal(before[k], after[k]) for k in before)
 
 
-def test_privileged_stage_trains_with_junction_slowing_and_pedestrian_weights(chain, tmp_path):
-    import dataclasses
-
-    profile = dataclasses.replace(SMOKE, privileged=dataclasses.replace(SMOKE.privileged, junction_weight=2.0,
-                                                                        slowing_weight=3.0, pedestrian_weight=4.0))
+def test_privileged_stage_trains_with_the_junction_weight(chain, tmp_path):
+    profile = dataclasses.replace(SMOKE, privileged=dataclasses.replace(SMOKE.privileged, junction_weight=2.0))
     result = train_privileged(profile, chain["data"], tmp_path / "weighted", workers=0, progress=False)
     assert result["steps"] > 0 and (tmp_path / "weighted" / "model.pt").exists()
     config = json.loads((tmp_path / "weighted" / "config.json").read_text())
-    assert config["profile"]["privileged"]["slowing_weight"] == 3.0
-    assert config["profile"]["privileged"]["pedestrian_weight"] == 4.0
+    assert config["profile"]["privileged"]["junction_weight"] == 2.0
 
 
 def test_camera_stages_draw_with_the_frame_weights(chain, tmp_path, monkeypatch):
-    """Distillation and DAgger hand ``fit`` their profile's frame weights (here pedestrian frames x 4); DAgger's
+    """Distillation and DAgger hand ``fit`` their profile's frame weights (here junction frames x 4); DAgger's
     first iteration, whose loss weights are all equal, exactly them."""
+    import lbc.data.dataset as dataset_module
     import lbc.train.dagger as dagger_module
     import lbc.train.distill as distill_module
-    from lbc.data.dataset import pedestrian_frames
 
+    def junction_frames(ds):  # the smoke episodes pass no junction: every other sample counts as one
+        return np.arange(len(ds)) % 2 == 0
+
+    monkeypatch.setattr(dataset_module, "junction_frames", junction_frames)
     drawn = []
     for module in (distill_module, dagger_module):
         real_fit = module.fit
@@ -252,19 +175,19 @@ def test_camera_stages_draw_with_the_frame_weights(chain, tmp_path, monkeypatch)
             return _fit(net, opt, ds, cfg, *args, **kwargs)
 
         monkeypatch.setattr(module, "fit", spy)
-    profile = dataclasses.replace(SMOKE, distill=dataclasses.replace(SMOKE.distill, pedestrian_weight=4.0))
+    profile = dataclasses.replace(SMOKE, distill=dataclasses.replace(SMOKE.distill, junction_weight=4.0))
     teacher = chain["root"] / "priv" / "model.pt"
-    seed = 3  # this seed's split trains on the smoke episode with pedestrian frames
+    seed = 3
     train_camera(profile, chain["data"], tmp_path / "distill", teacher_path=teacher, seed=seed, workers=0,
                  progress=False)
     train_dagger(profile, chain["data"], tmp_path / "dagger", teacher_path=teacher,
                  init=chain["root"] / "distill" / "model.pt", town="town02", seed=seed, workers=0, progress=False)
     assert len(drawn) == 2
     for ds, weights in drawn:
-        np.testing.assert_array_equal(weights, np.where(pedestrian_frames(ds), 4.0, 1.0))
-    assert all((weights == 4.0).any() for _, weights in drawn)  # there were pedestrian frames to weight
+        np.testing.assert_array_equal(weights, np.where(junction_frames(ds), 4.0, 1.0))
+    assert all((weights == 4.0).any() for _, weights in drawn)  # there were junction frames to weight
     config = json.loads((tmp_path / "dagger" / "config.json").read_text())
-    assert config["profile"]["distill"]["pedestrian_weight"] == 4.0
+    assert config["profile"]["distill"]["junction_weight"] == 4.0
 
 
 def test_a_train_command_writes_its_result_with_the_machine_it_ran_on(chain, tmp_path):
@@ -302,15 +225,19 @@ def test_bad_inputs_are_clear(chain, tmp_path):
                      workers=0, progress=False)
     with pytest.raises(LbcError, match="not found"):
         load_checkpoint(tmp_path / "missing.pt")
-    # made before lbc recorded its BEV (no pedestrian sweep): a dataset and a teacher checkpoint
+    # a dataset and a teacher checkpoint that record no BEV, or another one
     old_data = tmp_path / "old_data"
     old_data.mkdir()
     (old_data / "episodes").symlink_to(root / "data" / "episodes")
     manifest = json.loads((root / "data" / "dataset.json").read_text())
     del manifest["bev"]
     (old_data / "dataset.json").write_text(json.dumps(manifest))
-    with pytest.raises(LbcError, match=r"was made with another BEV \(pedestrian_sweep_s: 0.0 there, 2.0 now\); collect"):
+    with pytest.raises(LbcError, match=r"records no BEV; collect it again"):
         train_privileged(SMOKE, old_data, tmp_path / "o4", workers=0, progress=False)
+    swept = {**json.loads((root / "data" / "dataset.json").read_text())["bev"], "pedestrian_sweep_s": 0.0}
+    (old_data / "dataset.json").write_text(json.dumps({**manifest, "bev": swept}))
+    with pytest.raises(LbcError, match=r"was made with another BEV \(pedestrian_sweep_s: 0.0 there, 2.0 now\); collect"):
+        train_privileged(SMOKE, old_data, tmp_path / "o4b", workers=0, progress=False)
     (old_data / "dataset.json").write_text(json.dumps({**manifest, "bev": "junk"}))
     with pytest.raises(LbcError, match=r"holds an unreadable BEV record \('junk'\); collect"):
         train_privileged(SMOKE, old_data, tmp_path / "o5", workers=0, progress=False)
@@ -319,7 +246,7 @@ def test_bad_inputs_are_clear(chain, tmp_path):
     torch.save(payload, tmp_path / "old_teacher.pt")
     r = subprocess.run([sys.executable, "-m", "lbc.cli", "drive", "--agent", "privileged", "--checkpoint",
                         str(tmp_path / "old_teacher.pt"), "--quiet"], capture_output=True, text=True, timeout=120)
-    assert r.returncode == 2 and "was made with another BEV" in r.stderr and "lbc train privileged" in r.stderr
+    assert r.returncode == 2 and "records no BEV" in r.stderr and "lbc train privileged" in r.stderr
     assert len(r.stderr.strip().splitlines()) == 1
     junk = tmp_path / "junk.pt"
     junk.write_bytes(b"not a checkpoint")
@@ -340,7 +267,7 @@ def test_a_dataset_of_another_camera_is_one_clear_error(chain, tmp_path):
     shutil.copytree(chain["data"] / "episodes" / "ep_00000", junk / "episodes" / "ep_00000")
     meta_path = junk / "episodes" / "ep_00000" / "meta.json"
     meta_path.write_text(json.dumps({**json.loads(meta_path.read_text()), "camera": "level"}))
-    with pytest.raises(LbcError, match=r"ep_00000 holds an unreadable camera record \('level'\); collect it again"):
+    with pytest.raises(LbcError, match=r"ep_00000 holds an unreadable CameraConfig record \('level'\); collect it again"):
         load_episodes(junk, SMOKE)
     with pytest.raises(LbcError, match="trained on the images of another camera"):
         train_dagger(pitched, chain["data"], tmp_path / "dagger", teacher_path=chain["root"] / "priv" / "model.pt",
@@ -351,22 +278,6 @@ def test_student_share_schedule():
     assert student_share(0) == 0.5
     assert abs(student_share(19) - (0.5 + 0.5 * (1 - 0.95 ** 19))) < 1e-12
     assert all(student_share(i) < student_share(i + 1) < 1.0 for i in range(20))
-    assert student_share(0, 1.0) == student_share(7, 1.0) == 1.0  # DaggerConfig.student_share: a constant
-
-
-def test_dagger_cuts_episodes_and_trains_the_set_draws_with_the_buffer_share(chain, tmp_path):
-    import dataclasses
-
-    dagger = dataclasses.replace(SMOKE.dagger, max_episode_frames=10, buffer_share=0.5, samples_per_iteration=16)
-    profile = dataclasses.replace(SMOKE, dagger=dagger)
-    result = train_dagger(profile, chain["data"], tmp_path / "dagger", teacher_path=chain["root"] / "priv" / "model.pt",
-                          init=chain["root"] / "distill" / "model.pt", town="town02", workers=0, progress=False)
-    hist = result["history"][0]
-    episodes = sorted((tmp_path / "dagger" / "buffer" / "episodes").glob("ep_000_*"))
-    sizes = [json.loads((e / "meta.json").read_text())["n_frames"] for e in episodes]
-    assert hist["frames"] == sum(sizes) == dagger.frames_per_iteration
-    assert len(sizes) >= 3 and max(sizes) <= 10  # 30 frames in episodes of at most 10
-    assert hist["train_steps"] == 16 // SMOKE.distill.batch_size
 
 
 def test_dagger_rollout_ends_an_episode_where_the_car_leaves_its_route(chain, tmp_path):
@@ -429,100 +340,3 @@ def test_a_benchmark_records_when_the_controller_creeps(chain, tmp_path):
     (creep,), (plain,) = (read_records(tmp_path / name / EPISODES_FILE) for name in ("creep", "plain"))
     assert creep.creep_times_s and creep.creep_times_s[0] == 0.4  # standing from the first step: 5 steps = 0.5 s
     assert creep.distance_m > 1.0 and plain.distance_m < 0.1 and plain.creep_times_s is None
-
-
-def test_segment_mixing_hands_the_wheel_over_in_turns(chain, tmp_path):
-    """With ``mixing="segment"`` the student's controls come in stretches, not scattered frame by frame."""
-    from lbc.agents.registry import make_agent
-    from lbc.data.episodes import Episode
-    from lbc.train.dagger import rollout
-
-    class Creep:  # a distinctive control: a brake of 0.77 is neither the teacher's full brake nor within its max_brake
-        def reset(self) -> None:
-            pass
-
-        def act(self, obs) -> list[float]:
-            return [0.0, 0.3, 0.77]
-
-    profile = dataclasses.replace(SMOKE, dagger=dataclasses.replace(SMOKE.dagger, frames_per_iteration=150,
-                                                                      mixing="segment", student_segment_s=1.5))
-    teacher = make_agent("privileged", chain["root"] / "priv" / "model.pt")
-    stats = rollout(Creep(), teacher, profile, tmp_path, 0, "town02", 0, False)  # p = 0.5
-    by_student = np.concatenate([Episode(e)["control"][:, 2] == np.float32(0.77)
-                                 for e in sorted((tmp_path / "episodes").glob("ep_000_*"))])
-    assert 0 < by_student.sum() <= stats["student_steps"] < stats["frames"] + 5 * stats["episodes"]
-    turns = np.flatnonzero(np.diff(by_student.astype(int))) + 1
-    assert len(turns) >= 1 and by_student.sum() / (len(turns) / 2 + 1) > 4  # stretches of ~15 frames, not 1-2
-
-
-@pytest.mark.parametrize("target", ["teacher", "bev_agents"])
-def test_camera_stages_fit_the_feature_targets_when_asked(chain, tmp_path, monkeypatch, target):
-    """With ``feature_weight`` the camera net's feature head is fitted to each drawn view's feature target (the
-    teacher's backbone features, or the BEV's agent grid): distillation and DAgger compute them once (saved beside the
-    labels), the training draws carry them, the loss adds the term, and validation stays the waypoint L1."""
-    import lbc.train.distill as distill_module
-    from lbc.train.distill import CameraLoss
-    from lbc.train.teacher_labels import FEATURES_FILE, feature_size, features_key, load_labels
-
-    profile = dataclasses.replace(SMOKE, distill=dataclasses.replace(SMOKE.distill, feature_weight=0.5,
-                                                                     feature_target=target))
-    size = feature_size(profile)
-    assert size == (2 * 12 * 12 if target == "bev_agents" else 8 * 8 * 2 * 2)
-    profile = dataclasses.replace(profile, camera_net=dataclasses.replace(SMOKE.camera_net, feature_head=size))
-    teacher = chain["root"] / "priv" / "model.pt"
-    seen = []
-    real_call = CameraLoss.__call__
-
-    def spy(self, student, batch, image_space, train=False):
-        loss = real_call(self, student, batch, image_space, train)
-        if "teacher_features" in batch:
-            self_w, self.feature_weight = self.feature_weight, 0.0
-            without = real_call(self, student, batch, image_space, train)
-            self.feature_weight = self_w
-            seen.append((batch["teacher_features"].shape, float((loss - without).detach().abs().min()), self.feature_scale))
-        return loss
-
-    monkeypatch.setattr(distill_module.CameraLoss, "__call__", spy)
-    train_camera(profile, chain["data"], tmp_path / "distill", teacher_path=teacher, workers=0, progress=False)
-    result = train_dagger(profile, chain["data"], tmp_path / "dagger", teacher_path=teacher,
-                          init=tmp_path / "distill" / "model.pt", town="town02", workers=0, progress=False)
-    assert seen and all(shape[1] == size and gap > 0 and scale > 0 for shape, gap, scale in seen)
-    key = features_key(teacher, chain["data"], profile)
-    features = load_labels(tmp_path / "distill" / FEATURES_FILE, key)
-    assert features and all(arr.shape[1:] == (2, size) and not np.isnan(arr[..., 0]).all()
-                            for arr in features.values())
-    assert (tmp_path / "dagger" / FEATURES_FILE).exists() and np.isfinite(result["history"][0]["val_loss"])
-    payload = load_checkpoint(tmp_path / "dagger" / "model.pt", "camera")
-    assert payload["net"]["feature_head"] == size
-
-
-def test_camera_stages_fit_a_brake_head_and_dagger_adds_one_to_a_distilled_student_without(chain, tmp_path):
-    """With ``brake_weight`` distillation fits the camera net's brake head; DAgger may start from a student distilled
-    without one (the head alone starts afresh) and its rollouts drive with it. A brake loss without the head is one
-    clear error."""
-    teacher = chain["root"] / "priv" / "model.pt"
-    profile = dataclasses.replace(SMOKE, distill=dataclasses.replace(SMOKE.distill, brake_weight=0.1),
-                                  camera_net=dataclasses.replace(SMOKE.camera_net, brake_head=True))
-    train_camera(profile, chain["data"], tmp_path / "distill", teacher_path=teacher, workers=0, progress=False)
-    assert load_checkpoint(tmp_path / "distill" / "model.pt", "camera")["net"]["brake_head"]
-    result = train_dagger(profile, chain["data"], tmp_path / "dagger", teacher_path=teacher,
-                          init=chain["root"] / "distill" / "model.pt", town="town02", workers=0, progress=False)
-    assert result["history"][0]["frames"] > 0 and np.isfinite(result["history"][0]["val_loss"])
-    payload = load_checkpoint(tmp_path / "dagger" / "model.pt", "camera")
-    assert payload["net"]["brake_head"] and any(k.startswith("brake_head.") for k in payload["model"])
-    plain = dataclasses.replace(SMOKE, distill=dataclasses.replace(SMOKE.distill, brake_weight=0.1))
-    with pytest.raises(LbcError, match="brake head"):
-        train_camera(plain, chain["data"], tmp_path / "distill2", teacher_path=teacher, workers=0, progress=False)
-    with pytest.raises(LbcError, match="differs"):  # a head cannot be dropped: its weights would go unused
-        train_dagger(SMOKE, chain["data"], tmp_path / "dagger2", teacher_path=teacher,
-                     init=tmp_path / "distill" / "model.pt", town="town02", workers=0, progress=False)
-
-
-def test_a_feature_loss_without_its_head_or_of_an_unknown_target_is_one_clear_error(chain, tmp_path):
-    teacher = chain["root"] / "priv" / "model.pt"
-    profile = dataclasses.replace(SMOKE, distill=dataclasses.replace(SMOKE.distill, feature_weight=0.5))
-    with pytest.raises(LbcError, match="feature_head"):
-        train_camera(profile, chain["data"], tmp_path / "distill", teacher_path=teacher, workers=0, progress=False)
-    profile = dataclasses.replace(SMOKE, distill=dataclasses.replace(SMOKE.distill, feature_target="lanes"))
-    with pytest.raises(LbcError, match="feature_target"):
-        train_camera(profile, chain["data"], tmp_path / "distill2", teacher_path=teacher, workers=0, progress=False)
