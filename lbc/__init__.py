@@ -13,7 +13,7 @@ def _register_envs() -> None:
     import gymnasium
 
     if ENV_ID not in gymnasium.registry:
-        gymnasium.register(ENV_ID, entry_point="lbc.env.factory:make_env")
+        gymnasium.register(ENV_ID, entry_point="lbc.agents.gym_env:make_env")
 
 
 _register_envs()

@@ -19,19 +19,20 @@ class _DefaultsHelp(argparse.ArgumentDefaultsHelpFormatter):
 
     def _get_help_string(self, action: argparse.Action) -> str:
         text = action.help or ""
-        if "(default" in text or action.default is None or action.default is argparse.SUPPRESS:
+        if "(default" in text or action.default in (None, False) or action.default is argparse.SUPPRESS:
             return text
         return super()._get_help_string(action)
 
 
 def _add_world_args(p: argparse.ArgumentParser) -> None:
+    from lbc.sensors.weather import WEATHERS
     from lbc.sim.traffic import TRAFFIC_LEVELS
 
     p.add_argument("--town", default="town01",
                    help="built-in town (town01, town02) or a path to any SUMO .net.xml (default: town01)")
     p.add_argument("--keep-net", action="store_true",
                    help="use the net as it is (do not add signals to a net that has none)")
-    p.add_argument("--weather", default="ClearNoon", help="weather name, e.g. ClearNoon, WetSunset (default: ClearNoon)")
+    p.add_argument("--weather", default="ClearNoon", help=f"weather: {', '.join(WEATHERS)} (default: ClearNoon)")
     p.add_argument("--traffic", default="regular", help=f"traffic level: {', '.join(TRAFFIC_LEVELS)} (default: regular)")
     p.add_argument("--vehicles", type=int, default=None, help="number of NPC vehicles (overrides --traffic)")
     p.add_argument("--pedestrians", type=int, default=None, help="number of pedestrians (overrides --traffic)")
@@ -39,12 +40,33 @@ def _add_world_args(p: argparse.ArgumentParser) -> None:
                    help="share of pedestrians that cross against the signal (default: 0.1)")
 
 
-def _add_controller_arg(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--controller", action="append", default=None, metavar="KEY=VALUE",
-                        help="learned agents: replace one field of the waypoint controller, e.g. brake_below_mps=0.5, "
-                             "or one per-command entry, the command by number (1 LEFT, 2 RIGHT, 3 STRAIGHT, "
-                             "4 FOLLOW): waypoint_index.2=2, lateral.2.kp=1.0, speed.ki=0.1 (repeatable; a wrong "
-                             "key lists the valid ones; recorded in the benchmark's config.json)")
+def _add_set_arg(parser: argparse.ArgumentParser, what: str) -> None:
+    examples = {"profile": "distill.lr=5e-4, collect.episodes=40, dagger.iterations=2",
+                "controller": "controller.brake_below_mps=0.5, controller.lateral.2.kp=1.4 (commands 1 LEFT, 2 RIGHT, "
+                              "3 STRAIGHT, 4 FOLLOW), controller.speed.ki=0.1"}[what]
+    parser.add_argument("--set", action="append", default=None, metavar="KEY=VALUE",
+                        help=f"replace one field of the {what} (repeatable; a wrong key lists the valid ones; recorded "
+                             f"in the run's config), e.g. {examples}")
+
+
+def _profile(args: argparse.Namespace):
+    """The ``--profile`` with its ``--set`` overrides."""
+    from lbc.overrides import apply_overrides, parse_set_items
+    from lbc.profiles import get_profile
+
+    return apply_overrides(get_profile(args.profile), parse_set_items(args.set or ()))
+
+
+def _controller_overrides(args: argparse.Namespace) -> dict[str, str]:
+    """The ``--set controller.KEY=VALUE`` items as ``{KEY: VALUE}``."""
+    from lbc.overrides import parse_set_items
+
+    items = parse_set_items(args.set or ())
+    wrong = [k for k in items if not k.startswith("controller.")]
+    if wrong:
+        raise LbcError(f"--set {wrong[0]}: `lbc {args.command}` takes controller.KEY=VALUE keys only (the learned "
+                       "agent's profile comes from its checkpoint), e.g. controller.brake_below_mps=0.5")
+    return {k.removeprefix("controller."): v for k, v in items.items()}
 
 
 def _world_config(args: argparse.Namespace):
@@ -56,13 +78,12 @@ def _world_config(args: argparse.Namespace):
 
 
 def cmd_drive(args: argparse.Namespace) -> int:
-    from lbc.agents.control import parse_controller_overrides
     from lbc.agents.registry import make_agent
     from lbc.drive import drive
     from lbc.fileio import write_json_atomic
     from lbc.env.urban import EnvConfig
 
-    agent = make_agent(args.agent, args.checkpoint, parse_controller_overrides(args.controller or ()))
+    agent = make_agent(args.agent, args.checkpoint, _controller_overrides(args))
     if args.steps is not None and args.steps <= 0:
         raise LbcError(f"--steps must be positive, got {args.steps}")
     route = [args.start_edge, args.goal_edge] if args.start_edge or args.goal_edge else None
@@ -78,10 +99,23 @@ def cmd_drive(args: argparse.Namespace) -> int:
     return 0
 
 
-def cmd_bench(args: argparse.Namespace) -> int:
-    if args.bench == "train":
-        from lbc.bench.train_speed import run_train_benchmark
+def _camera_size(text: str | None):
+    """The CameraConfig of a ``--camera WIDTHxHEIGHT`` (None for None)."""
+    from lbc.sensors.camera import CameraConfig
+
+    if text is None:
+        return None
+    try:
+        width, height = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise LbcError(f"--camera must look like 384x160, got {text!r}") from None
+    return CameraConfig(width_px=width, height_px=height)
+
+
+def cmd_speed(args: argparse.Namespace) -> int:
+    if args.speed == "train":
         from lbc.profiles import get_profile
+        from lbc.speed.train import run_train_benchmark
 
         profile = get_profile(args.profile)
         if args.precision != "profile":  # every stage at the precision asked, to compare them in one run
@@ -89,41 +123,36 @@ def cmd_bench(args: argparse.Namespace) -> int:
                 profile, privileged=dataclasses.replace(profile.privileged, precision=args.precision),
                 distill=dataclasses.replace(profile.distill, precision=args.precision))
         records = run_train_benchmark(profile, args.data, args.batches, args.workers)
-        print(json.dumps(records, indent=None if args.json else 2))
-        return 0
-    from lbc.bench.world_speed import run_world_benchmark
-    from lbc.sensors.camera import CameraConfig
+    elif args.speed == "render":
+        from lbc.speed.render import run_render_benchmark
 
-    try:
-        width, height = (int(v) for v in args.camera.lower().split("x"))
-    except ValueError:
-        raise LbcError(f"--camera must look like 384x160, got {args.camera!r}") from None
-    records = run_world_benchmark(town=args.town, steps=args.steps, seed=args.seed,
-                                  traffic_levels=tuple(args.traffic), sensor_sets=tuple(args.sensors),
-                                  camera=CameraConfig(width_px=width, height_px=height), progress=not args.json)
+        records = run_render_benchmark(args.sensor, town=args.town, vehicles=args.vehicles,
+                                       pedestrians=args.pedestrians, frames=args.frames, seed=args.seed,
+                                       threads=args.threads, weathers=args.weathers, camera=_camera_size(args.camera))
+    else:
+        from lbc.speed.world import run_world_benchmark
+
+        records = run_world_benchmark(town=args.town, steps=args.steps, seed=args.seed,
+                                      traffic_levels=tuple(args.traffic), sensor_sets=tuple(args.sensors),
+                                      camera=_camera_size(args.camera), progress=not args.json)
     print(json.dumps(records, indent=None if args.json else 2))
     return 0
 
 
 def cmd_collect(args: argparse.Namespace) -> int:
     from lbc.data.collect import collect
-    from lbc.profiles import get_profile
 
-    stats = collect(args.out, get_profile(args.profile), town=args.town, weathers=args.weathers, traffic=args.traffic,
+    stats = collect(args.out, _profile(args), town=args.town, weathers=args.weathers, traffic=args.traffic,
                     episodes=args.episodes, workers=args.workers, seed=args.seed, progress=not args.quiet)
     print(json.dumps(stats))
     return 0
 
 
 def cmd_train(args: argparse.Namespace) -> int:
-    from lbc.profiles import get_profile
-
-    profile = get_profile(args.profile)
+    profile = _profile(args)
     if args.workers < 0:
         raise LbcError(f"--workers must be >= 0, got {args.workers}")
     common = dict(seed=args.seed, workers=args.workers, progress=not args.quiet)
-    if args.stage in ("distill", "dagger") and args.teacher is None:
-        raise LbcError(f"`lbc train {args.stage}` needs --teacher (the privileged model.pt)")
     if args.stage == "privileged":
         from lbc.train.privileged import train_privileged
 
@@ -131,8 +160,6 @@ def cmd_train(args: argparse.Namespace) -> int:
     elif args.stage == "recover":
         from lbc.train.recover import train_recover
 
-        if args.init is None:
-            raise LbcError("`lbc train recover` needs --init (the privileged model.pt of `lbc train privileged`)")
         if args.rollout_workers < 1:
             raise LbcError(f"--rollout-workers must be >= 1, got {args.rollout_workers}")
         result = train_recover(profile, args.data, args.out, init=args.init, town=args.town,
@@ -140,16 +167,16 @@ def cmd_train(args: argparse.Namespace) -> int:
     elif args.stage in ("distill", "direct"):
         from lbc.train.distill import train_camera
 
-        teacher = args.teacher if args.stage == "distill" else None
-        result = train_camera(profile, args.data, args.out, teacher_path=teacher, branches=args.branches,
-                              init=args.init, **common)
+        if args.stage == "distill":
+            result = train_camera(profile, args.data, args.out, teacher_path=args.teacher, branches=args.branches,
+                                  init=args.init, **common)
+        else:
+            result = train_camera(profile, args.data, args.out, teacher_path=None, init=args.init, **common)
     else:
         from lbc.train.dagger import train_dagger
 
-        if args.init is None:
-            raise LbcError("`lbc train dagger` needs --init (the distilled camera model.pt)")
         result = train_dagger(profile, args.data, args.out, teacher_path=args.teacher, init=args.init,
-                              town=args.town, **common)
+                              town=args.town, branches=args.branches, **common)
     from lbc.train.common import write_stage_result
 
     print(json.dumps(write_stage_result(args.out, result)))
@@ -157,8 +184,7 @@ def cmd_train(args: argparse.Namespace) -> int:
 
 
 def cmd_benchmark(args: argparse.Namespace) -> int:
-    from lbc.agents.control import parse_controller_overrides
-    from lbc.bench.runner import BenchmarkConfig, run_benchmark
+    from lbc.benchmark.runner import BenchmarkConfig, run_benchmark
 
     if args.episodes is not None and args.episodes <= 0:
         raise LbcError(f"--episodes must be positive, got {args.episodes}")
@@ -166,38 +192,90 @@ def cmd_benchmark(args: argparse.Namespace) -> int:
                           checkpoint=str(args.checkpoint) if args.checkpoint else None, label=args.label,
                           tasks=args.tasks, weathers=args.weathers, seeds=args.seeds, add_signals=not args.keep_net,
                           routes=args.routes, weather_mode=args.weather_mode,
-                          controller_overrides=parse_controller_overrides(args.controller or ()))
+                          controller_overrides=_controller_overrides(args))
     print(json.dumps(run_benchmark(cfg, args.out, workers=args.workers, episodes=args.episodes,
                                    progress=not args.quiet)))
     return 0
 
 
 def cmd_report(args: argparse.Namespace) -> int:
-    from lbc.bench.report import write_report
+    from lbc.benchmark.report import write_report
 
     print(write_report(list(args.dirs), args.out))
     return 0
 
 
 def cmd_reproduce(args: argparse.Namespace) -> int:
+    from lbc.overrides import parse_set_items
     from lbc.reproduce import reproduce
 
     print(json.dumps(reproduce(args.profile, args.out, quick=args.quick, workers=args.workers,
-                               progress=not args.quiet)))
+                               overrides=parse_set_items(args.set or ()), progress=not args.quiet)))
     return 0
+
+
+def _command(sub, name: str, summary: str, formatter=_DefaultsHelp) -> argparse.ArgumentParser:
+    """A subcommand whose one-line summary is both its line in ``lbc --help`` and its own description."""
+    return sub.add_parser(name, help=summary, description=summary, formatter_class=formatter)
+
+
+TRAIN_STAGES: dict[str, str] = {
+    "privileged": "the privileged agent (the teacher): behaviour cloning of the expert on the ground-truth BEV",
+    "recover": "on-policy recovery iterations for the teacher: the autopilot takes over from where it drove "
+               "(our addition; the paper profile's stage between privileged and distill)",
+    "distill": "the camera agent (the student) imitates the teacher off-policy on the expert's frames, supervised on "
+               "all command branches (white-box) or on the commanded one only",
+    "dagger": "on-policy iterations: the student drives, the teacher labels its frames",
+    "direct": "the baseline: a camera net imitating the expert's waypoints directly, without a teacher",
+}
+
+
+def _add_train_stage(tsub, stage: str) -> None:
+    s = _command(tsub, stage, TRAIN_STAGES[stage])
+    s.add_argument("--profile", default="cpu", help="run profile: paper, cpu, smoke")
+    _add_set_arg(s, "profile")
+    s.add_argument("--data", type=Path, required=True, help="expert dataset folder written by `lbc collect`")
+    s.add_argument("--out", type=Path, required=True,
+                   help="output folder: model.pt, config.json, last.pt, tb/, result.json (rerun to resume)")
+    if stage in ("distill", "dagger"):
+        s.add_argument("--teacher", type=Path, required=True, help="the privileged agent's model.pt")
+    if stage in ("recover", "dagger"):
+        s.add_argument("--init", type=Path, required=True,
+                       help="model.pt to start from: " + ("the privileged one" if stage == "recover" else
+                                                          "the distilled camera model"))
+    elif stage in ("distill", "direct"):
+        s.add_argument("--init", type=Path, default=None, help="a camera model.pt to start from (default: random)")
+    if stage in ("distill", "dagger"):
+        s.add_argument("--branches", default="all", choices=("all", "taken"),
+                       help="supervise all command branches (white-box) or only the commanded one")
+    if stage in ("recover", "dagger"):
+        s.add_argument("--town", default="town01", help="town the agent drives in")
+    if stage == "recover":
+        s.add_argument("--rollout-workers", type=int, default=1,
+                       help="driving processes (one SUMO each) for the on-policy episodes")
+    s.add_argument("--seed", type=int, default=0, help="seed of the data order, augmentation and rollouts")
+    s.add_argument("--workers", type=int, default=1, help="data-loader worker processes (0 = in the main process)")
+    s.add_argument("--quiet", action="store_true", help="no progress bars")
+    s.set_defaults(func=cmd_train, stage=stage)
 
 
 def build_parser() -> argparse.ArgumentParser:
     from lbc.agents.registry import AGENT_NAMES
+    from lbc.profiles import PROFILES
 
-    parser = argparse.ArgumentParser(prog="lbc", description="Learning by Cheating on an embedded SUMO world")
-    sub = parser.add_subparsers(dest="command", required=True)
+    parser = argparse.ArgumentParser(prog="lbc", description="Learning by Cheating (CoRL 2019) on an embedded SUMO "
+                                     "urban world: train a privileged BEV agent, distil it into a camera agent, "
+                                     "benchmark both on CoRL2017 and NoCrash.")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    profiles = ", ".join(PROFILES)
 
-    p = sub.add_parser("drive", help="drive one episode with an agent; optional video and metrics",
-                       formatter_class=_DefaultsHelp)
+    p = _command(sub, "drive", "drive one episode with an agent (the autopilot or a checkpoint); optional video and "
+                               "metrics")
     p.add_argument("--agent", default="autopilot", help=f"agent: {', '.join(AGENT_NAMES)}")
-    p.add_argument("--checkpoint", type=Path, default=None, help="checkpoint of a learned agent")
-    _add_controller_arg(p)
+    p.add_argument("--checkpoint", type=Path, default=None,
+                   help="model.pt of a learned agent, e.g. checkpoints/cpu/student.pt (camera) or "
+                        "checkpoints/cpu/teacher.pt (privileged)")
+    _add_set_arg(p, "controller")
     _add_world_args(p)
     p.add_argument("--seed", type=int, default=0, help="seed of route, traffic and SUMO")
     p.add_argument("--steps", type=int, default=None,
@@ -209,9 +287,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=cmd_drive)
 
-    c = sub.add_parser("collect", help="record expert (autopilot) episodes for training; resumable",
-                       formatter_class=_DefaultsHelp)
-    c.add_argument("--profile", default="cpu", help="run profile: paper, cpu, smoke (sets camera size and defaults)")
+    c = _command(sub, "collect", "record expert (autopilot) episodes for training: camera, side views, BEV, route, "
+                                 "control; resumable")
+    c.add_argument("--profile", default="cpu", help=f"run profile: {profiles} (sets camera size and defaults)")
+    _add_set_arg(c, "profile")
     c.add_argument("--town", default=None, help="town (default: the profile's, town01)")
     c.add_argument("--weathers", default=None, help="weather split (train, all) or comma list (default: train)")
     c.add_argument("--traffic", default=None, help="traffic level (default: the profile's, dense)")
@@ -222,34 +301,16 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--quiet", action="store_true", help="no progress bar")
     c.set_defaults(func=cmd_collect)
 
-    t = sub.add_parser("train", help="train a stage: privileged, recover, distill, dagger, direct; resumable",
-                       formatter_class=_DefaultsHelp)
-    t.add_argument("stage", choices=["privileged", "recover", "distill", "dagger", "direct"],
-                   help="privileged: BEV behaviour cloning; recover: on-policy recovery iterations for the "
-                        "privileged agent (the autopilot takes over from where it drove; our addition); distill: "
-                        "camera net imitates the privileged net (off-policy, white-box); dagger: on-policy "
-                        "iterations; direct: the camera baseline imitating the expert directly")
-    t.add_argument("--profile", default="cpu", help="run profile: paper, cpu, smoke")
-    t.add_argument("--data", type=Path, required=True, help="expert dataset folder written by `lbc collect`")
-    t.add_argument("--out", type=Path, required=True,
-                   help="output folder: model.pt, config.json, last.pt, tb/, result.json")
-    t.add_argument("--teacher", type=Path, default=None, help="privileged model.pt (distill, dagger)")
-    t.add_argument("--init", type=Path, default=None,
-                   help="model.pt to start from (dagger: the distilled camera model; recover: the privileged one)")
-    t.add_argument("--branches", default="all", help="distill: supervise all command branches or only the taken one")
-    t.add_argument("--town", default="town01", help="dagger, recover: town the agent drives in")
-    t.add_argument("--seed", type=int, default=0, help="seed of the data order, augmentation and rollouts")
-    t.add_argument("--workers", type=int, default=1, help="data-loader worker processes (0 = in the main process)")
-    t.add_argument("--rollout-workers", type=int, default=1,
-                   help="recover: driving processes (one SUMO each) for the on-policy episodes")
-    t.add_argument("--quiet", action="store_true", help="no progress bars")
-    t.set_defaults(func=cmd_train)
+    t = _command(sub, "train", "train one stage: " + ", ".join(TRAIN_STAGES) + "; resumable (`lbc train STAGE "
+                               "--help` for its options)")
+    tsub = t.add_subparsers(dest="stage", required=True, metavar="STAGE")
+    for stage in TRAIN_STAGES:
+        _add_train_stage(tsub, stage)
 
-    k = sub.add_parser("benchmark", help="run an agent on CoRL2017 or NoCrash; one JSON line per episode; resumable",
-                       formatter_class=_DefaultsHelp)
+    k = _command(sub, "benchmark", "run an agent on CoRL2017 or NoCrash; one JSON line per episode; resumable")
     k.add_argument("--agent", default="autopilot", help=f"agent: {', '.join(AGENT_NAMES)}")
     k.add_argument("--checkpoint", type=Path, default=None, help="model.pt of a learned agent")
-    _add_controller_arg(k)
+    _add_set_arg(k, "controller")
     k.add_argument("--label", default=None, help="name in the report (default: LBC, PV, AT or direct by agent)")
     k.add_argument("--suite", default="nocrash", help="corl2017 or nocrash")
     k.add_argument("--tasks", default=None, help="comma list of the suite's tasks (default: all)")
@@ -266,25 +327,25 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("--quiet", action="store_true", help="no progress bar")
     k.set_defaults(func=cmd_benchmark)
 
-    q = sub.add_parser("reproduce", help="the whole chain: data, all trainings, every benchmark, the report",
-                       formatter_class=_DefaultsHelp)
-    q.add_argument("--profile", default="cpu", help="paper (GPU), cpu (2 cores, measured: 2 h 14 min with --quick, "
-                   "4 h 19 min without) or smoke (a minute)")
+    q = _command(sub, "reproduce", "the whole chain: expert data, every training, every benchmark, the report; "
+                                   "resumable")
+    q.add_argument("--profile", default="cpu", help="paper (GPU), cpu (2 CPU cores) or smoke (a minute, for tests)")
+    _add_set_arg(q, "profile")
     q.add_argument("--out", type=Path, required=True, help="output folder (rerun the same command to resume)")
     q.add_argument("--quick", action="store_true", help="one seed, test town + test weather only")
     q.add_argument("--workers", type=int, default=2, help="parallel SUMO processes for collection and benchmarks")
     q.add_argument("--quiet", action="store_true", help="no progress output")
     q.set_defaults(func=cmd_reproduce)
 
-    r = sub.add_parser("report", help="tables, charts and maps from benchmark folders")
+    r = _command(sub, "report", "tables, charts and maps from benchmark folders")
     r.add_argument("dirs", nargs="+", type=Path, help="benchmark output folders")
     r.add_argument("--out", type=Path, default=Path("report"), help="folder for report.md, CSVs and PNGs")
     r.set_defaults(func=cmd_report)
 
-    b = sub.add_parser("bench", help="speed benchmarks (JSON)")
-    bsub = b.add_subparsers(dest="bench", required=True)
-    w = bsub.add_parser("world", help="steps/s for traffic x sensors, beside the raw libsumo step",
-                        formatter_class=_DefaultsHelp)
+    b = _command(sub, "speed", "speed measurements, printed as JSON: the world step, training throughput, sensor "
+                               "rendering (`lbc speed WHAT --help` for its options)")
+    bsub = b.add_subparsers(dest="speed", required=True, metavar="WHAT")
+    w = _command(bsub, "world", "world steps/s for traffic levels x sensor sets, beside the raw libsumo step (JSON)")
     w.add_argument("--town", default="town01", help="town name or .net.xml path")
     w.add_argument("--steps", type=int, default=300, help="timed steps per configuration")
     w.add_argument("--seed", type=int, default=0, help="seed of routes and traffic")
@@ -292,9 +353,8 @@ def build_parser() -> argparse.ArgumentParser:
     w.add_argument("--sensors", nargs="+", default=["none", "bev", "camera", "both"], help="sensor sets")
     w.add_argument("--camera", default="384x160", help="camera resolution WIDTHxHEIGHT")
     w.add_argument("--json", action="store_true", help="print only the JSON list (one line)")
-    w.set_defaults(func=cmd_bench)
-    tr = bsub.add_parser("train", help="training samples/s per stage and loader frames/s (JSON)",
-                         formatter_class=_DefaultsHelp)
+    w.set_defaults(func=cmd_speed)
+    tr = _command(bsub, "train", "training samples/s per stage and loader frames/s on a collected dataset (JSON)")
     tr.add_argument("--profile", default="cpu", help="run profile whose nets and inputs are timed")
     tr.add_argument("--data", type=Path, required=True, help="a dataset collected with that profile")
     tr.add_argument("--batches", type=int, default=20, help="timed batches per stage")
@@ -302,7 +362,24 @@ def build_parser() -> argparse.ArgumentParser:
     tr.add_argument("--precision", choices=("profile", "fp32", "bf16"), default="profile",
                     help="the training steps' precision: the profile's per stage, or this one for every stage")
     tr.add_argument("--json", action="store_true", help="print the JSON list on one line")
-    tr.set_defaults(func=cmd_bench)
+    tr.set_defaults(func=cmd_speed)
+    rd = _command(bsub, "render", "milliseconds per frame of the BEV or camera renderer on a town with actors on its "
+                                  "lanes and sidewalks (JSON)")
+    rd.add_argument("--sensor", required=True, choices=("bev", "camera"), help="the renderer timed")
+    rd.add_argument("--town", default="town01", help="town name or .net.xml path")
+    rd.add_argument("--vehicles", type=int, default=100, help="vehicles placed on the lanes")
+    rd.add_argument("--pedestrians", type=int, default=250, help="pedestrians placed on the sidewalks")
+    rd.add_argument("--frames", type=int, default=None, help="timed frames (default: 2000 bev, 300 camera)")
+    rd.add_argument("--seed", type=int, default=0, help="seed of the ego poses and actors")
+    rd.add_argument("--threads", type=int, nargs="+", default=None,
+                    help="OpenCV thread counts, 0 = OpenCV's default (default: 1 for bev, 1 0 for camera; bev takes "
+                         "one)")
+    rd.add_argument("--weathers", nargs="+", default=None,
+                    help="camera only: weathers timed (default: ClearNoon WetNoon HardRainNoon ClearSunset "
+                         "SoftRainSunset)")
+    rd.add_argument("--camera", default=None, help="camera only: resolution WIDTHxHEIGHT (default: 384x160)")
+    rd.add_argument("--json", action="store_true", help="print the JSON on one line")
+    rd.set_defaults(func=cmd_speed)
     return parser
 
 

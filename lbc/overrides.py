@@ -29,12 +29,12 @@ def parse_set_items(items: Sequence[str]) -> dict[str, str]:
     return pairs
 
 
-def apply_overrides(config: Any, overrides: Mapping[str, str], prefix: str = "") -> Any:
+def apply_overrides(config: Any, overrides: Mapping[str, Any], prefix: str = "") -> Any:
     """``config`` with each ``key: value`` of ``overrides`` set (values parsed by the fields' types); ``prefix``
-    is what the keys start with on the command line (e.g. ``controller.``), named in the error messages."""
-    for key, value in overrides.items():
-        config = _set(config, key.split("."), value, prefix + key, prefix)
-    return config
+    is what the keys start with on the command line (e.g. ``controller.``), named in the error messages. Each
+    dataclass is rebuilt once with all its changes, so that its checks see the overrides together."""
+    items = {tuple(key.split(".")): (str(value), prefix + key) for key, value in overrides.items()}
+    return _apply(config, items, prefix) if items else config
 
 
 def valid_keys(config: Any, prefix: str = "") -> list[str]:
@@ -53,39 +53,58 @@ def valid_keys(config: Any, prefix: str = "") -> list[str]:
     return keys
 
 
-def _set(config: Any, path: list[str], value: str, key: str, prefix: str) -> Any:
-    """``config`` with the field at ``path`` (below ``prefix``, the path so far) set from ``value``."""
-    def unknown() -> LbcError:
-        return LbcError(f"unknown --set key {key!r}; valid keys: {', '.join(valid_keys(config, prefix))}")
+def _apply(config: Any, items: dict[tuple[str, ...], tuple[str, str]], prefix: str) -> Any:
+    """``config`` with ``items`` (path below ``prefix`` -> (value, full key)) set."""
+    hints = typing.get_type_hints(type(config))
+    names = [f.name for f in dataclasses.fields(config)]
+    groups: dict[str, dict[tuple[str, ...], tuple[str, str]]] = {}
+    for path, item in items.items():
+        if path[0] not in names:
+            raise LbcError(f"unknown --set key {item[1]!r}; valid keys: {', '.join(valid_keys(config, prefix))}")
+        groups.setdefault(path[0], {})[path[1:]] = item
+    changes = {}
+    for name, sub in groups.items():
+        current, here = getattr(config, name), f"{prefix}{name}."
+        if dataclasses.is_dataclass(current):
+            if () in sub:
+                raise LbcError(f"--set key {sub[()][1]!r} names a group; set one of its fields: "
+                               f"{', '.join(valid_keys(current, here))}")
+            changes[name] = _apply(current, sub, here)
+        elif isinstance(current, dict):
+            changes[name] = _apply_entries(current, typing.get_args(hints[name])[1], sub, here)
+        else:
+            wrong = [key for rest, (_, key) in sub.items() if rest]
+            if wrong:
+                raise LbcError(f"unknown --set key {wrong[0]!r}; valid keys: {', '.join(valid_keys(config, prefix))}")
+            value, key = sub[()]
+            changes[name] = _parse(value, hints[name], key)
+    return dataclasses.replace(config, **changes)
 
-    if path[0] not in [f.name for f in dataclasses.fields(config)]:
-        raise unknown()
-    hint = typing.get_type_hints(type(config))[path[0]]
-    current = getattr(config, path[0])
-    here = f"{prefix}{path[0]}."
-    if dataclasses.is_dataclass(current):
-        if len(path) == 1:
-            raise LbcError(f"--set key {key!r} names a group; set one of its fields: "
-                           f"{', '.join(valid_keys(current, here))}")
-        return dataclasses.replace(config, **{path[0]: _set(current, path[1:], value, key, here)})
-    if isinstance(current, dict):
-        entry = int(path[1]) if len(path) > 1 and path[1].lstrip("-").isdigit() else None
+
+def _apply_entries(current: dict, kind: Any, items: dict[tuple[str, ...], tuple[str, str]], here: str) -> dict:
+    """A dict field keyed by integers (e.g. per command) with ``items`` (entry, ...) -> (value, key) set."""
+    new = dict(current)
+    by_entry: dict[int, dict[tuple[str, ...], tuple[str, str]]] = {}
+    for path, (value, key) in items.items():
+        entry = int(path[0]) if path and path[0].lstrip("-").isdigit() else None
         if entry not in current:
             raise LbcError(f"--set key {key!r} needs one of the entries {sorted(current)} after {here[:-1]!r}")
-        item = current[entry]
+        by_entry.setdefault(entry, {})[path[1:]] = (value, key)
+    for entry, sub in by_entry.items():
+        item, at = current[entry], f"{here}{entry}."
         if dataclasses.is_dataclass(item):
-            if len(path) < 3:
-                raise LbcError(f"--set key {key!r} names a group; set one of its fields: "
-                               f"{', '.join(valid_keys(item, f'{here}{entry}.'))}")
-            new = _set(item, path[2:], value, key, f"{here}{entry}.")
-        elif len(path) == 2:
-            new = _parse(value, typing.get_args(hint)[1], key)
+            if () in sub:
+                raise LbcError(f"--set key {sub[()][1]!r} names a group; set one of its fields: "
+                               f"{', '.join(valid_keys(item, at))}")
+            new[entry] = _apply(item, sub, at)
         else:
-            raise unknown()
-        return dataclasses.replace(config, **{path[0]: {**current, entry: new}})
-    if len(path) > 1:
-        raise unknown()
-    return dataclasses.replace(config, **{path[0]: _parse(value, hint, key)})
+            wrong = [key for rest, (_, key) in sub.items() if rest]
+            if wrong:
+                raise LbcError(f"unknown --set key {wrong[0]!r}; valid keys: "
+                               f"{', '.join(f'{here}{k}' for k in current)}")
+            value, key = sub[()]
+            new[entry] = _parse(value, kind, key)
+    return new
 
 
 def _parse(text: str, hint: Any, key: str) -> Any:

@@ -9,8 +9,8 @@ import typing
 from dataclasses import dataclass
 from typing import Any
 
-from lbc.data.augment import MAX_ROTATION_DEG, MAX_SHIFT_M
 from lbc.errors import LbcError, choose
+from lbc.sensors.bev_affine import MAX_ROTATION_DEG, MAX_SHIFT_M
 from lbc.sensors.camera import CameraConfig
 
 

@@ -4,12 +4,14 @@ the direct baseline and the ablation variants, every benchmark for every agent, 
 from __future__ import annotations
 
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
 from lbc.errors import LbcError
 from lbc.fileio import read_json, write_json_atomic
+from lbc.overrides import apply_overrides
 from lbc.profiles import Profile, get_profile
 
 TRAIN_TOWN, TEST_TOWN = "town01", "town02"
@@ -65,30 +67,34 @@ class Stages:
             print(f"lbc reproduce: {line}", flush=True)
 
 
-def reproduce(profile_name: str, out: Path, quick: bool = False, workers: int = 2, progress: bool = True) -> dict:
-    """Run (or resume) the full reproduction into ``out``; returns the stage summary."""
-    from lbc.bench.report import write_report
-    from lbc.bench.runner import BenchmarkConfig, run_benchmark
+def reproduce(profile_name: str, out: Path, quick: bool = False, workers: int = 2,
+              overrides: Mapping[str, str] | None = None, progress: bool = True) -> dict:
+    """Run (or resume) the full reproduction into ``out``; returns the stage summary. ``overrides`` (``--set``)
+    replace fields of the profile for every stage."""
+    from lbc.benchmark.report import write_report
+    from lbc.benchmark.runner import BenchmarkConfig, run_benchmark
     from lbc.data.collect import collect
     from lbc.train.dagger import train_dagger
     from lbc.train.distill import train_camera
     from lbc.train.privileged import train_privileged
     from lbc.train.recover import train_recover
 
-    profile = get_profile(profile_name)
+    overrides = dict(overrides or {})
+    profile = apply_overrides(get_profile(profile_name), overrides)
     if workers < 1:
         raise LbcError(f"--workers must be >= 1, got {workers}")
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     # training is the same in both plans, and a benchmark folder extends to more seeds and weathers, so a full
-    # run after --quick (or the reverse) reuses what is done; only the profile has to match
+    # run after --quick (or the reverse) reuses what is done; only the profile and its overrides have to match
     settings_path = out / "reproduce.json"
-    old_profile = read_json(settings_path, "delete it (it only records the profile) or use another --out",
-                            {"profile": profile.name}).get("profile")
-    if old_profile != profile.name:
-        raise LbcError(f"{out} holds a reproduction of another profile ({old_profile!r} there, {profile.name!r} "
-                       "now); use another --out")
-    write_json_atomic(settings_path, {"profile": profile.name})
+    settings = {"profile": profile.name, "overrides": overrides}
+    old = read_json(settings_path, "delete it (it only records the profile and its overrides) or use another --out",
+                    settings)
+    if old != settings:
+        raise LbcError(f"{out} holds a reproduction of another profile or other --set overrides ({old} there, "
+                       f"{settings} now); use another --out")
+    write_json_atomic(settings_path, settings)
     st = Stages(out, progress)
     data = out / "data"
     # the recovery stage is optional (recover.iterations = 0: the privileged net is the teacher)
@@ -132,7 +138,7 @@ def reproduce(profile_name: str, out: Path, quick: bool = False, workers: int = 
         profile, data, out / "ablation" / "distill_taken", teacher_path=teacher, branches="taken", **train))
     st.run("ablation: dagger (taken branch)", lambda: train_dagger(
         profile, data, out / "ablation" / "dagger_taken", teacher_path=teacher,
-        init=out / "ablation" / "distill_taken" / "model.pt", town=town_arg, **train))
+        init=out / "ablation" / "distill_taken" / "model.pt", town=town_arg, branches="taken", **train))
     ablation = [("two-stage", out / "ablation" / "distill_taken" / "model.pt"),
                 ("+on-policy", out / "ablation" / "dagger_taken" / "model.pt"),
                 ("+white-box", out / "distill" / "model.pt"), ("+both", out / "dagger" / "model.pt")]

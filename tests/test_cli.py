@@ -44,7 +44,7 @@ def test_drive_autopilot_writes_video_and_metrics(tmp_path):
     (["drive", "--weather", "Sunny"], "unknown weather 'Sunny'; valid choices: ClearNoon"),
     (["drive", "--traffic", "heavy"], "unknown traffic level 'heavy'; valid choices: empty, regular, dense"),
     (["drive", "--agent", "tesla"], "unknown agent 'tesla'; valid choices: autopilot"),
-    (["drive", "--controller", "brake_below_mps=0.5"], "--controller applies to the learned agents"),
+    (["drive", "--set", "controller.brake_below_mps=0.5"], "--set controller.KEY=VALUE applies to the learned agents"),
     (["drive", "--town", "/no/such.net.xml"], "does not exist"),
     (["drive", "--town", "town01", "--start-edge", "a0a1", "--goal-edge", "zz"], "not a drivable edge"),
 ])

@@ -61,10 +61,13 @@ def test_another_profile_is_refused(run):
     r = subprocess.run([sys.executable, "-m", "lbc.cli", "reproduce", "--profile", "cpu", "--out", str(out)],
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 2 and "holds a reproduction of another profile" in r.stderr
+    r = subprocess.run([sys.executable, "-m", "lbc.cli", "reproduce", "--profile", "smoke", "--set",
+                        "distill.lr=0.01", "--out", str(out)], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and "other --set overrides" in r.stderr
 
 
 def test_a_corrupt_stage_log_is_one_error_line(tmp_path):
-    (tmp_path / "reproduce.json").write_text('{"profile": "smoke"}')
+    (tmp_path / "reproduce.json").write_text('{"profile": "smoke", "overrides": {}}')
     (tmp_path / "stages.json").write_text('{"collect": {"wall_s"')
     r = subprocess.run([sys.executable, "-m", "lbc.cli", "reproduce", "--profile", "smoke", "--out", str(tmp_path)],
                        capture_output=True, text=True, timeout=120)

@@ -1,1 +1,2 @@
-"""Agents (obs -> control), the models they use, projection and PID control."""
+"""Agents (obs -> control), the models they use, their checkpoints (model files) and inputs, projection and PID
+control."""

@@ -117,81 +117,11 @@ CAMERA_CONTROLLER = ControllerConfig(
 )
 
 
-# the scalar fields ``--controller KEY=VALUE`` may set, with their types
-OVERRIDABLE_FIELDS: dict[str, type] = {f.name: {"float": float, "int": int, "str": str}[f.type]
-                                       for f in dataclasses.fields(ControllerConfig) if f.type in ("float", "int", "str")}
-COMMAND_KEYS = tuple(str(int(c)) for c in Command if int(c) in ControllerConfig().lateral)  # "1".."4"
-GAIN_NAMES = tuple(f.name for f in dataclasses.fields(PIDGains))  # kp, ki, kd
-# ... and the per-command entries: waypoint_index.C (1-based index, an integer), lateral.C.G and speed.G (numbers)
-OVERRIDE_PATTERNS = ("waypoint_index.C", "lateral.C.G", "speed.G")
-
-
-def _override_kind(key: str) -> type | None:
-    """The type a ``--controller`` key takes, None for an unknown key."""
-    if key in OVERRIDABLE_FIELDS:
-        return OVERRIDABLE_FIELDS[key]
-    parts = key.split(".")
-    if len(parts) == 2 and parts[0] == "waypoint_index" and parts[1] in COMMAND_KEYS:
-        return int
-    if (len(parts) == 3 and parts[0] == "lateral" and parts[1] in COMMAND_KEYS and parts[2] in GAIN_NAMES) or \
-            (len(parts) == 2 and parts[0] == "speed" and parts[1] in GAIN_NAMES):
-        return float
-    return None
-
-
-def parse_controller_overrides(items: Sequence[str]) -> dict[str, float | int | str]:
-    """``["brake_below_mps=0.5", "lateral.2.kp=1.0", ...]`` (the CLI's ``--controller``) -> ``{"brake_below_mps":
-    0.5, "lateral.2.kp": 1.0, ...}``; per-command keys name the command by number (1 LEFT, 2 RIGHT, 3 STRAIGHT,
-    4 FOLLOW) and a gain by kp / ki / kd."""
-    out: dict[str, float | int | str] = {}
-    for item in items:
-        key, sep, value = (part.strip() for part in item.partition("="))
-        if not sep or not key:
-            raise LbcError(f"--controller takes KEY=VALUE (e.g. brake_below_mps=0.5), got {item!r}")
-        kind = _override_kind(key)
-        if kind is None:
-            raise LbcError(f"unknown controller field {key!r}; valid: {', '.join(OVERRIDABLE_FIELDS)}, "
-                           f"{', '.join(OVERRIDE_PATTERNS)} (C a command {COMMAND_KEYS[0]}-{COMMAND_KEYS[-1]}, "
-                           f"G one of {' / '.join(GAIN_NAMES)})")
-        try:
-            out[key] = kind(value)
-        except ValueError:
-            raise LbcError(f"--controller {key} takes {'an integer' if kind is int else 'a number'}, "
-                           f"got {value!r}") from None
-    return out
-
-
-def with_overrides(cfg: ControllerConfig, overrides: Mapping[str, float | int | str] | None) -> ControllerConfig:
-    """``cfg`` with the given fields replaced (``overrides`` as :func:`parse_controller_overrides` returns)."""
-    if not overrides:
-        return cfg
-    scalars = {k: v for k, v in overrides.items() if "." not in k}
-    waypoint_index, lateral, speed = dict(cfg.waypoint_index), dict(cfg.lateral), cfg.speed
-    for key, value in overrides.items():
-        parts = key.split(".")
-        if parts[0] == "waypoint_index":
-            waypoint_index[int(parts[1])] = int(value)
-        elif parts[0] == "lateral":
-            lateral[int(parts[1])] = dataclasses.replace(lateral[int(parts[1])], **{parts[2]: float(value)})
-        elif parts[0] == "speed":
-            speed = dataclasses.replace(speed, **{parts[1]: float(value)})
-    return dataclasses.replace(cfg, **scalars, waypoint_index=waypoint_index, lateral=lateral, speed=speed)
-
-
 def controller_to_dict(cfg: ControllerConfig) -> dict:
     """JSON-ready form (command keys as strings), as recorded next to checkpoints."""
     d = dataclasses.asdict(cfg)
     return {**d, "waypoint_index": {str(k): v for k, v in cfg.waypoint_index.items()},
             "lateral": {str(k): dataclasses.asdict(g) for k, g in cfg.lateral.items()}}
-
-
-def controller_from_dict(d: dict) -> ControllerConfig:
-    """Inverse of :func:`controller_to_dict`."""
-    return ControllerConfig(
-        waypoint_index={int(k): int(v) for k, v in d["waypoint_index"].items()},
-        lateral={int(k): PIDGains(**g) for k, g in d["lateral"].items()},
-        speed=PIDGains(**d["speed"]),
-        **{k: v for k, v in d.items() if k not in ("waypoint_index", "lateral", "speed")})
 
 
 class PID:

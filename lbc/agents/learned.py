@@ -9,10 +9,10 @@ from typing import Any
 import numpy as np
 import torch
 
-from lbc.agents.control import (CAMERA_CONTROLLER, PRIVILEGED_CONTROLLER, ControllerConfig, WaypointController,
-                                controller_from_dict, with_overrides)
+from lbc.agents.control import CAMERA_CONTROLLER, PRIVILEGED_CONTROLLER, ControllerConfig, WaypointController
+from lbc.agents.net_inputs import bev_input, rgb_input
 from lbc.agents.projection import GroundProjection, crop_norm_to_ego, norm_to_pixel
-from lbc.data.dataset import bev_input, rgb_input
+from lbc.overrides import apply_overrides
 from lbc.profiles import Profile
 from lbc.sensors.bev import ego_to_bev_pixel
 from lbc.sensors.camera import PIXEL_CENTRE_OFFSET, CameraConfig
@@ -82,25 +82,21 @@ class CameraAgent(_WaypointAgent):
         return self._control(self.projection.image_norm_to_ego(branch).numpy(), obs)
 
 
-def agent_controller(name: str, payload: dict[str, Any],
-                     overrides: Mapping[str, float | int | str] | None = None) -> ControllerConfig:
-    """The controller a learned agent drives with: its checkpoint's, else its kind's default; ``overrides``
-    (``--controller KEY=VALUE``) replace single fields of it."""
-    if payload.get("controller"):
-        base = controller_from_dict(payload["controller"])
-    else:
-        base = (PrivilegedAgent if name == "privileged" else CameraAgent).controller_config
-    return with_overrides(base, overrides)
+def agent_controller(name: str, overrides: Mapping[str, str] | None = None) -> ControllerConfig:
+    """The controller a learned agent of kind ``name`` drives with: its kind's, with ``overrides`` (the keys of
+    ``--set controller.KEY=VALUE`` without the prefix) applied."""
+    base = (PrivilegedAgent if name == "privileged" else CameraAgent).controller_config
+    return apply_overrides(base, overrides or {}, "controller.")
 
 
 def load_learned_agent(name: str, checkpoint: Path,
-                       controller_overrides: Mapping[str, float | int | str] | None = None) -> _WaypointAgent:
+                       controller_overrides: Mapping[str, str] | None = None) -> _WaypointAgent:
     """A privileged or camera agent from its checkpoint (the kind must match the name)."""
-    from lbc.train.common import load_checkpoint, net_from_checkpoint
+    from lbc.agents.checkpoints import load_checkpoint, net_from_checkpoint
 
     payload = load_checkpoint(checkpoint, "privileged" if name == "privileged" else "camera")
     net, profile = net_from_checkpoint(payload)
     agent = (PrivilegedAgent if name == "privileged" else CameraAgent)(
-        net, profile, agent_controller(name, payload, controller_overrides))
+        net, profile, agent_controller(name, controller_overrides))
     agent.name = name
     return agent

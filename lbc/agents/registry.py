@@ -13,7 +13,7 @@ AGENT_NAMES: tuple[str, ...] = ("autopilot", "privileged", "camera", "direct")
 
 
 def make_agent(name: str, checkpoint: Path | None = None,
-               controller_overrides: Mapping[str, float | int | str] | None = None) -> Agent:
+               controller_overrides: Mapping[str, str] | None = None) -> Agent:
     """Build the named agent; learned agents load ``checkpoint`` and drive with its controller, single fields
     replaced by ``controller_overrides``."""
     name = choose("agent", name, AGENT_NAMES)
@@ -22,7 +22,7 @@ def make_agent(name: str, checkpoint: Path | None = None,
             raise LbcError("the autopilot takes no --checkpoint")
         if controller_overrides:
             raise LbcError("the autopilot drives with SUMO's car following, not the waypoint controller; "
-                           "--controller applies to the learned agents")
+                           "--set controller.KEY=VALUE applies to the learned agents")
         return AutopilotAgent()
     if checkpoint is None:
         raise LbcError(f"the {name} agent needs --checkpoint (a model.pt written by `lbc train`)")

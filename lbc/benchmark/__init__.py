@@ -1,1 +1,1 @@
-"""Benchmarks: driving suites (CoRL2017, NoCrash) and speed measurements."""
+"""The driving benchmark: suites (CoRL2017, NoCrash) and their routes, the episode runner, its records, the report."""

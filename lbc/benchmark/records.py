@@ -18,7 +18,7 @@ from typing import Any
 from lbc.errors import LbcError
 
 FAILURE_REASONS: tuple[str, ...] = ("timeout", "collision", "stuck", "off_route", "error")
-# an episode that made no route progress for ``lbc.bench.suites.STUCK_S`` ends "off_route" where the ego is farther
+# an episode that made no route progress for ``lbc.benchmark.suites.STUCK_S`` ends "off_route" where the ego is farther
 # than this from its route or drove farther than this since its last progress (it took a wrong turn and drives
 # elsewhere: on its route, driving is progress), else "stuck" (it stands or crawls)
 OFF_ROUTE_FAILURE_M = 20.0

@@ -14,10 +14,10 @@ import os
 import re
 from pathlib import Path
 
-from lbc.bench import report_data as data
-from lbc.bench.records import CONFIG_FILE, EPISODES_FILE, FAILURE_REASONS, EpisodeRecord
-from lbc.bench.report_data import Condition, Result, Stat
-from lbc.bench.suites import SUITES
+from lbc.benchmark import report_data as data
+from lbc.benchmark.records import CONFIG_FILE, EPISODES_FILE, FAILURE_REASONS, EpisodeRecord
+from lbc.benchmark.report_data import Condition, Result, Stat
+from lbc.benchmark.suites import SUITES
 from lbc.errors import LbcError
 
 SUITE_TITLES: dict[str, str] = {"corl2017": "CoRL2017", "nocrash": "NoCrash"}
@@ -210,7 +210,7 @@ def town_net(results: list[Result], town: str) -> tuple[Path | None, str]:
 def plots():
     """The figure module (imports matplotlib); a clear error when matplotlib is not installed."""
     try:
-        from lbc.bench import report_plots
+        from lbc.benchmark import report_plots
     except ImportError as exc:
         raise LbcError(f"lbc report needs matplotlib ({exc}); install it: pip install 'matplotlib>=3.8,<4'") from None
     return report_plots
@@ -252,7 +252,7 @@ def header(results: list[Result]) -> list[str]:
                        "controller"], rows)
     lines += ["", "_controller_: the waypoint controller a learned agent drove with, as its folder records it: "
               "`paper` = the paper's PID controllers, `creep after S s` = ours with the creep (a car standing for S "
-              "seconds sets off slowly for a moment; `lbc/agents/control.py`), then any `--controller` overrides; "
+              "seconds sets off slowly for a moment; `lbc/agents/control.py`), then any `--set controller.KEY=VALUE` overrides; "
               f"{DASH} = none recorded (the autopilot, or a folder written before controllers were recorded)."]
     dups = sum(r.duplicates for r in results)
     if dups:

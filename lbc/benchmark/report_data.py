@@ -15,8 +15,8 @@ from typing import Iterable
 
 import numpy as np
 
-from lbc.bench.records import CONFIG_FILE, EPISODES_FILE, FAILURE_REASONS, EpisodeRecord, read_records
-from lbc.bench.suites import SUITES
+from lbc.benchmark.records import CONFIG_FILE, EPISODES_FILE, FAILURE_REASONS, EpisodeRecord, read_records
+from lbc.benchmark.suites import SUITES
 from lbc.errors import LbcError
 from lbc.sim.events import COLLISION_KINDS
 from lbc.sim.towns import TRAIN_TOWN

@@ -16,7 +16,7 @@ from matplotlib.collections import PolyCollection  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 
-from lbc.bench.report_data import INFRACTION_KINDS, Infractions  # noqa: E402
+from lbc.benchmark.report_data import INFRACTION_KINDS, Infractions  # noqa: E402
 from lbc.sim.roadmap import RoadMap  # noqa: E402
 
 KIND_NAMES: dict[str, str] = {"red_lights": "red light", "vehicle": "vehicle collision",

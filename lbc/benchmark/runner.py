@@ -15,9 +15,9 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from lbc.bench.records import (CONFIG_FILE, EPISODES_FILE, EpisodeRecord, append_record, episode_key,
+from lbc.benchmark.records import (CONFIG_FILE, EPISODES_FILE, EpisodeRecord, append_record, episode_key,
                                no_progress_failure, resume_records)
-from lbc.bench.suites import STUCK_S, Task, get_tasks, get_weathers, load_routes, route_from_entry
+from lbc.benchmark.suites import STUCK_S, Task, get_tasks, get_weathers, load_routes, route_from_entry
 from lbc.errors import LbcError
 from lbc.fileio import write_json_atomic
 from lbc.geometry import CONTROL_DT_S
@@ -40,8 +40,8 @@ class BenchmarkConfig:
     routes: int | None = None  # first N routes of each task (None: all 25)
     weather_mode: str = "all"  # all: every weather x seed x route; cycle: one weather per (route, seed)
     max_steps: int | None = None  # cap on every episode's time limit (smoke runs only)
-    # single controller fields replaced for this run (``--controller KEY=VALUE``; lbc.agents.control)
-    controller_overrides: dict[str, float | int | str] = field(default_factory=dict)
+    # single controller fields replaced for this run: ``--set controller.KEY=VALUE`` as {KEY: VALUE}
+    controller_overrides: dict[str, str] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -91,8 +91,8 @@ class EpisodeRunner:
     """Holds one agent and one env (per process) and drives episodes with them."""
 
     def __init__(self, cfg: BenchmarkConfig, agent=None):
-        from lbc.agents.registry import make_agent
-        from lbc.env.urban import EnvConfig, UrbanDriveEnv
+        from lbc.env.episode import env_config_for
+        from lbc.env.urban import UrbanDriveEnv
         from lbc.sim.traffic import TrafficConfig
         from lbc.sim.world import WorldConfig
 
@@ -101,53 +101,46 @@ class EpisodeRunner:
 
         torch.set_num_threads(1)  # one core per worker: parallelism is processes
         self.cfg = cfg
-        self.agent = agent or make_agent(cfg.agent, Path(cfg.checkpoint) if cfg.checkpoint else None,
-                                         cfg.controller_overrides)
-        camera = getattr(self.agent, "camera_config", None)
-        traffic = TrafficConfig("empty")
-        env_cfg = EnvConfig(world=WorldConfig(town=cfg.town, traffic=traffic, add_signals=cfg.add_signals,
-                                              ego_driver=self.agent.ego_driver), sensors=self.agent.sensors)
-        if camera is not None:
-            env_cfg = EnvConfig(world=env_cfg.world, sensors=env_cfg.sensors, camera=camera)
-        self.env = UrbanDriveEnv(env_cfg)
+        self.agent = agent or load_agent(cfg)
+        world = WorldConfig(town=cfg.town, traffic=TrafficConfig("empty"), add_signals=cfg.add_signals)
+        self.env = UrbanDriveEnv(env_config_for(self.agent, world=world))
 
     def run(self, spec: EpisodeSpec) -> EpisodeRecord:
+        from lbc.env.episode import run_episode
+
         env, agent, task = self.env, self.agent, spec.task
         start = time.perf_counter()
         route = route_from_entry(env.world.roadmap, spec.route_entry)
         limit = task.time_limit_steps(route.length_m)
         if self.cfg.max_steps is not None:
             limit = min(limit, self.cfg.max_steps)
-        obs, info = env.reset(seed=episode_seed(self.cfg.suite, spec, self.cfg.town),
-                              options={"route": route, "weather": spec.weather, "traffic": task.traffic,
-                                       "max_steps": limit})
-        agent.reset()
-        collisions, red_lights = [], []
-        best_s, best_step, best_distance_m, steps = 0.0, 0, 0.0, 0
-        failure, success = None, False
-        while True:
-            obs, _, terminated, truncated, info = env.step(agent.act(obs))
-            steps += 1
-            collisions += info["collisions"]
-            red_lights += info["red_lights"]
+        best_s, best_step, best_distance_m = 0.0, 0, 0.0
+
+        def judge(step) -> str | None:
+            """The episode's end: "success" or its failure; None while it goes on."""
+            nonlocal best_s, best_step, best_distance_m
+            info, steps = step.info, step.episode.steps
             progress_m = info["route_completion"] * route.length_m
             if progress_m > best_s + STUCK_PROGRESS_M:
                 best_s, best_step, best_distance_m = progress_m, steps, info["distance_m"]
-            if terminated and info["arrived"]:
-                success = True
-                break
+            if step.terminated and info["arrived"]:
+                return "success"
             if task.collision_fails and info["collisions"]:
-                failure = "collision"
-                break
+                return "collision"
             if info["ego_lost"]:
-                failure = "error"
-                break
-            if truncated:
-                failure = "timeout"
-                break
+                return "error"
+            if step.truncated:
+                return "timeout"
             if (steps - best_step) * CONTROL_DT_S >= STUCK_S:
-                failure = no_progress_failure(info["off_route_m"], info["distance_m"] - best_distance_m)
-                break
+                return no_progress_failure(info["off_route_m"], info["distance_m"] - best_distance_m)
+            return None
+
+        episode = run_episode(env, agent, seed=episode_seed(self.cfg.suite, spec, self.cfg.town),
+                              options={"route": route, "weather": spec.weather, "traffic": task.traffic,
+                                       "max_steps": limit}, on_step=judge)
+        info, steps = episode.info, episode.steps
+        success = episode.reason == "success"
+        failure = None if success else episode.reason or "timeout"  # the env ended it otherwise
         return EpisodeRecord(
             suite=self.cfg.suite, task=task.name, town=env.world.town.name, weather=spec.weather,
             weather_split=spec.split, seed=spec.seed, route_id=spec.route_id, agent=self.cfg.agent,
@@ -155,9 +148,17 @@ class EpisodeRunner:
             failure=failure, time_s=round(steps * CONTROL_DT_S, 1), time_limit_s=round(limit * CONTROL_DT_S, 1),
             distance_m=round(info["distance_m"], 2), route_length_m=round(route.length_m, 2),
             route_completion=round(info["route_completion"], 4), steps=steps,
-            wall_s=round(time.perf_counter() - start, 2), collisions=collisions, red_lights=red_lights,
-            error="SUMO lost the ego" if failure == "error" else None, end_off_route_m=round(info["off_route_m"], 2),
+            wall_s=round(time.perf_counter() - start, 2), collisions=episode.collisions,
+            red_lights=episode.red_lights, error="SUMO lost the ego" if failure == "error" else None,
+            end_off_route_m=round(info["off_route_m"], 2),
             no_progress_driven_m=round(info["distance_m"] - best_distance_m, 2), creep_times_s=_creep_times_s(agent))
+
+
+def load_agent(cfg: BenchmarkConfig):
+    """The agent of ``cfg`` (a learned one loads its checkpoint: once per process, by the caller)."""
+    from lbc.agents.registry import make_agent
+
+    return make_agent(cfg.agent, Path(cfg.checkpoint) if cfg.checkpoint else None, cfg.controller_overrides)
 
 
 def _creep_times_s(agent) -> list[float] | None:
@@ -190,8 +191,9 @@ def _error_record(cfg: BenchmarkConfig, spec: EpisodeSpec, town: str, exc: BaseE
         route_completion=0.0, steps=0, wall_s=0.0, error=f"{type(exc).__name__}: {exc}"[:300])
 
 
-def prepare_folder(cfg: BenchmarkConfig, out: Path) -> tuple[dict, list[EpisodeRecord], str]:
-    """Check/write config.json and routes.json; return routes, finished records and the town name."""
+def prepare_folder(cfg: BenchmarkConfig, out: Path, agent) -> tuple[dict, list[EpisodeRecord], str]:
+    """Check/write config.json and routes.json (a learned ``agent``'s profile and controller recorded); return
+    routes, finished records and the town name."""
     from lbc.sim.roadmap import load_roadmap
     from lbc.sim.towns import resolve_town
 
@@ -204,12 +206,9 @@ def prepare_folder(cfg: BenchmarkConfig, out: Path) -> tuple[dict, list[EpisodeR
               "weathers": [w for w, _ in get_weathers(cfg.suite, cfg.weathers)]}
     if cfg.checkpoint:
         from lbc.agents.control import controller_to_dict
-        from lbc.agents.learned import agent_controller
-        from lbc.train.common import load_checkpoint
 
-        payload = load_checkpoint(Path(cfg.checkpoint))
-        config["profile"] = payload["profile"]
-        config["controller"] = controller_to_dict(agent_controller(cfg.agent, payload, cfg.controller_overrides))
+        config["profile"] = agent.profile.name  # the checkpoint's
+        config["controller"] = controller_to_dict(agent.controller.cfg)
     # what this run drives on (not compared on resume; a resume records its own machine)
     config["environment"] = runtime_environment(with_torch_cpu=bool(cfg.checkpoint))
     path = out / CONFIG_FILE
@@ -243,13 +242,9 @@ def run_benchmark(cfg: BenchmarkConfig, out: Path, workers: int = 1, episodes: i
         raise LbcError(f"unknown weather mode {cfg.weather_mode!r}; valid choices: all, cycle")
     if cfg.routes is not None and not 1 <= cfg.routes <= 25:
         raise LbcError(f"--routes must be in 1..25, got {cfg.routes}")
-    if cfg.agent != "autopilot" or cfg.controller_overrides:
-        from lbc.agents.registry import make_agent
-
-        # fail early, one clear line
-        make_agent(cfg.agent, Path(cfg.checkpoint) if cfg.checkpoint else None, cfg.controller_overrides)
+    agent = load_agent(cfg)  # fails early, one clear line; the workers load their own
     out = Path(out)
-    routes, done, town_name = prepare_folder(cfg, out)
+    routes, done, town_name = prepare_folder(cfg, out, agent)
     specs = plan(cfg, routes)
     if episodes is not None:
         specs = specs[:episodes]
@@ -270,14 +265,14 @@ def run_benchmark(cfg: BenchmarkConfig, out: Path, workers: int = 1, episodes: i
     start = time.perf_counter()
     try:
         if workers == 1:
-            runner = EpisodeRunner(cfg) if todo else None
+            runner = EpisodeRunner(cfg, agent) if todo else None
             for spec in todo:
                 for attempt in (1, 2):
                     try:
                         finish(runner.run(spec))
                         break
                     except Exception as exc:  # SUMO died: a fresh world, then give up on this episode
-                        runner = EpisodeRunner(cfg)
+                        runner = EpisodeRunner(cfg, agent)
                         if attempt == 2:
                             finish(_error_record(cfg, spec, town_name, exc))
         else:

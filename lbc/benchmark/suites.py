@@ -28,7 +28,7 @@ ROUTE_KINDS: tuple[str, ...] = ("straight", "one_turn", "navigation")
 MAX_STEPS = 10_000
 ROUTE_FILE_VERSION = 1
 BUILTIN_ROUTES_DIR = Path(__file__).with_name("routes")
-STUCK_S = 90.0  # no route progress for this long ends the episode as "stuck" (or "off_route": lbc.bench.records)
+STUCK_S = 90.0  # no route progress for this long ends the episode as "stuck" (or "off_route": lbc.benchmark.records)
 
 
 @dataclass(frozen=True)

@@ -66,46 +66,48 @@ class EpisodeJob:
 
 def record_expert_episode(job: EpisodeJob) -> dict:
     """Drive one episode with the autopilot and write it; returns a summary (kept or dropped)."""
-    from lbc.env.urban import EnvConfig, UrbanDriveEnv
+    from lbc.agents.autopilot import AutopilotAgent
+    from lbc.env.episode import env_config_for, run_episode
+    from lbc.env.urban import SENSORS, UrbanDriveEnv
     from lbc.sim.routes import random_route
     from lbc.sim.world import WorldConfig
 
     warnings.filterwarnings("ignore", message=".*no sidewalks.*")
     name = f"ep_{job.index:05d}"
-    world = WorldConfig(town=job.town, weather=job.weather, traffic=TrafficConfig(job.traffic), ego_driver="autopilot")
-    env = UrbanDriveEnv(EnvConfig(world=world, sensors=("bev", "rgb"), camera=job.camera, max_steps=job.max_frames))
+    agent = AutopilotAgent()  # SUMO drives the ego
+    world = WorldConfig(town=job.town, weather=job.weather, traffic=TrafficConfig(job.traffic))
+    env = UrbanDriveEnv(env_config_for(agent, world=world, sensors=SENSORS, camera=job.camera,
+                                       max_steps=job.max_frames))
     start = time.perf_counter()
     writer = None
     try:
         route = random_route(env.world.roadmap, np.random.default_rng(job.seed), job.min_route_m, job.max_route_m)
-        obs, info = env.reset(seed=job.seed, options={"route": route})
-        meta = {"kind": "expert", "index": job.index, "seed": job.seed, "town": info["town"], "weather": job.weather,
-                "traffic": job.traffic, "route_edges": list(route.edges), "route_length_m": route.length_m,
-                "camera": dataclasses.asdict(job.camera)}
-        writer = EpisodeWriter(Path(job.episodes_dir), name, meta)
-        reason, collisions, red_lights = "timeout", [], []
         side_rng = np.random.default_rng((job.seed, SIDE_VIEW_STREAM))
-        while True:
-            pending, side = obs, {}
-            if job.side_views:
+
+        def record(step) -> str | None:
+            nonlocal writer
+            if writer is None:
+                meta = {"kind": "expert", "index": job.index, "seed": job.seed, "town": step.episode.reset_info["town"],
+                        "weather": job.weather, "traffic": job.traffic, "route_edges": list(route.edges),
+                        "route_length_m": route.length_m, "camera": dataclasses.asdict(job.camera)}
+                writer = EpisodeWriter(Path(job.episodes_dir), name, meta)
+            side = {}
+            if job.side_views:  # rendered from the snapshot the frame's own images came from
                 view = random_view(side_rng, *job.side_view_range)
-                side = {"side_rgb": env.render_rgb(view_snapshot(env.snapshot, view)), "side_view": view}
-            obs, _, terminated, truncated, info = env.step(np.zeros(3, np.float32))
-            writer.add(pose=pending["pose"], speed_mps=float(pending["speed_mps"][0]), command=pending["command"],
-                       control=info["applied_control"], time_s=info["time_s"] - 0.1, bev=pending["bev"],
-                       rgb=pending["rgb"], **side)
-            red_lights += info["red_lights"]
+                side = {"side_rgb": env.render_rgb(view_snapshot(step.snapshot, view)), "side_view": view}
+            writer.add_step(step, **side)
+            info = step.info
             if info["collisions"]:
-                collisions += info["collisions"]
                 writer.drop_last(DROP_BEFORE_COLLISION)
-                reason = "collision"
-                break
+                return "collision"
             if info["ego_lost"]:
-                reason = "ego_lost"
-                break
-            if terminated or truncated:
-                reason = "arrived" if info["arrived"] else "timeout"
-                break
+                return "ego_lost"
+            if step.terminated or step.truncated:
+                return "arrived" if info["arrived"] else "timeout"
+            return None
+
+        episode = run_episode(env, agent, seed=job.seed, options={"route": route}, on_step=record)
+        reason, info = episode.reason, episode.info
         n = len(writer)
         summary = {"index": job.index, "frames": n, "end": reason, "weather": job.weather,
                    "route_completion": info["route_completion"], "wall_s": round(time.perf_counter() - start, 2)}
@@ -118,7 +120,7 @@ def record_expert_episode(job: EpisodeJob) -> dict:
             writer.abort()
             write_json_atomic(Path(job.episodes_dir) / f"{name}.dropped", {**summary, "why": problem})
             return {**summary, "kept": False, "why": problem}
-        writer.finish({"end": reason, "collisions": collisions, "red_lights": red_lights,
+        writer.finish({"end": reason, "collisions": episode.collisions, "red_lights": episode.red_lights,
                        "route_completion": info["route_completion"]})
         return {**summary, "kept": True}
     except BaseException:
@@ -130,15 +132,14 @@ def record_expert_episode(job: EpisodeJob) -> dict:
 
 
 def _dataset_manifest(profile: Profile, town: str, weathers: tuple[str, ...], traffic: str, seed: int) -> dict:
+    """What the dataset's episodes share: a resume must collect with the same (``collect``: the profile's collect
+    config with its overrides, all but the episode count, which a resume may raise)."""
+    settings = {k: v for k, v in dataclasses.asdict(profile.collect).items() if k not in ("episodes", "town",
+                                                                                           "weathers", "traffic")}
     return {"format_version": FORMAT_VERSION, "kind": "expert", "profile": profile.name,
             "camera": dataclasses.asdict(profile.camera), "town": town, "weathers": list(weathers),
-            "traffic": traffic, "seed": seed, "side_views": profile.collect.side_views, "bev": bev_record(),
-            "signals": dict(SIGNAL_PROGRAMS), "side_view_range": _side_view_range_record(profile)}
-
-
-def _side_view_range_record(profile: Profile) -> dict:
-    c = profile.collect
-    return {"rotation_deg": c.side_view_rotation_deg, "shift_m": c.side_view_shift_m}
+            "traffic": traffic, "seed": seed, "collect": settings, "bev": bev_record(),
+            "signals": dict(SIGNAL_PROGRAMS)}
 
 
 def check_manifest(out: Path, manifest: dict) -> None:

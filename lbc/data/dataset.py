@@ -11,14 +11,15 @@ import torch
 from torch.utils.data import Dataset
 
 from lbc.agents.control import N_WAYPOINTS, WAYPOINT_GAP_S
-from lbc.data.augment import (MAX_ROTATION_DEG, MAX_SHIFT_M, apply_affine, ego_transform, jitter_rgb,
-                              random_bev_transform, transform_bev)
+from lbc.agents.net_inputs import rgb_input, view_bev_input
+from lbc.data.augment import jitter_rgb, random_bev_transform
 from lbc.data.episodes import Episode
 from lbc.errors import LbcError
 from lbc.fileio import read_json
 from lbc.geometry import CONTROL_DT_S, world_to_ego
 from lbc.profiles import Profile, TrainConfig, config_difference, config_from_dict
-from lbc.sensors.bev import CROP_COLS, CROP_ROWS, check_bev_record, crop
+from lbc.sensors.bev import check_bev_record
+from lbc.sensors.bev_affine import MAX_ROTATION_DEG, MAX_SHIFT_M, apply_affine, ego_transform
 from lbc.sensors.camera import CameraConfig
 from lbc.sim.routes import Command
 
@@ -66,39 +67,9 @@ def load_episodes(data_dir: Path, profile: Profile, need_future: bool = True) ->
     return episodes
 
 
-def downsample(bev_crop: np.ndarray, size_px: int) -> np.ndarray:
-    """(7, 192, 192) binary -> (7, size, size) float32 by mean pooling (size divides 192)."""
-    s = bev_crop.shape[-1]
-    if s % size_px:
-        raise ValueError(f"crop size {s} is not a multiple of {size_px}")
-    f = s // size_px
-    total = np.zeros((bev_crop.shape[0], size_px, size_px), np.uint16)
-    for i in range(f):  # sum of f x f strided views: much faster than a 5-d mean
-        for j in range(f):
-            total += bev_crop[:, i::f, j::f]
-    return total.astype(np.float32) * (1.0 / (f * f))
-
-
-def bev_input(bev: np.ndarray, profile: Profile) -> np.ndarray:
-    """The privileged net's input for a full (7, 320, 320) BEV."""
-    return view_bev_input(bev, None, profile)
-
-
-def view_bev_input(bev: np.ndarray, view_m: np.ndarray | None, profile: Profile) -> np.ndarray:
-    """The privileged net's input for a full BEV seen from another ego pose (the ego-frame affine ``view_m``: an
-    augmentation or a side view) or from the frame's own (None)."""
-    cropped = transform_bev(bev, view_m, window=(*CROP_ROWS, *CROP_COLS)) if view_m is not None else crop(bev)
-    return downsample(cropped, profile.bev_crop_px)
-
-
 def side_view_transform(ep: Episode, t: int) -> np.ndarray:
     """The ego-frame affine from frame t's own pose to its side view's (``lbc.data.side_views``)."""
     return ego_transform(*ep["side_view"][t].astype(np.float64))
-
-
-def rgb_input(rgb: np.ndarray) -> np.ndarray:
-    """(H, W, 3) uint8 -> (3, H, W) float32 in [0, 1]."""
-    return np.ascontiguousarray(rgb.transpose(2, 0, 1), dtype=np.float32) / 255.0
 
 
 def future_waypoints(ep: Episode, t: int) -> np.ndarray:

@@ -139,6 +139,14 @@ class EpisodeWriter:
             self._side.write(encode_rgb(side_rgb))
             self._side_view.append((float(side_view[0]), float(side_view[1])))
 
+    def add_step(self, step, **extra: Any) -> None:
+        """The frame of one :func:`lbc.env.episode.run_episode` step: the observation the step began from, the
+        control the ego applied in it (``info["applied_control"]``) and that observation's time; ``extra``:
+        ``labels``, ``expert``, ``side_rgb`` / ``side_view`` as :meth:`add` takes them."""
+        obs = step.obs
+        self.add(pose=obs["pose"], speed_mps=float(obs["speed_mps"][0]), command=obs["command"], control=step.control,
+                 time_s=step.time_s, bev=obs["bev"], rgb=obs["rgb"], **extra)
+
     def drop_last(self, n: int) -> None:
         """Forget the last ``n`` frames (e.g. just before a collision)."""
         n = min(n, len(self))

@@ -6,10 +6,10 @@ car off centre or askew, and a student distilled on them has nothing to learn a 
 pulled back to the lane). CARLA's expert wandered; ours does not, so the collector renders a
 second image per frame from the expert's pose rotated and shifted sideways by the teacher's own
 augmentation range (+-5 deg, +-1 m). The teacher labels such a frame from its BEV warped by the
-same ego-frame affine (``lbc.data.augment.transform_bev``), the direct baseline from the expert's
+same ego-frame affine (``lbc.sensors.bev_affine.transform_bev``), the direct baseline from the expert's
 future moved by it: the labels of a car that has drifted, without the car having to drift.
 
-A view is stored as ``(rotation_rad, shift_m)`` of :func:`lbc.data.augment.ego_transform`: a point
+A view is stored as ``(rotation_rad, shift_m)`` of :func:`lbc.sensors.bev_affine.ego_transform`: a point
 at ``p`` in the expert's ego frame is at ``R(rotation) p + (0, shift)`` in the view's.
 """
 

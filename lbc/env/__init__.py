@@ -1,8 +1,9 @@
-"""Gymnasium env composing the SUMO world and the sensors; its entry point; wrappers.
+"""Gymnasium env composing the SUMO world and the sensors; wrappers.
 
-``import lbc`` registers ``lbc/UrbanDrive-v0`` (entry point :func:`lbc.env.factory.make_env`)."""
+``import lbc`` registers ``lbc/UrbanDrive-v0`` (entry point :func:`lbc.agents.gym_env.make_env`, which can also let
+an lbc agent drive); the one episode loop (:func:`run_episode`) and env config of an agent (:func:`env_config_for`)
+that every driving caller shares."""
 
-from lbc import ENV_ID  # noqa: F401
-from lbc.env.factory import make_env  # noqa: F401
+from lbc.env.episode import Episode, Step, env_config_for, run_episode  # noqa: F401
 from lbc.env.urban import ENV_KWARGS, SENSORS, EnvConfig, UrbanDriveEnv, env_config  # noqa: F401
-from lbc.env.wrappers import AgentDriver, RLReady  # noqa: F401
+from lbc.env.wrappers import RLReady  # noqa: F401

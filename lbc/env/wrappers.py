@@ -1,5 +1,5 @@
-"""Env wrappers: video recording of the composed camera | BEV frame; RL-ready spaces (:class:`RLReady`);
-an lbc agent driving inside the env (:class:`AgentDriver`)."""
+"""Env wrappers: video recording of the composed camera | BEV frame; RL-ready spaces (:class:`RLReady`).
+An lbc agent driving inside the env is :class:`lbc.agents.gym_env.AgentDriver` (the agents sit above the env)."""
 
 from __future__ import annotations
 
@@ -16,17 +16,17 @@ from lbc.env.overlay import compose_frame
 from lbc.errors import LbcError
 from lbc.sensors.bev import BevConfig
 
-AGENT_NAMES: tuple[str, ...] = ("autopilot", "privileged", "camera", "direct")  # lbc.agents.registry's
-
-
 class VideoRecorder(gym.Wrapper):
     """Writes one composed frame per step to an .mp4 (atomically: a temp file renamed on close).
 
-    Set ``waypoints_bev_px`` / ``waypoints_rgb_px`` before a step to overlay an agent's prediction.
+    ``agent``: the agent that drives (optional): each step's frame overlays its predicted waypoints, read from its
+    ``waypoints_bev_px`` / ``waypoints_rgb_px`` after it acted (the reset's frame has none: it has not acted yet).
+    Without one, set ``waypoints_bev_px`` / ``waypoints_rgb_px`` here before a step.
     """
 
-    def __init__(self, env: gym.Env, path: Path, fps: int = 10):
+    def __init__(self, env: gym.Env, path: Path, fps: int = 10, agent: Any = None):
         super().__init__(env)
+        self.agent = agent
         import imageio.v2 as imageio
 
         self.path = Path(path)
@@ -46,11 +46,16 @@ class VideoRecorder(gym.Wrapper):
 
     def reset(self, **kwargs):
         obs, info = self.env.reset(**kwargs)
+        if self.agent is not None:
+            self.waypoints_bev_px = self.waypoints_rgb_px = None
         self._write(obs)
         return obs, info
 
     def step(self, action):
         obs, reward, terminated, truncated, info = self.env.step(action)
+        if self.agent is not None:
+            self.waypoints_bev_px = getattr(self.agent, "waypoints_bev_px", None)
+            self.waypoints_rgb_px = getattr(self.agent, "waypoints_rgb_px", None)
         self._write(obs)
         return obs, reward, terminated, truncated, info
 
@@ -133,119 +138,3 @@ class RLReady(gym.Wrapper):
     def step(self, action):
         obs, reward, terminated, truncated, info = self.env.step(self.action(action))
         return self.observation(obs), reward, terminated, truncated, info
-
-
-def load_agent(agent: Any, checkpoint: Path | str | None = None):
-    """An agent for :class:`AgentDriver`: ``agent`` is an object with ``reset()`` and ``act(obs)`` (used as it
-    is), an agent name (``"autopilot"``, or ``"privileged"`` / ``"camera"`` / ``"direct"`` with ``checkpoint``)
-    or the path of an lbc checkpoint (``.pt``; its kind picks the agent). Builds it with
-    :func:`lbc.agents.registry.make_agent`, imported here, lazily: the env sits below the agents."""
-    if hasattr(agent, "act") and hasattr(agent, "reset"):
-        if checkpoint is not None:
-            raise LbcError("checkpoint= is for an agent given by name; this agent object is used as it is")
-        return agent
-    if not isinstance(agent, (str, Path)):
-        raise LbcError(f"agent must be one of {', '.join(AGENT_NAMES)}, the path of a checkpoint (.pt) or an "
-                       f"object with reset() and act(obs); got {type(agent).__name__}")
-    from lbc.agents.registry import make_agent
-
-    if isinstance(agent, str) and agent.lower() in AGENT_NAMES:
-        name = agent.lower()
-        if name == "autopilot" and checkpoint is not None:
-            raise LbcError("the autopilot takes no checkpoint=")
-        if name != "autopilot" and checkpoint is None:
-            raise LbcError(f"the {name} agent needs checkpoint= (a model.pt written by `lbc train`, e.g. "
-                           f"checkpoints/cpu/{'teacher' if name == 'privileged' else 'student'}.pt)")
-        return make_agent(name, None if checkpoint is None else Path(checkpoint))
-    path = Path(agent)
-    if not path.is_file() and path.suffix != ".pt":
-        raise LbcError(f"unknown agent {str(agent)!r}; valid choices: {', '.join(AGENT_NAMES)} or the path of a "
-                       "checkpoint (.pt)")
-    if checkpoint is not None:
-        raise LbcError("give the checkpoint either as agent= or as checkpoint=, not both")
-    from lbc.train.common import load_checkpoint
-
-    payload = load_checkpoint(path)
-    name = "privileged" if payload["kind"] == "privileged" else "direct" if payload.get("stage") == "direct" \
-        else "camera"
-    return make_agent(name, path)
-
-
-def config_for_agent(config, agent, given: frozenset[str] = frozenset()):
-    """``config`` (an :class:`~lbc.env.urban.EnvConfig`) changed as ``agent`` needs it, as ``lbc drive`` does:
-    the agent's sensors added (only them, where ``"sensors"`` is not in ``given``), its camera and who drives
-    the ego (SUMO for the autopilot). One clear error where ``given`` (the keyword arguments the user set)
-    asks for something else."""
-    sensors = tuple(getattr(agent, "sensors", ()))
-    ego_driver = getattr(agent, "ego_driver", "agent")
-    camera = getattr(agent, "camera_config", None)
-    name = getattr(agent, "name", type(agent).__name__)
-    if "ego_driver" in given and config.world.ego_driver != ego_driver:
-        raise LbcError(f"the {name} agent needs ego_driver={ego_driver!r}, not {config.world.ego_driver!r}; "
-                       "leave ego_driver out with agent=")
-    if camera is not None and "camera" in given and config.camera != camera:
-        raise LbcError(f"the {name} agent reads a {camera.width_px}x{camera.height_px} camera as its checkpoint "
-                       "records; leave camera out with agent=")
-    base = config.sensors if "sensors" in given else ()
-    return dataclasses.replace(config, sensors=tuple(dict.fromkeys((*base, *sensors))),
-                               camera=camera or config.camera,
-                               world=dataclasses.replace(config.world, ego_driver=ego_driver))
-
-
-def check_agent_fits(config, agent) -> None:
-    """One clear error where an env of ``config`` cannot give ``agent`` what it reads (sensors, camera, who
-    drives the ego, the BEV of its checkpoint)."""
-    name = getattr(agent, "name", type(agent).__name__)
-    missing = [s for s in getattr(agent, "sensors", ()) if s not in config.sensors]
-    if missing:
-        raise LbcError(f"the {name} agent reads sensors {', '.join(missing)}, which this env does not render; "
-                       f"make it with sensors including {', '.join(missing)}")
-    ego_driver = getattr(agent, "ego_driver", "agent")
-    if config.world.ego_driver != ego_driver:
-        raise LbcError(f"the {name} agent needs an env made with ego_driver={ego_driver!r}, this one has "
-                       f"{config.world.ego_driver!r}")
-    camera = getattr(agent, "camera_config", None)
-    if camera is not None and "rgb" in getattr(agent, "sensors", ()) and config.camera != camera:
-        raise LbcError(f"the {name} agent reads the {camera.width_px}x{camera.height_px} camera its checkpoint "
-                       f"records; this env renders {config.camera.width_px}x{config.camera.height_px}: make it with "
-                       "camera=agent.camera_config")
-    if getattr(agent, "profile", None) is not None and "bev" in getattr(agent, "sensors", ()) \
-            and config.bev != BevConfig():
-        raise LbcError(f"the {name} agent reads lbc's default BEV (BevConfig()); this env renders {config.bev}")
-
-
-class AgentDriver(gym.Wrapper):
-    """An agent drives inside the env: ``step(action)`` ignores ``action`` and applies ``agent.act(obs)`` to the
-    observation the env returned last (``reset()`` resets the agent after the env, as ``lbc drive`` does, so an
-    episode is the one ``lbc drive`` drives, bit for bit). ``info["agent_control"]`` is the agent's
-    ``[steer, throttle, brake]``.
-
-    ``agent``: an object with ``reset()`` and ``act(obs)`` (optionally ``sensors``, ``ego_driver``,
-    ``camera_config`` as :class:`lbc.agents.base.Agent` has them), or a name / checkpoint path that
-    :func:`load_agent` builds (lbc.agents is imported then, not before). The env must give the agent what it
-    reads (:func:`check_agent_fits`); ``gymnasium.make("lbc/UrbanDrive-v0", agent=...)`` makes it so.
-    Wrap the env itself (an :class:`RLReady` goes outside this wrapper, never inside).
-    """
-
-    def __init__(self, env: gym.Env, agent: Any, checkpoint: Path | str | None = None):
-        super().__init__(env)
-        if env.observation_space != env.unwrapped.observation_space:
-            raise LbcError("AgentDriver must wrap the env's own observations: put RLReady outside it")
-        self.agent = load_agent(agent, checkpoint)
-        check_agent_fits(env.unwrapped.config, self.agent)
-        self._obs: dict[str, Any] | None = None
-
-    def reset(self, **kwargs):
-        obs, info = self.env.reset(**kwargs)
-        self.agent.reset()
-        self._obs = obs
-        return obs, info
-
-    def step(self, action=None):
-        if self._obs is None:
-            raise LbcError("reset() the env before step()")
-        control = self.agent.act(self._obs)
-        obs, reward, terminated, truncated, info = self.env.step(control)
-        info["agent_control"] = np.asarray(control, np.float64).tolist()
-        self._obs = obs
-        return obs, reward, terminated, truncated, info

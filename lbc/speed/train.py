@@ -1,4 +1,4 @@
-"""Training throughput: samples/s of each stage's optimisation step with its real data loader,
+"""Training throughput (``lbc speed train``): samples/s of each stage's optimisation step with its real data loader,
 the loader's own frames/s, and the views/s at which the camera stages' teacher labels their frames before
 training, on a collected dataset."""
 
@@ -10,11 +10,12 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from lbc.agents.checkpoints import build_net
 from lbc.data.dataset import DrivingFrames, load_episodes
 from lbc.profiles import Profile
 from lbc.train import common
-from lbc.train.common import (build_net, epoch_batches, make_loader, optimisation_step, pick_device, to_device,
-                              to_train_layout, training_autocast)
+from lbc.train.common import (epoch_batches, make_loader, optimisation_step, pick_device, to_device, to_train_layout,
+                              training_autocast)
 from lbc.train.distill import CameraLoss
 from lbc.train.privileged import privileged_loss
 from lbc.train.teacher_labels import label_frames

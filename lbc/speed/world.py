@@ -1,4 +1,4 @@
-"""World speed: steps/s for traffic levels x sensor sets, beside the raw libsumo step, one core."""
+"""World speed (``lbc speed world``): steps/s for traffic levels x sensor sets beside the raw libsumo step, one core."""
 
 from __future__ import annotations
 
@@ -8,8 +8,8 @@ import cv2
 import libsumo
 from tqdm import tqdm
 
-from lbc.sensors.bev import BevRenderer
 from lbc.errors import choose
+from lbc.sensors.bev import BevRenderer
 from lbc.sensors.camera import CameraConfig, CameraRenderer
 from lbc.sim.traffic import TrafficConfig
 from lbc.sim.world import EGO_ID, World, WorldConfig
@@ -27,7 +27,7 @@ def run_world_benchmark(town: str = "town01", steps: int = 300, seed: int = 0,
     records = []
     sensor_sets = tuple(choose("sensor set", s, tuple(SENSOR_SETS)) for s in sensor_sets)
     combos = [(t, s) for t in traffic_levels for s in sensor_sets]
-    for traffic, sensors in tqdm(combos, disable=not progress, desc="bench world"):
+    for traffic, sensors in tqdm(combos, disable=not progress, desc="speed world"):
         world = World(WorldConfig(town=town, traffic=TrafficConfig(traffic), ego_driver="autopilot"))
         bev = BevRenderer(world.roadmap) if "bev" in SENSOR_SETS[sensors] else None
         cam = CameraRenderer(world.roadmap, camera) if "rgb" in SENSOR_SETS[sensors] else None

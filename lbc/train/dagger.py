@@ -16,17 +16,17 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from lbc.agents.checkpoints import build_net, load_init, model_payload, save_checkpoint
 from lbc.agents.learned import CameraAgent, PrivilegedAgent
 from lbc.data.collect import episode_seed
 from lbc.data.dataset import DrivingFrames, episode_dirs, flagged_frame_weights, load_episodes, split_by_episode
 from lbc.data.episodes import Episode, EpisodeWriter, remove_partial_episodes
-from lbc.errors import LbcError
+from lbc.errors import LbcError, choose
 from lbc.profiles import Profile
 from lbc.sensors.weather import TRAIN_WEATHERS
 from lbc.sim.traffic import TrafficConfig
-from lbc.train.common import (build_net, fit, load_init, model_payload, pick_device, prepare_out, save_checkpoint,
-                              seed_everything, tensorboard)
-from lbc.train.distill import CameraLoss, load_teacher
+from lbc.train.common import fit, pick_device, prepare_out, seed_everything, tensorboard
+from lbc.train.distill import BRANCH_MODES, CameraLoss, load_teacher
 from lbc.train.privileged import mean_loss
 from lbc.train.teacher_labels import LABELS_FILE, label_frames, labels_key, load_labels, save_labels
 
@@ -37,62 +37,82 @@ def student_share(iteration: int) -> float:
     return 0.5 + 0.5 * (1.0 - 0.95 ** iteration)
 
 
+class MixedPolicy:
+    """The DAgger policy of one episode: the student and the teacher both act on every frame; the student's control
+    is applied with probability ``p`` (drawn from ``rng``), the teacher's otherwise."""
+
+    ego_driver = "agent"
+
+    def __init__(self, student: CameraAgent, teacher: PrivilegedAgent, p: float,
+                 rng: np.random.Generator | None = None):
+        self.student, self.teacher, self.p, self.rng = student, teacher, p, rng
+        self.sensors = tuple(dict.fromkeys((*getattr(teacher, "sensors", ()), *getattr(student, "sensors", ()))))
+        self.camera_config = getattr(student, "camera_config", None)
+        self.student_steps = 0
+
+    def reset(self) -> None:
+        self.student.reset()
+        self.teacher.reset()
+
+    def act(self, obs: dict) -> np.ndarray:
+        a_student, a_teacher = self.student.act(obs), self.teacher.act(obs)
+        by_student = bool(self.rng.random() < self.p)
+        self.student_steps += by_student
+        return a_student if by_student else a_teacher
+
+
 def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, buffer: Path, iteration: int,
             town: str, seed: int, progress: bool) -> dict:
     """Drive ``frames_per_iteration`` frames with the mixed policy (each frame's applied control is the student's
     with probability ``student_share``, the teacher's otherwise); write them as buffer episodes."""
     from tqdm import tqdm
 
-    from lbc.env.urban import EnvConfig, UrbanDriveEnv
+    from lbc.env.episode import env_config_for, run_episode
+    from lbc.env.urban import SENSORS, UrbanDriveEnv
     from lbc.sim.routes import OFF_ROUTE_M, random_route
     from lbc.sim.world import WorldConfig
 
     cfg = profile.dagger
     p = student_share(iteration)
-    env = UrbanDriveEnv(EnvConfig(world=WorldConfig(town=town, traffic=TrafficConfig(cfg.traffic)),
-                                  sensors=("bev", "rgb"), camera=profile.camera))
+    policy = MixedPolicy(student, teacher, p)
+    env = UrbanDriveEnv(env_config_for(policy, world=WorldConfig(town=town, traffic=TrafficConfig(cfg.traffic)),
+                                       sensors=SENSORS, camera=profile.camera))
     ep_root = buffer / "episodes"
-    frames, collisions, off_route, k, student_steps = 0, 0, 0, 0, 0
+    frames, collisions, off_route, k = 0, 0, 0, 0
     bar = tqdm(total=cfg.frames_per_iteration, disable=not progress, desc=f"dagger rollout {iteration + 1}")
     try:
         while frames < cfg.frames_per_iteration:
             s = episode_seed(seed + 7919 * (iteration + 1), k)
-            rng = np.random.default_rng(s)
+            policy.rng = rng = np.random.default_rng(s)  # the route, then each frame's draw of who drives
             weather = TRAIN_WEATHERS[k % len(TRAIN_WEATHERS)]
             route = random_route(env.world.roadmap, rng, profile.collect.min_route_m, profile.collect.max_route_m)
-            obs, info = env.reset(seed=s, options={"route": route, "weather": weather})
-            student.reset()
-            teacher.reset()
-            writer = EpisodeWriter(ep_root, f"ep_{iteration:03d}_{k:03d}",
-                                   {"kind": "dagger", "iteration": iteration, "seed": s, "weather": weather,
-                                    "town": info["town"], "student_share": p, "route_edges": list(route.edges)})
-            end = "timeout"
-            while True:
-                a_student, a_teacher = student.act(obs), teacher.act(obs)
-                by_student = bool(rng.random() < p)
-                student_steps += by_student
-                action = a_student if by_student else a_teacher
-                pending = obs
-                obs, _, terminated, truncated, info = env.step(action)
-                writer.add(pose=pending["pose"], speed_mps=float(pending["speed_mps"][0]),
-                           command=pending["command"], control=action, time_s=info["time_s"] - 0.1,
-                           bev=pending["bev"], rgb=pending["rgb"])
+            writer = None
+
+            def record(step, s=s, k=k, weather=weather, route=route) -> str | None:
+                nonlocal writer
+                if writer is None:
+                    writer = EpisodeWriter(ep_root, f"ep_{iteration:03d}_{k:03d}",
+                                           {"kind": "dagger", "iteration": iteration, "seed": s, "weather": weather,
+                                            "town": step.episode.reset_info["town"], "student_share": p,
+                                            "route_edges": list(route.edges)})
+                writer.add_step(step)
                 bar.update(1)
+                info = step.info
                 if info["collisions"]:
                     writer.drop_last(cfg.drop_before_collision)
-                    collisions += 1
-                    end = "collision"
-                    break
+                    return "collision"
                 if info["off_route_m"] > OFF_ROUTE_M:  # a wrong way: the route's commands no longer apply
-                    off_route += 1
-                    end = "off_route"
-                    break
-                if terminated or truncated or frames + len(writer) >= cfg.frames_per_iteration:
-                    end = "arrived" if info["arrived"] else "timeout"
-                    break
+                    return "off_route"
+                if step.terminated or step.truncated or frames + len(writer) >= cfg.frames_per_iteration:
+                    return "arrived" if info["arrived"] else "timeout"
+                return None
+
+            episode = run_episode(env, policy, seed=s, options={"route": route, "weather": weather}, on_step=record)
+            collisions += episode.reason == "collision"
+            off_route += episode.reason == "off_route"
             n = len(writer)
             if n:
-                writer.finish({"end": end, "route_completion": info["route_completion"]})
+                writer.finish({"end": episode.reason, "route_completion": episode.info["route_completion"]})
             else:
                 writer.abort()
             frames += n
@@ -101,7 +121,7 @@ def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, bu
         bar.close()
         env.close()
     return {"iteration": iteration, "frames": frames, "episodes": k, "collisions": collisions, "off_route": off_route,
-            "student_share": p, "student_steps": student_steps}
+            "student_share": p, "student_steps": policy.student_steps}
 
 
 def bound_buffer(buffer: Path, max_frames: int) -> int:
@@ -143,12 +163,15 @@ class LossTable:
 
 
 def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path, init: Path, town: str = "town01",
-                 seed: int = 0, workers: int = 1, progress: bool = True) -> dict:
-    """Run (or resume) all DAgger iterations; writes ``out/model.pt`` after each."""
+                 branches: str = "all", seed: int = 0, workers: int = 1, progress: bool = True) -> dict:
+    """Run (or resume) all DAgger iterations; writes ``out/model.pt`` after each. ``branches``: the teacher's labels
+    supervise all command branches (white-box, the paper's LBC) or only the commanded one (the ablation's
+    "+on-policy" row)."""
     cfg = profile.dagger
     train_cfg = profile.distill
+    branches = choose("branch mode", branches, BRANCH_MODES)
     config = {"stage": "dagger", "profile": profile.to_dict(), "data": str(data), "teacher": str(teacher_path),
-              "init": str(init), "town": town, "seed": seed}
+              "init": str(init), "town": town, "branches": branches, "seed": seed}
     out = Path(out)
     resume = prepare_out(out, config)
     seed_everything(seed)
@@ -192,7 +215,7 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
                                                    workers=workers, progress=progress)
         if it == start_it and computed:  # the expert's labels, for a resume (a buffer episode redone keeps its name)
             save_labels(out / LABELS_FILE, {ep.path.name: labels[ep.path.name] for ep in expert}, key)
-        loss_fn = CameraLoss(profile, teacher_net, "all", train_cfg.speed_dropout)
+        loss_fn = CameraLoss(profile, teacher_net, branches, train_cfg.speed_dropout)
         weights = losses.weights(episodes, pairs)
         frame_weights = flagged_frame_weights(ds, train_cfg)  # the profile's frame weights, times the loss's
         if frame_weights is not None:

@@ -9,16 +9,16 @@ from pathlib import Path
 
 import torch
 
+from lbc.agents.checkpoints import (build_net, load_checkpoint, load_init, model_payload, net_from_checkpoint,
+                                    save_checkpoint)
 from lbc.agents.models import select_branch
 from lbc.agents.projection import GroundProjection, crop_norm_to_ego, ego_to_crop_norm
 from lbc.data.dataset import DrivingFrames, flagged_frame_weights, load_episodes, split_by_episode
 from lbc.errors import LbcError, choose
 from lbc.profiles import Profile
-from lbc.train.common import (build_net, fit, load_checkpoint, load_init, model_payload, net_from_checkpoint,
-                              pick_device, prepare_out, save_checkpoint, seed_everything, tensorboard,
-                              to_train_layout)
-from lbc.train.privileged import mean_loss
+from lbc.train.common import fit, pick_device, prepare_out, seed_everything, tensorboard, to_train_layout
 from lbc.train.losses import waypoint_l1
+from lbc.train.privileged import mean_loss
 from lbc.train.teacher_labels import LABELS_FILE, label_frames, labels_key, load_labels, save_labels
 
 BRANCH_MODES = ("all", "taken")

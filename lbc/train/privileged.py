@@ -11,12 +11,13 @@ from pathlib import Path
 
 import torch
 
+from lbc.agents.checkpoints import build_net, model_payload, save_checkpoint
 from lbc.agents.models import select_branch
 from lbc.agents.projection import ego_to_crop_norm
 from lbc.data.dataset import DrivingFrames, flagged_frame_weights, load_episodes, split_by_episode
 from lbc.profiles import Profile
-from lbc.train.common import (build_net, epoch_batches, fit, make_loader, model_payload, pick_device, prepare_out,
-                              save_checkpoint, seed_everything, tensorboard, to_device)
+from lbc.train.common import (epoch_batches, fit, make_loader, pick_device, prepare_out, seed_everything, tensorboard,
+                              to_device)
 from lbc.train.losses import waypoint_l1
 
 

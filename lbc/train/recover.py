@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from lbc.agents.checkpoints import build_net, load_init, model_payload, save_checkpoint
 from lbc.agents.control import N_WAYPOINTS
 from lbc.agents.learned import PrivilegedAgent
 from lbc.data.collect import episode_seed
@@ -35,8 +36,7 @@ from lbc.profiles import Profile
 from lbc.sensors.weather import TRAIN_WEATHERS
 from lbc.sim.routes import OFF_ROUTE_M
 from lbc.sim.traffic import TrafficConfig
-from lbc.train.common import (build_net, fit, group_share_weights, load_init, model_payload, pick_device,
-                              prepare_out, save_checkpoint, seed_everything, tensorboard)
+from lbc.train.common import fit, group_share_weights, pick_device, prepare_out, seed_everything, tensorboard
 from lbc.train.dagger import bound_buffer
 from lbc.train.privileged import mean_loss, privileged_loss
 
@@ -95,82 +95,108 @@ def _agent(checkpoint: str) -> PrivilegedAgent:
     return _AGENTS[key]
 
 
+class TakeTurns:
+    """The recovery policy of one episode: the agent drives for ``agent_s`` (drawn from ``rng``), then SUMO's
+    autopilot takes the wheel for ``takeover_s``, and so on. Each ``act`` says who drove its step
+    (``by_expert``) and, for an agent-driven step, the frame's route label (:func:`route_label`, or None)."""
+
+    ego_driver = "agent"  # the env starts with the agent driving; ``act`` hands the wheel over
+
+    def __init__(self, agent: PrivilegedAgent, env, rng: np.random.Generator):
+        cfg = agent.profile.recover
+        self.agent, self.env, self.rng, self.cfg = agent, env, rng, cfg
+        self.sensors, self.camera_config = agent.sensors, agent.camera_config
+        self.takeover_steps = int(round(cfg.takeover_s / CONTROL_DT_S))
+        self.countdown, self.takeovers, self.by_expert, self.label = 0, 0, False, None
+
+    def reset(self) -> None:
+        self.agent.reset()
+        self.countdown = int(self.rng.uniform(*self.cfg.agent_s) / CONTROL_DT_S)
+
+    def act(self, obs: dict) -> np.ndarray:
+        world = self.env.world
+        if self.countdown <= 0:
+            if world.ego_driver == "agent":
+                world.set_ego_driver("autopilot")
+                self.countdown, self.takeovers = self.takeover_steps, self.takeovers + 1
+            else:
+                world.set_ego_driver("agent")
+                self.agent.reset()  # the PID windows saw the autopilot's states, not its own commands
+                self.countdown = int(self.rng.uniform(*self.cfg.agent_s) / CONTROL_DT_S)
+        self.countdown -= 1
+        self.by_expert = world.ego_driver == "autopilot"
+        action = self.agent.act(obs)
+        self.label = None if self.by_expert else route_label(world.route, world.tracker.s_m, tuple(obs["pose"]),
+                                                             self.agent.waypoints_ego, world.cfg.vehicle.length_m)
+        return action
+
+
 def record_recovery_episode(job: RecoveryJob) -> dict:
     """Drive one random route, the agent and the autopilot taking turns; write it if any frame is labelled."""
-    from lbc.env.urban import EnvConfig, UrbanDriveEnv
+    from lbc.env.episode import env_config_for, run_episode
+    from lbc.env.urban import SENSORS, UrbanDriveEnv
     from lbc.sim.routes import random_route
     from lbc.sim.world import WorldConfig
 
     torch.set_num_threads(1)  # one core per worker
     agent = _agent(job.checkpoint)
     profile, cfg = agent.profile, agent.profile.recover
-    env = UrbanDriveEnv(EnvConfig(world=WorldConfig(town=job.town, traffic=TrafficConfig(cfg.traffic)),
-                                  sensors=("bev", "rgb"), camera=profile.camera))
+    env = UrbanDriveEnv(env_config_for(agent, world=WorldConfig(town=job.town, traffic=TrafficConfig(cfg.traffic)),
+                                       sensors=SENSORS, camera=profile.camera))
     world, rng = env.world, np.random.default_rng(job.seed)
-    takeover_steps = int(round(cfg.takeover_s / CONTROL_DT_S))
     writer = None
     try:
         route = random_route(world.roadmap, rng, profile.collect.min_route_m, profile.collect.max_route_m)
-        obs, info = env.reset(seed=job.seed, options={"route": route, "weather": job.weather})
-        agent.reset()
-        writer = EpisodeWriter(Path(job.episodes_dir), job.name,
-                               {"kind": "recover", "iteration": job.iteration, "seed": job.seed, "weather": job.weather,
-                                "town": info["town"], "route_edges": list(route.edges)})
+        policy = TakeTurns(agent, env, rng)
         expert_steps: list[bool] = []
-        countdown = int(rng.uniform(*cfg.agent_s) / CONTROL_DT_S)
-        best_s, best_step, end, takeovers = 0.0, 0, "max_frames", 0
         has_label: list[bool] = []  # agent-driven frames with a route label
-        while True:
-            if countdown <= 0:
-                if world.ego_driver == "agent":
-                    world.set_ego_driver("autopilot")
-                    countdown, takeovers = takeover_steps, takeovers + 1
-                else:
-                    world.set_ego_driver("agent")
-                    agent.reset()  # the PID windows saw the autopilot's states, not its own commands
-                    countdown = int(rng.uniform(*cfg.agent_s) / CONTROL_DT_S)
-            countdown -= 1
-            by_expert = world.ego_driver == "autopilot"
-            action = agent.act(obs)
-            label = None if by_expert else route_label(world.route, world.tracker.s_m, tuple(obs["pose"]),
-                                                       agent.waypoints_ego, world.cfg.vehicle.length_m)
-            pending = obs
-            obs, _, terminated, truncated, info = env.step(action)
-            writer.add(pose=pending["pose"], speed_mps=float(pending["speed_mps"][0]), command=pending["command"],
-                       control=info["applied_control"], time_s=info["time_s"] - CONTROL_DT_S, bev=pending["bev"],
-                       rgb=pending["rgb"], expert=by_expert,
-                       labels=label if label is not None else np.full((N_WAYPOINTS, 2), np.nan, np.float32))
+        best_s, best_step = 0.0, 0
+
+        def record(step) -> str | None:
+            nonlocal writer, best_s, best_step
+            if writer is None:
+                writer = EpisodeWriter(Path(job.episodes_dir), job.name,
+                                       {"kind": "recover", "iteration": job.iteration, "seed": job.seed,
+                                        "weather": job.weather, "town": step.episode.reset_info["town"],
+                                        "route_edges": list(route.edges)})
+            label = policy.label
+            writer.add_step(step, expert=policy.by_expert, labels=label if label is not None else
+                            np.full((N_WAYPOINTS, 2), np.nan, np.float32))
             has_label.append(label is not None)
-            expert_steps.append(by_expert)
-            n_steps = len(expert_steps)
+            expert_steps.append(policy.by_expert)
+            n_steps, info = len(expert_steps), step.info
             s_m = world.tracker.s_m
             if s_m > best_s + 1.0:
                 best_s, best_step = s_m, n_steps
             if info["collisions"]:
                 writer.drop_last(DROP_BEFORE_COLLISION)
                 del expert_steps[-DROP_BEFORE_COLLISION:], has_label[-DROP_BEFORE_COLLISION:]
-                end = "collision"
-            elif info["ego_lost"]:
-                end = "ego_lost"
-            elif terminated and info["arrived"]:
-                end = "arrived"
-            elif info["off_route_m"] > OFF_ROUTE_M:
-                end = "off_route"
-            elif (n_steps - best_step) * CONTROL_DT_S > NO_PROGRESS_S:
-                end = "no_progress"
-            elif not (truncated or n_steps >= profile.collect.max_frames):
-                continue
-            break
+                return "collision"
+            if info["ego_lost"]:
+                return "ego_lost"
+            if step.terminated and info["arrived"]:
+                return "arrived"
+            if info["off_route_m"] > OFF_ROUTE_M:
+                return "off_route"
+            if (n_steps - best_step) * CONTROL_DT_S > NO_PROGRESS_S:
+                return "no_progress"
+            if step.truncated or n_steps >= profile.collect.max_frames:
+                return "max_frames"
+            return None
+
+        episode = run_episode(env, policy, seed=job.seed, options={"route": route, "weather": job.weather},
+                              on_step=record)
+        end = episode.reason or "max_frames"  # the env ended it otherwise (terminated without arriving)
         e = np.asarray(expert_steps, bool)
         n_expert = int(full_expert_future(e, np.arange(max(len(e) - FUTURE_FRAMES, 0))).sum())
         route_labels = int(np.sum(has_label[:max(len(e) - FUTURE_FRAMES, 0)]))  # the dataset's frame range
         n = n_expert + route_labels
         if n:
             writer.finish({"end": end, "labelled_frames": n, "expert_labelled": n_expert, "route_labelled": route_labels,
-                           "route_completion": info["route_completion"]})
+                           "route_completion": episode.info["route_completion"]})
         else:
             writer.abort()
-        return {"labelled_frames": n, "end": end, "takeovers": takeovers}
+        return {"labelled_frames": n, "end": end, "takeovers": policy.takeovers}
     except BaseException:
         if writer is not None:
             writer.abort()

@@ -21,7 +21,8 @@ import numpy as np
 import torch
 from torch.utils.data import DataLoader, Dataset
 
-from lbc.data.dataset import side_view_transform, view_bev_input
+from lbc.agents.net_inputs import view_bev_input
+from lbc.data.dataset import side_view_transform
 from lbc.data.episodes import Episode
 from lbc.fileio import atomic_path
 from lbc.profiles import Profile
@@ -30,7 +31,7 @@ from lbc.train.common import to_device
 OWN_VIEW, SIDE_VIEW = 0, 1
 LABEL_BATCH = 128
 LABELS_FILE = "teacher_labels.npz"
-LABELS_FORMAT = 1  # raise when the teacher's input (lbc.data.dataset.view_bev_input) changes
+LABELS_FORMAT = 1  # raise when the teacher's input (lbc.agents.net_inputs.view_bev_input) changes
 _KEY = "__key__"
 
 

@@ -5,11 +5,11 @@ import numpy as np
 import pytest
 
 from lbc.agents.control import (CAMERA_CONTROLLER, PRIVILEGED_CONTROLLER, WAYPOINT_GAP_S, ControllerConfig, PIDGains,
-                                WaypointController, controller_from_dict, controller_to_dict,
-                                fit_circle_through_origin, parse_controller_overrides, target_speed_mps,
-                                with_overrides)
+                                WaypointController, controller_to_dict, fit_circle_through_origin,
+                                target_speed_mps)
 from lbc.errors import LbcError
 from lbc.geometry import world_to_ego
+from lbc.overrides import apply_overrides, parse_set_items
 from lbc.sim.ego import Control, VehicleModel, step_bicycle
 from lbc.sim.routes import Command
 
@@ -61,10 +61,10 @@ def test_creep_sets_off_after_standing_and_only_for_its_time():
     assert ControllerConfig().creep_after_s == PRIVILEGED_CONTROLLER.creep_after_s == 0.0
     assert CAMERA_CONTROLLER.creep_after_s > 38.0  # the built-in towns' longest red
     stand = _straight(0.1)  # target 0.2 m/s: under the brake threshold
-    plain = WaypointController(with_overrides(CAMERA_CONTROLLER, {"creep_after_s": 0.0}))
+    plain = WaypointController(dataclasses.replace(CAMERA_CONTROLLER, creep_after_s=0.0))
     assert all(plain.step(stand, Command.FOLLOW, 0.0).brake == 1.0 for _ in range(2000))
     assert plain.creep_start_steps == []
-    cfg = with_overrides(CAMERA_CONTROLLER, {"creep_after_s": 3.0, "creep_for_s": 1.0, "creep_mps": 2.0})
+    cfg = dataclasses.replace(CAMERA_CONTROLLER, creep_after_s=3.0, creep_for_s=1.0, creep_mps=2.0)
     ctl = WaypointController(cfg)
     throttle = [ctl.step(stand, Command.FOLLOW, 0.0).throttle > 0.0 for _ in range(80)]
     # 30 steps (3 s at 10 Hz) standing, the 30th starts a 10-step creep; standing on, another 30 steps later
@@ -81,7 +81,7 @@ def test_turn_speed_limit_holds_only_turn_commands_and_is_off_by_default():
     going faster); FOLLOW / STRAIGHT and the default controllers (0 = off) are untouched."""
     assert ControllerConfig().turn_max_mps == PRIVILEGED_CONTROLLER.turn_max_mps == 0.0
     fast = _straight(8.0)  # waypoints asking for 8 m/s
-    limited = with_overrides(CAMERA_CONTROLLER, {"turn_max_mps": 4.0})
+    limited = dataclasses.replace(CAMERA_CONTROLLER, turn_max_mps=4.0)
     for command in (Command.LEFT, Command.RIGHT):
         free = WaypointController(CAMERA_CONTROLLER).step(fast, command, speed_mps=3.7)
         held = WaypointController(limited).step(fast, command, speed_mps=3.7)
@@ -92,31 +92,34 @@ def test_turn_speed_limit_holds_only_turn_commands_and_is_off_by_default():
         assert WaypointController(limited).step(fast, command, 6.0) == WaypointController(CAMERA_CONTROLLER).step(
             fast, command, 6.0)
     with pytest.raises(LbcError, match="turn_max_mps must be >= 0"):
-        with_overrides(CAMERA_CONTROLLER, {"turn_max_mps": -1.0})
+        dataclasses.replace(CAMERA_CONTROLLER, turn_max_mps=-1.0)
 
 
 def test_a_creep_slower_than_the_brake_threshold_is_refused():
     with pytest.raises(LbcError, match=r"creep_mps \(0.5\) must exceed brake_below_mps \(1.0\)"):
-        with_overrides(CAMERA_CONTROLLER, parse_controller_overrides(["creep_after_s=30", "creep_mps=0.5"]))
+        overridden(*["creep_after_s=30", "creep_mps=0.5"])
     with pytest.raises(LbcError, match="controller creep times must be >= 0 s"):
-        with_overrides(CAMERA_CONTROLLER, {"creep_for_s": -1.0})
+        dataclasses.replace(CAMERA_CONTROLLER, creep_for_s=-1.0)
 
 
-def test_controller_config_round_trips_through_json():
+def overridden(*items: str) -> ControllerConfig:
+    """The camera controller with ``--set controller.KEY=VALUE`` items (given without the prefix)."""
+    return apply_overrides(CAMERA_CONTROLLER, parse_set_items(items), "controller.")
+
+
+def test_controller_config_records_as_json():
     import json
 
     d = json.loads(json.dumps(controller_to_dict(CAMERA_CONTROLLER)))
-    assert controller_from_dict(d) == CAMERA_CONTROLLER
+    assert d["lateral"]["2"] == {"kp": 1.0, "ki": 0.1, "kd": 0.0} and d["waypoint_index"]["1"] == 4
 
 
 def test_controller_overrides_replace_single_fields():
-    overrides = parse_controller_overrides(["brake_below_mps=0.5", " speed_window = 12", "steer_input=angle"])
-    assert overrides == {"brake_below_mps": 0.5, "speed_window": 12, "steer_input": "angle"}
-    cfg = with_overrides(CAMERA_CONTROLLER, overrides)
+    cfg = overridden("brake_below_mps=0.5", " speed_window = 12", "steer_input=angle")
     assert (cfg.brake_below_mps, cfg.speed_window, cfg.steer_input) == (0.5, 12, "angle")
     assert dataclasses.replace(cfg, brake_below_mps=CAMERA_CONTROLLER.brake_below_mps, speed_window=30,
                                steer_input="pure_pursuit") == CAMERA_CONTROLLER
-    assert with_overrides(CAMERA_CONTROLLER, {}) is CAMERA_CONTROLLER
+    assert apply_overrides(CAMERA_CONTROLLER, {}) is CAMERA_CONTROLLER
     # a standing car asking 0.8 m/s brakes below the camera default (1 m/s) and sets off below 0.5 m/s
     slow = _straight(0.8)
     assert WaypointController(CAMERA_CONTROLLER).step(slow, Command.FOLLOW, 0.0).brake == 1.0
@@ -125,9 +128,7 @@ def test_controller_overrides_replace_single_fields():
 
 
 def test_controller_overrides_replace_per_command_entries():
-    overrides = parse_controller_overrides(["lateral.2.kp=0.8", "waypoint_index.2=2", "speed.ki=0.2"])
-    assert overrides == {"lateral.2.kp": 0.8, "waypoint_index.2": 2, "speed.ki": 0.2}
-    cfg = with_overrides(CAMERA_CONTROLLER, overrides)
+    cfg = overridden("lateral.2.kp=0.8", "waypoint_index.2=2", "speed.ki=0.2")
     assert cfg.lateral[2] == dataclasses.replace(CAMERA_CONTROLLER.lateral[2], kp=0.8)
     assert cfg.waypoint_index == {**CAMERA_CONTROLLER.waypoint_index, 2: 2}
     assert cfg.speed == dataclasses.replace(CAMERA_CONTROLLER.speed, ki=0.2)
@@ -143,28 +144,29 @@ def test_controller_overrides_replace_per_command_entries():
 
 
 @pytest.mark.parametrize("items, message", [
-    (["brake_below_mps"], "--controller takes KEY=VALUE (e.g. brake_below_mps=0.5), got 'brake_below_mps'"),
-    (["brake=1"], "unknown controller field 'brake'; valid: brake_below_mps, lateral_window"),
-    (["brake_below_mps=fast"], "--controller brake_below_mps takes a number, got 'fast'"),
-    (["speed_window=2.5"], "--controller speed_window takes an integer, got '2.5'"),
-    (["lateral.5.kp=1"], "unknown controller field 'lateral.5.kp'; valid: brake_below_mps"),
-    (["lateral.2.kq=1"], "unknown controller field 'lateral.2.kq'"),
-    (["waypoint_index.2=2.5"], "--controller waypoint_index.2 takes an integer, got '2.5'"),
-    (["lateral.2.kp=big"], "--controller lateral.2.kp takes a number, got 'big'"),
+    (["brake_below_mps"], "--set wants KEY=VALUE (e.g. distill.lr=5e-4), got 'brake_below_mps'"),
+    (["brake=1"], "unknown --set key 'controller.brake'; valid keys: controller.waypoint_index.1, "),
+    (["brake_below_mps=fast"], "--set controller.brake_below_mps wants a number, got 'fast'"),
+    (["speed_window=2.5"], "--set controller.speed_window wants an integer, got '2.5'"),
+    (["lateral.5.kp=1"], "--set key 'controller.lateral.5.kp' needs one of the entries [1, 2, 3, 4] after "
+                         "'controller.lateral'"),
+    (["lateral.2.kq=1"], "unknown --set key 'controller.lateral.2.kq'; valid keys: controller.lateral.2.kp, "),
+    (["waypoint_index.2=2.5"], "--set controller.waypoint_index.2 wants an integer, got '2.5'"),
+    (["lateral.2.kp=big"], "--set controller.lateral.2.kp wants a number, got 'big'"),
 ])
 def test_bad_controller_overrides_are_one_clear_line(items, message):
     with pytest.raises(LbcError) as err:
-        parse_controller_overrides(items)
+        overridden(*items)
     assert str(err.value).startswith(message)
 
 
 def test_an_override_that_breaks_the_controller_is_refused():
     with pytest.raises(LbcError, match="controller windows must be >= 1 step"):
-        with_overrides(CAMERA_CONTROLLER, parse_controller_overrides(["lateral_window=0"]))
+        overridden(*["lateral_window=0"])
     with pytest.raises(LbcError, match="unknown controller steer input 'wheel'"):
-        with_overrides(CAMERA_CONTROLLER, parse_controller_overrides(["steer_input=wheel"]))
+        overridden(*["steer_input=wheel"])
     with pytest.raises(LbcError, match="controller waypoint_index entries must be waypoints 1 to 5"):
-        with_overrides(CAMERA_CONTROLLER, parse_controller_overrides(["waypoint_index.2=6"]))
+        overridden(*["waypoint_index.2=6"])
 
 
 def _circle_offset_m(pursuit_origin_m: float, radius_m: float, speed_mps: float = 4.0) -> float:

@@ -13,7 +13,8 @@ import pytest
 
 import lbc
 from lbc.env.urban import UrbanDriveEnv
-from lbc.env.wrappers import AGENT_NAMES, AgentDriver, RLReady
+from lbc.agents.gym_env import AgentDriver
+from lbc.env.wrappers import RLReady
 from lbc.errors import LbcError
 from lbc.sensors.bev import BevConfig
 
@@ -200,13 +201,6 @@ def test_agent_driver_checks_what_the_agent_reads():
         env.close()
 
 
-def test_agent_names_match_the_registry():
-    from lbc.agents.registry import AGENT_NAMES as REGISTRY_NAMES
-
-    assert AGENT_NAMES == REGISTRY_NAMES
-
-
-@pytest.mark.skipif(not TEACHER.is_file(), reason="checkpoints/cpu/teacher.pt not present")
 def test_teacher_checkpoint_drives_inside_the_env_as_lbc_drive_does(one_torch_thread):
     from lbc.agents.registry import make_agent
     from lbc.drive import drive

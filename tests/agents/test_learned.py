@@ -3,7 +3,8 @@ import torch
 
 from lbc.agents.learned import CameraAgent
 from lbc.agents.models import CameraNet
-from lbc.data.dataset import DrivingFrames, rgb_input
+from lbc.agents.net_inputs import rgb_input
+from lbc.data.dataset import DrivingFrames
 from lbc.data.episodes import Episode, EpisodeWriter
 from lbc.profiles import PROFILES
 

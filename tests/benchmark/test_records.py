@@ -2,9 +2,9 @@
 
 import pytest
 
-from lbc.bench.records import (FAILURE_REASONS, OFF_ROUTE_FAILURE_M, EpisodeRecord, append_record,
+from lbc.benchmark.records import (FAILURE_REASONS, OFF_ROUTE_FAILURE_M, EpisodeRecord, append_record,
                                no_progress_failure, read_records, resume_records)
-from lbc.bench.report_data import outcomes
+from lbc.benchmark.report_data import outcomes
 from lbc.errors import LbcError
 
 

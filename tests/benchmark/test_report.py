@@ -9,8 +9,8 @@ from pathlib import Path
 import cv2
 import pytest
 
-from lbc.bench.records import EpisodeRecord
-from lbc.bench.report import write_report
+from lbc.benchmark.records import EpisodeRecord
+from lbc.benchmark.report import write_report
 from lbc.errors import LbcError
 
 DIST_M = 500.0

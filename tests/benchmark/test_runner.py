@@ -11,9 +11,9 @@ import libsumo
 import numpy as np
 import pytest
 
-from lbc.bench.records import OFF_ROUTE_FAILURE_M, read_records
-from lbc.bench.runner import BenchmarkConfig, EpisodeRunner, plan, run_benchmark
-from lbc.bench.suites import load_routes
+from lbc.benchmark.records import OFF_ROUTE_FAILURE_M, read_records
+from lbc.benchmark.runner import BenchmarkConfig, EpisodeRunner, plan, run_benchmark
+from lbc.benchmark.suites import load_routes
 from lbc.errors import LbcError
 from lbc.sim.roadmap import load_roadmap
 from lbc.sim.towns import resolve_town

@@ -1,6 +1,6 @@
 import pytest
 
-from lbc.bench.suites import (ROUTES_PER_TASK, SUITES, generate_routes, get_tasks, get_weathers, length_band_m,
+from lbc.benchmark.suites import (ROUTES_PER_TASK, SUITES, generate_routes, get_tasks, get_weathers, length_band_m,
                               load_routes, route_from_entry, turns)
 from lbc.errors import LbcError
 from lbc.sim.roadmap import load_roadmap

@@ -2,9 +2,9 @@ import math
 
 import numpy as np
 
-from lbc.data.augment import (MAX_ROTATION_DEG, MAX_SHIFT_M, apply_affine, ego_transform, jitter_rgb,
-                              random_bev_transform, random_view, transform_bev)
+from lbc.data.augment import jitter_rgb, random_bev_transform, random_view
 from lbc.sensors.bev import VEHICLE, ego_to_bev_pixel
+from lbc.sensors.bev_affine import MAX_ROTATION_DEG, MAX_SHIFT_M, apply_affine, ego_transform, transform_bev
 
 
 def _blob(points_ego):

@@ -1,6 +1,5 @@
 """Expert collection on real SUMO (smoke profile): validity, resume after a kill, settings guard."""
 
-import dataclasses
 import json
 import math
 import signal
@@ -14,6 +13,7 @@ import pytest
 from lbc.data.collect import collect
 from lbc.data.dataset import load_episodes
 from lbc.errors import LbcError
+from lbc.overrides import apply_overrides, parse_set_items
 from lbc.profiles import get_profile
 
 SMOKE = get_profile("smoke")
@@ -71,22 +71,22 @@ def test_refuses_to_mix_settings(tmp_path):
 def test_side_views_are_drawn_from_the_profiles_range_and_it_is_recorded(tmp_path):
     """CollectConfig's side-view range: every view within it (and beyond the default +-5 deg, +-1 m somewhere),
     recorded in dataset.json; a folder of another range, or one that records none, is not resumed."""
-    wide = dataclasses.replace(SMOKE, collect=dataclasses.replace(SMOKE.collect, side_view_rotation_deg=20.0,
-                                                                 side_view_shift_m=3.0))
+    wide = apply_overrides(SMOKE, parse_set_items(["collect.side_view_rotation_deg=20",
+                                                   "collect.side_view_shift_m=3"]))  # as `--set` gives it
     collect(tmp_path / "wide", wide, episodes=1, progress=False)
     views = np.concatenate([ep["side_view"] for ep in load_episodes(tmp_path / "wide", wide)])
     assert np.abs(views[:, 0]).max() <= math.radians(20.0) and np.abs(views[:, 1]).max() <= 3.0
     assert np.abs(views[:, 0]).max() > math.radians(5.0) and np.abs(views[:, 1]).max() > 1.0
     manifest = json.loads((tmp_path / "wide" / "dataset.json").read_text())
-    assert manifest["side_view_range"] == {"rotation_deg": 20.0, "shift_m": 3.0}
-    with pytest.raises(LbcError, match="side_view_range"):
+    assert (manifest["collect"]["side_view_rotation_deg"], manifest["collect"]["side_view_shift_m"]) == (20.0, 3.0)
+    with pytest.raises(LbcError, match="collect:"):
         collect(tmp_path / "wide", SMOKE, episodes=2, progress=False)
     collect(tmp_path / "plain", SMOKE, episodes=1, progress=False)
     manifest = json.loads((tmp_path / "plain" / "dataset.json").read_text())
-    assert manifest["side_view_range"] == {"rotation_deg": 5.0, "shift_m": 1.0}
-    del manifest["side_view_range"]
+    assert (manifest["collect"]["side_view_rotation_deg"], manifest["collect"]["side_view_shift_m"]) == (5.0, 1.0)
+    del manifest["collect"]
     (tmp_path / "plain" / "dataset.json").write_text(json.dumps(manifest))
-    with pytest.raises(LbcError, match=r"side_view_range: not recorded there, \{'rotation_deg': 5.0"):
+    with pytest.raises(LbcError, match=r"collect: not recorded there, \{'max_frames': 60"):
         collect(tmp_path / "plain", SMOKE, episodes=2, progress=False)
 
 

@@ -6,7 +6,6 @@ import math
 import numpy as np
 import pytest
 
-from lbc.data.augment import apply_affine, ego_transform, transform_bev
 from lbc.data.dataset import DrivingFrames, future_waypoints
 from lbc.data.episodes import Episode, EpisodeWriter
 from lbc.data.side_views import view_pose, view_snapshot
@@ -14,6 +13,7 @@ from lbc.errors import LbcError
 from lbc.geometry import ego_to_world, world_to_ego
 from lbc.profiles import get_profile
 from lbc.sensors.bev import CROP_COLS, CROP_ROWS, BevRenderer, crop
+from lbc.sensors.bev_affine import apply_affine, ego_transform, transform_bev
 
 SMOKE = get_profile("smoke")
 

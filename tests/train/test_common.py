@@ -70,7 +70,7 @@ def test_prepare_out_starts_afresh_where_a_run_wrote_only_its_config(tmp_path):
 
 def test_an_init_checkpoint_of_another_net_is_one_clear_error(tmp_path):
     from lbc.profiles import PROFILES
-    from lbc.train.common import build_net, load_init, model_payload, save_checkpoint
+    from lbc.agents.checkpoints import build_net, load_init, model_payload, save_checkpoint
 
     smoke = PROFILES["smoke"]
     wider = dataclasses.replace(smoke, camera_net=dataclasses.replace(smoke.camera_net, width=16))
@@ -108,7 +108,7 @@ class _NoLog:
 def test_a_camera_checkpoint_keeps_the_camera_it_was_trained_with(tmp_path):
     from lbc.agents.learned import load_learned_agent
     from lbc.profiles import PROFILES
-    from lbc.train.common import build_net, load_init, model_payload, save_checkpoint
+    from lbc.agents.checkpoints import build_net, load_init, model_payload, save_checkpoint
 
     smoke = PROFILES["smoke"]
     pitched = dataclasses.replace(smoke, camera=dataclasses.replace(smoke.camera, pitch_deg=-10.0))
@@ -131,7 +131,7 @@ def test_a_camera_checkpoint_keeps_the_camera_it_was_trained_with(tmp_path):
 ])
 def test_a_checkpoint_whose_records_this_lbc_does_not_build_is_one_clear_error(tmp_path, record, change, message):
     from lbc.profiles import PROFILES
-    from lbc.train.common import build_net, load_checkpoint, model_payload, save_checkpoint
+    from lbc.agents.checkpoints import build_net, load_checkpoint, model_payload, save_checkpoint
 
     smoke = PROFILES["smoke"]
     payload = model_payload("camera", smoke, build_net("camera", smoke), "distill")

@@ -10,10 +10,10 @@ import numpy as np
 import pytest
 import torch
 
+from lbc.agents.checkpoints import load_checkpoint
 from lbc.data.collect import collect
 from lbc.errors import LbcError
 from lbc.profiles import get_profile
-from lbc.train.common import load_checkpoint
 from lbc.train.dagger import student_share, train_dagger
 from lbc.train.distill import train_camera
 from lbc.train.privileged import train_privileged
@@ -52,6 +52,17 @@ def test_every_stage_writes_model_and_config(chain):
     assert list((root / "dagger" / "buffer" / "episodes").glob("ep_000_*"))
 
 
+def test_dagger_on_the_taken_branch_trains_another_student_from_the_same_rollouts(chain, tmp_path):
+    root = chain["root"]
+    train_dagger(SMOKE, root / "data", tmp_path / "taken", teacher_path=root / "priv" / "model.pt",
+                 init=root / "distill" / "model.pt", town="town02", branches="taken", workers=0, progress=False)
+    assert json.loads((tmp_path / "taken" / "config.json").read_text())["branches"] == "taken"
+    assert json.loads((root / "dagger" / "config.json").read_text())["branches"] == "all"
+    taken = load_checkpoint(tmp_path / "taken" / "model.pt", "camera")["model"]
+    white_box = load_checkpoint(root / "dagger" / "model.pt", "camera")["model"]
+    assert any(not torch.equal(taken[k], white_box[k]) for k in taken)  # the loss saw other targets
+
+
 def test_dagger_reuses_the_teacher_labels_of_its_distillation(chain):
     from lbc.train.teacher_labels import LABELS_FILE, labels_key, load_labels
 
@@ -64,8 +75,8 @@ def test_dagger_reuses_the_teacher_labels_of_its_distillation(chain):
 
 
 def test_stages_train_channels_last_and_the_train_benchmark_times_them(chain):
-    """Training holds nets and image batches channels-last (TRAIN_MEMORY_FORMAT); ``lbc bench train`` times the same."""
-    from lbc.bench.train_speed import run_train_benchmark
+    """Training holds nets and image batches channels-last (TRAIN_MEMORY_FORMAT); ``lbc speed train`` times the same."""
+    from lbc.speed.train import run_train_benchmark
 
     for stage, kind in (("priv", "privileged"), ("distill", "camera"), ("dagger", "camera")):
         state = load_checkpoint(chain["root"] / stage / "model.pt", kind)["model"]
@@ -82,7 +93,7 @@ def test_stages_train_channels_last_and_the_train_benchmark_times_them(chain):
 def test_the_train_benchmark_times_every_stage_at_the_precision_asked(chain, capsys):
     from lbc.cli import main
 
-    assert main(["bench", "train", "--profile", "smoke", "--data", str(chain["data"]), "--batches", "2",
+    assert main(["speed", "train", "--profile", "smoke", "--data", str(chain["data"]), "--batches", "2",
                  "--precision", "bf16", "--json"]) == 0
     records = json.loads(capsys.readouterr().out)
     assert [r["precision"] for r in records] == ["bf16"] * 3 and all(r["samples_per_s"] > 0 for r in records)
@@ -306,7 +317,7 @@ def test_dagger_rollout_ends_an_episode_where_the_car_leaves_its_route(chain, tm
 
 def test_a_benchmark_drives_with_the_controller_it_was_told_and_records_it(chain, tmp_path):
     from lbc.agents.control import CAMERA_CONTROLLER
-    from lbc.bench.runner import BenchmarkConfig, EpisodeRunner, run_benchmark
+    from lbc.benchmark.runner import BenchmarkConfig, EpisodeRunner, run_benchmark
 
     ckpt = str(chain["root"] / "dagger" / "model.pt")
     cfg = BenchmarkConfig(suite="nocrash", town="town02", agent="camera", checkpoint=ckpt, tasks="empty", seeds=1,
@@ -327,8 +338,8 @@ def test_a_benchmark_drives_with_the_controller_it_was_told_and_records_it(chain
 
 def test_a_benchmark_records_when_the_controller_creeps(chain, tmp_path):
     """A student braked at every step (threshold 50 m/s) still sets off when its creep is due; the record says when."""
-    from lbc.bench.records import EPISODES_FILE, read_records
-    from lbc.bench.runner import BenchmarkConfig, run_benchmark
+    from lbc.benchmark.records import EPISODES_FILE, read_records
+    from lbc.benchmark.runner import BenchmarkConfig, run_benchmark
 
     ckpt = str(chain["root"] / "dagger" / "model.pt")
     cfg = BenchmarkConfig(suite="nocrash", town="town02", agent="camera", checkpoint=ckpt, tasks="empty", seeds=1,

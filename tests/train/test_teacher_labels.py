@@ -4,10 +4,11 @@ import numpy as np
 import pytest
 import torch
 
+from lbc.agents.checkpoints import build_net
 from lbc.data.collect import collect
 from lbc.data.dataset import DrivingFrames, load_episodes
 from lbc.profiles import get_profile
-from lbc.train.common import build_net, to_train_layout
+from lbc.train.common import to_train_layout
 from lbc.train.teacher_labels import (LABELS_FILE, OWN_VIEW, SIDE_VIEW, label_frames, labels_key, load_labels,
                                       save_labels)
 
