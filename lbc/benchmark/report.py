@@ -252,8 +252,8 @@ def header(results: list[Result]) -> list[str]:
                        "controller"], rows)
     lines += ["", "_controller_: the waypoint controller a learned agent drove with, as its folder records it: "
               "`paper` = the paper's PID controllers, `creep after S s` = ours with the creep (a car standing for S "
-              "seconds sets off slowly for a moment; `lbc/agents/control.py`), then any `--set controller.KEY=VALUE` overrides; "
-              f"{DASH} = none recorded (the autopilot, or a folder written before controllers were recorded)."]
+              "seconds sets off slowly for a moment; `lbc/agents/control.py`), then any `--set controller.KEY=VALUE` "
+              f"overrides; {DASH} = none (the autopilot drives without one)."]
     dups = sum(r.duplicates for r in results)
     if dups:
         lines += ["", f"_{dups} repeated episode line(s) were ignored (the last line of each episode counts)._"]
