@@ -3,7 +3,6 @@ An lbc agent driving inside the env is :class:`lbc.agents.gym_env.AgentDriver` (
 
 from __future__ import annotations
 
-import dataclasses
 import os
 from pathlib import Path
 from typing import Any
@@ -14,7 +13,6 @@ from gymnasium import spaces
 
 from lbc.env.overlay import compose_frame
 from lbc.errors import LbcError
-from lbc.sensors.bev import BevConfig
 
 class VideoRecorder(gym.Wrapper):
     """Writes one composed frame per step to an .mp4 (atomically: a temp file renamed on close).
