@@ -13,6 +13,7 @@ import pytest
 from torch.utils.data import DataLoader, Dataset
 
 from lbc.cli import run_command
+from lbc.env.overlay import LEGEND_WIDTH_PX
 from lbc.data.episodes import Episode, EpisodeWriter
 from tests.data.damage import damage_frame
 
@@ -35,7 +36,7 @@ def test_drive_autopilot_writes_video_and_metrics(tmp_path):
 
     reader = imageio.get_reader(video)
     first = reader.get_data(0)
-    assert first.shape[0] == 320 and first.shape[1] == 1088
+    assert first.shape[0] == 320 and first.shape[1] == 768 + 320 + LEGEND_WIDTH_PX  # camera | BEV | legend
     reader.close()
 
 

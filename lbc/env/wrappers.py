@@ -11,15 +11,16 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from lbc.env.overlay import compose_frame
+from lbc.env.overlay import EventMarks, FrameLabels, compose_frame
 from lbc.errors import LbcError
 
 class VideoRecorder(gym.Wrapper):
     """Writes one composed frame per step to an .mp4 (atomically: a temp file renamed on close).
 
-    ``agent``: the agent that drives (optional): each step's frame overlays its predicted waypoints, read from its
-    ``waypoints_bev_px`` / ``waypoints_rgb_px`` after it acted (the reset's frame has none: it has not acted yet).
-    Without one, set ``waypoints_bev_px`` / ``waypoints_rgb_px`` here before a step.
+    ``agent``: the agent that drives (optional): each step's frame names it and overlays its predicted waypoints,
+    read from its ``waypoints_bev_px`` / ``waypoints_rgb_px`` after it acted (the reset's frame has none: it has
+    not acted yet). Without one, set ``waypoints_bev_px`` / ``waypoints_rgb_px`` here before a step.
+    Every frame shows the route completion; a collision or red light marks the frames of the next second.
     """
 
     def __init__(self, env: gym.Env, path: Path, fps: int = 10, agent: Any = None):
@@ -34,11 +35,14 @@ class VideoRecorder(gym.Wrapper):
         self.waypoints_bev_px: np.ndarray | None = None
         self.waypoints_rgb_px: np.ndarray | None = None
         self.frames = 0
+        self._marks = EventMarks(fps)
 
-    def _write(self, obs: dict) -> None:
+    def _write(self, obs: dict, info: dict) -> None:
         base = self.env.unwrapped
+        labels = FrameLabels(agent=str(getattr(self.agent, "name", "") or ""),
+                             route_completion=info.get("route_completion", 0.0), events=self._marks.update(info))
         frame = compose_frame(base.snapshot, obs.get("rgb"), obs.get("bev"), base.config.bev,
-                              self.waypoints_bev_px, self.waypoints_rgb_px)
+                              self.waypoints_bev_px, self.waypoints_rgb_px, labels)
         self._writer.append_data(frame)
         self.frames += 1
 
@@ -46,7 +50,8 @@ class VideoRecorder(gym.Wrapper):
         obs, info = self.env.reset(**kwargs)
         if self.agent is not None:
             self.waypoints_bev_px = self.waypoints_rgb_px = None
-        self._write(obs)
+        self._marks.reset()
+        self._write(obs, info)
         return obs, info
 
     def step(self, action):
@@ -54,7 +59,7 @@ class VideoRecorder(gym.Wrapper):
         if self.agent is not None:
             self.waypoints_bev_px = getattr(self.agent, "waypoints_bev_px", None)
             self.waypoints_rgb_px = getattr(self.agent, "waypoints_rgb_px", None)
-        self._write(obs)
+        self._write(obs, info)
         return obs, reward, terminated, truncated, info
 
     def close(self):

@@ -3,7 +3,8 @@ texture, objects as shaded prisms filled far-to-near, weather as parameters of t
 
 Modules: camera_geometry (projection), camera_texture (top-down town), camera_ground (ground
 remap + shading), camera_sky, camera_meshes + camera_scene (objects as quads), camera_raster
-(clip, project, fill), camera_light (sun, haze, wet road), camera_rain.
+(clip, project, fill), camera_light (sun, haze, wet road), camera_reflection (lamps on the wet
+road), camera_rain.
 
 Conventions (see :mod:`lbc.sensors.camera_geometry`): continuous pixel coordinates, the centre
 of pixel (col i, row j) is ``(i + 0.5, j + 0.5)``; ``(c_x, c_y) = (w/2, h/2)``; mount in the ego
@@ -22,13 +23,14 @@ import numpy as np
 from lbc.errors import LbcError
 from lbc.sensors import camera_geometry as cg
 from lbc.sensors.camera_ground import GroundView
-from lbc.sensors.camera_light import FaceLight, GroundShading, shade_faces
+from lbc.sensors.camera_light import FaceLight, GroundShading, shade_faces, transmission
 from lbc.sensors.camera_meshes import Faces
 from lbc.sensors.camera_rain import add_rain, rain_layer
 from lbc.sensors.camera_raster import fill_polys, project_quads
+from lbc.sensors.camera_reflection import add_lamp_reflections, mirrored_in_ground, smear_strength
 from lbc.sensors.camera_scene import (FAR_SIDE_DEFAULT_M, FAR_SIDE_MAX_M, HEAD_DEPTH_M, LAMP_Z_M, POLE_BEYOND_KERB_M,
-                                      StaticFaces, View, actor_faces, building_faces, far_side_m, lit_signal_faces,
-                                      signal_faces, signal_poles)
+                                      LitLamps, StaticFaces, View, actor_faces, building_faces, far_side_m,
+                                      lit_signal_faces, signal_faces, signal_poles)
 from lbc.sensors.camera_sky import SkyMap, render_sky, sky_map, sky_panorama
 from lbc.sensors.camera_texture import GroundTexture, ground_texture
 from lbc.sensors.weather import Weather, weather_params
@@ -187,8 +189,10 @@ class CameraRenderer:
         a, b = cg.world_to_camera_matrix(pose, self._mount, self._axes)
         view = View(-a.T @ b, pose[2], (self.cfg.width_px / 2) / self.f_px, self.f_px)  # a is orthonormal
         signal_set = self._signals(snapshot.signals)[1]
-        faces = Faces.concat([self._buildings.faces(view), actor_faces(snapshot, view),
-                              lit_signal_faces(signal_set, snapshot.signals[:, 3], view, assets.weather.wetness)])
+        signal_faces_lit, lamps = lit_signal_faces(signal_set, snapshot.signals[:, 3], view)
+        if assets.weather.wetness > 0 and len(lamps.dist_m):
+            self._reflect(img, lamps, assets.weather, a, b)
+        faces = Faces.concat([self._buildings.faces(view), actor_faces(snapshot, view), signal_faces_lit])
         if len(faces.key) == 0:
             return
         cam = cv2.transform(faces.verts.reshape(-1, 1, 3), np.hstack([a, b[:, None]])).reshape(-1, 4, 3)
@@ -197,10 +201,23 @@ class CameraRenderer:
             return
         colours = shade_faces(assets.light, faces.albedo[kept], faces.normal[kept], faces.emissive[kept],
                               faces.key[kept], faces.fade[kept])
-        sub = faces.sub[kept]
-        # Ground decals first, then objects far to near, the parts of one object in their order.
-        order = np.argsort(np.where(sub < 0, -1e9, sub * 1e-4 - faces.key[kept]), kind="stable")
+        # Objects far to near, the parts of one object in their order.
+        order = np.argsort(faces.sub[kept] * 1e-4 - faces.key[kept], kind="stable")
         fill_polys(img, polys, colours, order)
+
+    def _reflect(self, img: np.ndarray, lamps: LitLamps, weather: Weather, a: np.ndarray, b: np.ndarray) -> None:
+        """Blend the lit lamps' wet-road reflections into the ground rows (before the objects cover them)."""
+        cam = mirrored_in_ground(lamps.xyz) @ a.T + b
+        ahead = cam[:, 2] > 1.0
+        if not ahead.any():
+            return
+        cam = cam[ahead]
+        uv = np.column_stack([self.cx + self.f_px * cam[:, 0] / cam[:, 2],
+                              self.cy + self.f_px * cam[:, 1] / cam[:, 2] - self.horizon_row])
+        dist = lamps.dist_m[ahead]
+        strength = smear_strength(dist, weather.wetness, transmission(weather, dist))
+        add_lamp_reflections(img[self.horizon_row:], self._ground.wet_mask, uv, cam[:, 2], lamps.rgb[ahead],
+                             strength, self.f_px)
 
 
 _RENDERERS: "OrderedDict[tuple[int, CameraConfig], tuple[RoadMap, CameraRenderer]]" = OrderedDict()

@@ -58,6 +58,11 @@ class GroundView:
                 r0 = r
         return bands
 
+    @property
+    def wet_mask(self) -> np.ndarray:
+        """(Hg, W) uint8 wet response under each ground pixel of the last wet frame rendered (255 = puddle)."""
+        return self._mask1
+
     def shading(self, weather: Weather) -> GroundShading:
         return ground_shading(weather, self.dist_m, self.cos_view, self.depression_rad)
 

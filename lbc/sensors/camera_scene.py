@@ -3,8 +3,7 @@
 Buildings and signals are static: their faces are placed once (:class:`StaticFaces`) and only
 culled per frame. Vehicles and pedestrians are culled to the view wedge and instanced in one
 vectorised pass per frame; only faces facing the camera are kept.
-``key`` (object distance) orders objects far-to-near; ``sub`` orders the parts of one object;
-decals (``sub`` = DECAL_SUB) lie on the ground and are drawn before everything else.
+``key`` (object distance) orders objects far-to-near; ``sub`` orders the parts of one object.
 """
 
 from __future__ import annotations
@@ -21,7 +20,6 @@ from lbc.sim.snapshot import SIGNAL_GREEN, SIGNAL_RED, SIGNAL_YELLOW, WorldSnaps
 ACTOR_VIEW_M = 70.0  # vehicles, pedestrians and signals farther than this are not drawn
 BUILDING_VIEW_M = 80.0
 FADE_M = 25.0  # objects dissolve into the haze over this last stretch before their view limit
-DECAL_SUB = -1  # part order of ground decals (wet reflections): drawn before every object
 
 VEHICLE_PALETTE = np.array([(200, 202, 206), (28, 28, 32), (232, 232, 230), (150, 22, 24), (28, 58, 140),
                             (92, 96, 102), (32, 84, 52), (206, 164, 36), (112, 64, 34), (120, 150, 190)], float)
@@ -34,7 +32,6 @@ TROUSERS_RGB, SKIN_RGB = (44, 44, 62), (204, 162, 132)
 POLE_RGB, HOUSING_RGB = (70, 72, 76), (34, 36, 34)
 LAMP_LIT_RGB = {SIGNAL_RED: (255, 36, 24), SIGNAL_YELLOW: (255, 196, 24), SIGNAL_GREEN: (36, 255, 96)}
 LAMP_OFF_RGB = {SIGNAL_RED: (62, 22, 20), SIGNAL_YELLOW: (62, 52, 18), SIGNAL_GREEN: (18, 52, 28)}
-STREAK_ROAD_RGB = np.array([40.0, 40.0, 42.0])  # wet asphalt that lamp reflections are mixed into
 
 CAR_HEIGHT_M = 1.5
 PEDESTRIAN_HEIGHT_M = 1.8
@@ -189,23 +186,29 @@ def signal_faces(poles: np.ndarray, signals: np.ndarray) -> StaticFaces:
                              np.full(n, 0.6), ACTOR_VIEW_M)
 
 
-def lit_signal_faces(sf: StaticFaces, states: np.ndarray, view: View, wetness: float) -> Faces:
-    """Visible signal faces with the lamp of each signal's state lit; far lamps enlarged; wet reflections."""
+@dataclass(frozen=True)
+class LitLamps:
+    """The lit lamps among a frame's visible signal faces (the sources of wet-road reflections)."""
+
+    xyz: np.ndarray  # (L, 3) world centres
+    rgb: np.ndarray  # (L, 3) lit colours
+    dist_m: np.ndarray  # (L,) camera distance of their signal
+
+
+def lit_signal_faces(sf: StaticFaces, states: np.ndarray, view: View) -> tuple[Faces, LitLamps]:
+    """Visible signal faces with the lamp of each signal's state lit (far lamps enlarged), and those lamps."""
     faces = sf.faces(view)
     code = _LAMP_CODE[faces.face]
     lamp = np.flatnonzero(code >= 0)
-    if len(lamp) == 0:
-        return faces
     lit = code[lamp] == states[faces.instance[lamp]].astype(np.int64)
-    faces.albedo[lamp[lit]] = _LIT[code[lamp[lit]]]
-    faces.emissive[lamp[lit]] = True
+    on = lamp[lit]
+    faces.albedo[on] = _LIT[code[on]]
+    faces.emissive[on] = True
     grow = np.clip(LAMP_MIN_PX / 2 * np.maximum(faces.key[lamp], 1.0) / view.f_px / LAMP_HALF_M, 1.0,
                    LAMP_MAX_HALF_M / LAMP_HALF_M)
     centre = faces.verts[lamp].mean(axis=1, keepdims=True)
     faces.verts[lamp] = centre + (faces.verts[lamp] - centre) * grow[:, None, None]
-    if wetness <= 0 or not lit.any():
-        return faces
-    return Faces.concat([faces, _lamp_streaks(centre[lit, 0], faces.albedo[lamp[lit]], wetness, view)])
+    return faces, LitLamps(centre[lit, 0], faces.albedo[on].copy(), faces.key[on].copy())
 
 
 _PALETTE_CACHE: dict[tuple, np.ndarray] = {}
@@ -245,24 +248,3 @@ def actor_faces(snapshot: WorldSnapshot, view: View) -> Faces:
     kind = np.where(is_ped, PEDESTRIAN, CAR)
     return instance(MESHES, kind, xy, cos, sin, scale, _paints(snapshot.vehicle_ids, nv, npd)[sel], dist,
                     view.cam_xyz, _fade(dist, ACTOR_VIEW_M))
-
-
-_STREAK_ALONG = np.array([-0.18, 0.22, 0.22, -0.18])  # quad corners along the bounce -> camera line ...
-_STREAK_SIDE = np.array([-1.0, -1.0, 1.0, 1.0])  # ... and across it
-STREAK_HALF_WIDTH_M = 0.06
-
-
-def _lamp_streaks(lamp_xyz: np.ndarray, rgb: np.ndarray, wetness: float, view: View) -> Faces:
-    """Reflections of lamps (L, 3) on the wet road: thin strips around the mirror bounce point."""
-    cam = view.cam_xyz[:2]
-    bounce = cam + (lamp_xyz[:, :2] - cam) * (view.cam_xyz[2] / (view.cam_xyz[2] + lamp_xyz[:, 2:3]))
-    to_cam = cam - bounce  # (L, 2)
-    side = np.column_stack([-to_cam[:, 1], to_cam[:, 0]])
-    side *= STREAK_HALF_WIDTH_M / np.maximum(np.hypot(side[:, 0], side[:, 1]), 1e-6)[:, None]
-    n = len(bounce)
-    world = np.full((n, 4, 3), 0.02)
-    world[..., :2] = bounce[:, None] + to_cam[:, None] * _STREAK_ALONG[None, :, None] + side[:, None] * _STREAK_SIDE[None, :, None]
-    albedo = STREAK_ROAD_RGB + (rgb - STREAK_ROAD_RGB) * (0.12 + 0.2 * wetness)
-    key = np.hypot(to_cam[:, 0], to_cam[:, 1])
-    return Faces(world, np.zeros((n, 3)), albedo, np.ones(n, bool), key, np.full(n, DECAL_SUB),
-                 np.full(n, -1), np.full(n, -1), np.ones(n))

@@ -2,6 +2,7 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
+from lbc.env.overlay import LEGEND_WIDTH_PX
 from lbc.env.urban import EnvConfig, UrbanDriveEnv, default_time_limit_steps
 from lbc.errors import LbcError
 from lbc.sim.traffic import TrafficConfig
@@ -76,5 +77,5 @@ def test_render_composes_camera_and_bev():
     env = _env()
     env.reset(seed=0)
     frame = env.render()
-    assert frame.ndim == 3 and frame.shape[0] == 320 and frame.shape[1] == 768 + 320
+    assert frame.ndim == 3 and frame.shape[0] == 320 and frame.shape[1] == 768 + 320 + LEGEND_WIDTH_PX
     env.close()
