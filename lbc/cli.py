@@ -31,7 +31,8 @@ def _add_world_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--town", default="town01",
                    help="built-in town (town01, town02) or a path to any SUMO .net.xml (default: town01)")
     p.add_argument("--keep-net", action="store_true",
-                   help="use the net as it is (do not add signals to a net that has none)")
+                   help="use the net as it is (add no signals to a net that has none, rewrite no signal program "
+                        "that never gives some movement a green)")
     p.add_argument("--weather", default="ClearNoon", help=f"weather: {', '.join(WEATHERS)} (default: ClearNoon)")
     p.add_argument("--traffic", default="regular", help=f"traffic level: {', '.join(TRAFFIC_LEVELS)} (default: regular)")
     p.add_argument("--vehicles", type=int, default=None, help="number of NPC vehicles (overrides --traffic)")
@@ -315,7 +316,8 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("--suite", default="nocrash", help="corl2017 or nocrash")
     k.add_argument("--tasks", default=None, help="comma list of the suite's tasks (default: all)")
     k.add_argument("--town", default="town02", help="built-in town or a SUMO .net.xml")
-    k.add_argument("--keep-net", action="store_true", help="do not add signals to a net that has none")
+    k.add_argument("--keep-net", action="store_true",
+                   help="use the net as it is (add no signals, rewrite no signal program that never gives a green)")
     k.add_argument("--weathers", default="test", help="train, test, all, or a comma list of weather names")
     k.add_argument("--seeds", type=int, default=3, help="seeds per route and weather")
     k.add_argument("--routes", type=int, default=None, help="only the first N of the 25 routes of each task")
@@ -383,13 +385,30 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+EDGE_ID_OPTIONS: tuple[str, ...] = ("--start-edge", "--goal-edge")  # values may begin with "-" (OSM edge ids)
+
+
+def _join_edge_ids(argv: list[str]) -> list[str]:
+    """``--goal-edge -123`` as ``--goal-edge=-123`` (argparse takes a value beginning with "-" for an option)."""
+    out, i = [], 0
+    while i < len(argv):
+        value = argv[i + 1] if i + 1 < len(argv) else ""
+        if argv[i] in EDGE_ID_OPTIONS and value.startswith("-") and not value.startswith("--"):
+            out.append(f"{argv[i]}={value}")
+            i += 2
+        else:
+            out.append(argv[i])
+            i += 1
+    return out
+
+
 def _interrupt(signum, frame) -> None:
     raise KeyboardInterrupt
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(_join_edge_ids(sys.argv[1:] if argv is None else list(argv)))
     warnings.formatwarning = lambda msg, cat, *a, **k: f"lbc: warning: {msg}\n"
     signal.signal(signal.SIGTERM, _interrupt)  # `kill` stops a job as Ctrl-C does: workers stopped, output kept
     return run_command(args.func, args)

@@ -7,6 +7,7 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -55,6 +56,16 @@ def test_bad_input_is_one_clear_line(args, expected):
     lines = r.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("lbc: error: ") and expected in lines[0], r.stderr
     assert "Traceback" not in r.stderr
+
+
+def test_edge_ids_that_begin_with_a_minus_are_taken_as_values(tmp_path):
+    """OSM nets name reverse directions "-123#0": ``--start-edge -X --goal-edge -Y`` drives that route."""
+    net = Path(__file__).resolve().parent / "nets" / "braunschweig_cut.net.xml"
+    metrics = tmp_path / "m.json"
+    r = _lbc("drive", "--agent", "autopilot", "--town", str(net), "--traffic", "empty", "--start-edge",
+             "-25363135#2", "--goal-edge", "-25363135#0", "--metrics", str(metrics), "--quiet")
+    assert r.returncode == 0, r.stderr
+    assert json.loads(metrics.read_text())["arrived"]
 
 
 def test_non_net_file_is_one_clear_line(tmp_path):

@@ -111,7 +111,7 @@ CAMERA_CONTROLLER = ControllerConfig(
     # official code: 2 m/s (the paper's text: 2 km/h); with 2 m/s a standing student that asks for 1-2 m/s to set off
     # stays braked
     brake_below_mps=1.0,
-    # creep after 50 s standing: longer than the longest red of the built-in towns' signals (LONGEST_RED_S = 45 s)
+    # creep after standing longer than the longest red of the built-in towns' signals (LONGEST_RED_S)
     creep_after_s=LONGEST_RED_S + 5.0,
 )
 

@@ -17,7 +17,8 @@ from typing import Any
 
 from lbc.errors import LbcError
 
-FAILURE_REASONS: tuple[str, ...] = ("timeout", "collision", "stuck", "off_route", "error")
+# "ego_lost": SUMO removed or teleported the ego (it left the net, or its route ended); "error": the episode raised
+FAILURE_REASONS: tuple[str, ...] = ("timeout", "collision", "stuck", "off_route", "ego_lost", "error")
 # an episode that made no route progress for ``lbc.benchmark.suites.STUCK_S`` ends "off_route" where the ego is farther
 # than this from its route or drove farther than this since its last progress (it took a wrong turn and drives
 # elsewhere: on its route, driving is progress), else "stuck" (it stands or crawls)
@@ -30,8 +31,9 @@ CONFIG_FILE = "config.json"
 class EpisodeRecord:
     """One benchmark episode. ``failure`` is None on success, else one of FAILURE_REASONS.
 
-    ``collisions``: dicts with kind (vehicle | pedestrian | static), other, relative_speed_mps,
-    x_m, y_m, time_s, ego_speed_mps; ``red_lights``: dicts with tls_id, x_m, y_m, time_s.
+    ``collisions``: dicts of :class:`lbc.sim.events.Collision` (kind, other, relative_speed_mps, x_m, y_m, time_s,
+    ego_speed_mps, other_speed_mps, ego_side, contact_x_m, contact_y_m); ``red_lights``: dicts with tls_id, x_m, y_m,
+    time_s.
     """
 
     suite: str  # corl2017 | nocrash

@@ -19,14 +19,16 @@ from lbc.benchmark.records import CONFIG_FILE, EPISODES_FILE, FAILURE_REASONS, E
 from lbc.benchmark.report_data import Condition, Result, Stat
 from lbc.benchmark.suites import SUITES
 from lbc.errors import LbcError
+from lbc.sim.events import EGO_STANDING_MPS
 
 SUITE_TITLES: dict[str, str] = {"corl2017": "CoRL2017", "nocrash": "NoCrash"}
 SUCCESS_COLUMNS = ("suite", "task", "town", "weather_split", "label", "n_seeds", "n_episodes",
                    "success_mean_pct", "success_std_pct")
 INFRACTION_COLUMNS = ("suite", "town", "weather_split", "label", "km", "red_lights_per_10km", "vehicle_per_10km",
-                      "pedestrian_per_10km", "static_per_10km", "collisions_per_10km")
+                      "pedestrian_per_10km", "static_per_10km", "collisions_per_10km", "ego_standing_per_10km",
+                      "ego_moving_per_10km")
 ABLATION_COLUMNS = ("label", "town", "weather_split", "n_seeds", "n_episodes", "success_mean_pct", "success_std_pct")
-PER_10KM_KINDS = ("red_lights", "vehicle", "pedestrian", "static", "collisions")
+PER_10KM_KINDS = ("red_lights", "vehicle", "pedestrian", "static", "collisions", "ego_standing", "ego_moving")
 DASH = "–"
 
 
@@ -155,7 +157,7 @@ def infraction_table(groups: dict[tuple[str, str, str, str], data.Infractions], 
             rows.append([cond_name((town, split)), label, f"{inf.km:.2f}",
                          *(DASH if v is None else f"{v:.2f}" for v in per)])
     return md_table(["town / weather", "agent", "km", "red lights", "vehicle", "pedestrian", "static",
-                     "all collisions"], rows)
+                     "all collisions", "ego standing", "ego moving"], rows)
 
 
 def chart_groups(groups: dict[tuple[str, str, str, str], data.Infractions]) -> dict[str, dict[str, data.Infractions]]:
@@ -267,7 +269,9 @@ def suite_section(records: list[EpisodeRecord], suite: str, groups: dict) -> lis
             "Per seed, the success rate over that seed's episodes in the cell; shown as mean ± sample std "
             "(ddof=1) over seeds, the mean alone with one seed.", "",
             *success_table(records, suite), "",
-            "### Infractions per 10 km", "", "Counts over all tasks of the condition, divided by the distance driven.",
+            "### Infractions per 10 km", "", "Counts over all tasks of the condition, divided by the distance driven. "
+            "_ego standing_: collisions (of any kind) where the ego stood (below "
+            f"{EGO_STANDING_MPS} m/s) and another road user moved into it, the world's share; _ego moving_: the rest.",
             "", *infraction_table(groups, suite), "",
             "### Route completion and failure reasons", "", "Over all towns and weathers of the suite.", "",
             *outcome_table(records, suite), ""]

@@ -18,7 +18,7 @@ import numpy as np
 from lbc.benchmark.records import CONFIG_FILE, EPISODES_FILE, FAILURE_REASONS, EpisodeRecord, read_records
 from lbc.benchmark.suites import SUITES
 from lbc.errors import LbcError
-from lbc.sim.events import COLLISION_KINDS
+from lbc.sim.events import COLLISION_KINDS, EGO_STANDING_MPS
 from lbc.sim.towns import TRAIN_TOWN
 
 REQUIRED_KEYS: tuple[str, ...] = ("suite", "town", "label")
@@ -207,7 +207,9 @@ class Infractions:
     """Infraction counts of a group of episodes and the distance they drove."""
 
     distance_m: float
-    counts: dict[str, int]  # red_lights, vehicle, pedestrian, static, collisions (all kinds)
+    # red_lights, vehicle, pedestrian, static, collisions (all kinds), and the collisions split by the ego's speed:
+    # ego_standing (another party moved into the standing ego) and ego_moving
+    counts: dict[str, int]
 
     @property
     def km(self) -> float:
@@ -221,13 +223,14 @@ class Infractions:
 
 
 def infractions(records: list[EpisodeRecord]) -> Infractions:
-    counts = Counter({k: 0 for k in (*INFRACTION_KINDS, "collisions")})
+    counts = Counter({k: 0 for k in (*INFRACTION_KINDS, "collisions", "ego_standing", "ego_moving")})
     for r in records:
         counts["red_lights"] += len(r.red_lights)
         counts["collisions"] += len(r.collisions)
         for c in r.collisions:
             if c.get("kind") in COLLISION_KINDS:
                 counts[c["kind"]] += 1
+            counts["ego_standing" if c.get("ego_speed_mps", 0.0) < EGO_STANDING_MPS else "ego_moving"] += 1
     return Infractions(float(sum(r.distance_m for r in records)), dict(counts))
 
 

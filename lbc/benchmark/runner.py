@@ -128,7 +128,7 @@ class EpisodeRunner:
             if task.collision_fails and info["collisions"]:
                 return "collision"
             if info["ego_lost"]:
-                return "error"
+                return "ego_lost"
             if step.truncated:
                 return "timeout"
             if (steps - best_step) * CONTROL_DT_S >= STUCK_S:
@@ -149,7 +149,7 @@ class EpisodeRunner:
             distance_m=round(info["distance_m"], 2), route_length_m=round(route.length_m, 2),
             route_completion=round(info["route_completion"], 4), steps=steps,
             wall_s=round(time.perf_counter() - start, 2), collisions=episode.collisions,
-            red_lights=episode.red_lights, error="SUMO lost the ego" if failure == "error" else None,
+            red_lights=episode.red_lights, error=None,
             end_off_route_m=round(info["off_route_m"], 2),
             no_progress_driven_m=round(info["distance_m"] - best_distance_m, 2), creep_times_s=_creep_times_s(agent))
 

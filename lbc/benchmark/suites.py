@@ -1,10 +1,11 @@
 """The benchmark suites as data: tasks, traffic, time limits, success rules, weather splits, and
 fixed route files generated deterministically from the net.
 
-CoRL2017: straight / one_turn / navigation (empty) / navigation_dynamic (regular traffic);
-time limit = route length at 10 km/h; collisions are logged, not failures.
-NoCrash: empty / regular / dense navigation; limit = length at 5 km/h + 20 s (cap 10,000
-steps); any collision fails. Success everywhere: within 5 m of the goal in time.
+Time limits are CARLA's (its driving-benchmark experiment suites): CoRL2017 ``length / 10 km/h + 10 s``,
+NoCrash ``length / 5 km/h + 20 s`` (both capped at 10,000 steps).
+CoRL2017: straight / one_turn / navigation (empty) / navigation_dynamic (regular traffic); collisions are logged,
+not failures. NoCrash: empty / regular / dense navigation; any collision fails. Success everywhere: within 5 m of
+the goal in time.
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -27,6 +29,9 @@ ROUTES_PER_TASK = 25
 ROUTE_KINDS: tuple[str, ...] = ("straight", "one_turn", "navigation")
 MAX_STEPS = 10_000
 ROUTE_FILE_VERSION = 1
+# bumped when the rules that pick routes change (2: no U-turns); it names the route files cached for other nets (the
+# built-in towns' shipped files are generated alike: tests/benchmark/test_suites.py)
+ROUTE_RULES_VERSION = 2
 BUILTIN_ROUTES_DIR = Path(__file__).with_name("routes")
 STUCK_S = 90.0  # no route progress for this long ends the episode as "stuck" (or "off_route": lbc.benchmark.records)
 
@@ -40,7 +45,7 @@ class Task:
     route_kind: str
     traffic: str  # empty | regular | dense (per-town counts in lbc.sim.traffic)
     speed_kmh: float  # time limit = route length at this speed ...
-    extra_s: float  # ... plus this
+    extra_s: float  # ... plus this (CARLA's formula: lbc.benchmark.suites' docstring)
     collision_fails: bool
 
     def time_limit_steps(self, route_length_m: float) -> int:
@@ -50,10 +55,10 @@ class Task:
 
 SUITES: dict[str, dict[str, Task]] = {
     "corl2017": {t.name: t for t in (
-        Task("corl2017", "straight", "straight", "empty", 10.0, 0.0, False),
-        Task("corl2017", "one_turn", "one_turn", "empty", 10.0, 0.0, False),
-        Task("corl2017", "navigation", "navigation", "empty", 10.0, 0.0, False),
-        Task("corl2017", "navigation_dynamic", "navigation", "regular", 10.0, 0.0, False),
+        Task("corl2017", "straight", "straight", "empty", 10.0, 10.0, False),
+        Task("corl2017", "one_turn", "one_turn", "empty", 10.0, 10.0, False),
+        Task("corl2017", "navigation", "navigation", "empty", 10.0, 10.0, False),
+        Task("corl2017", "navigation_dynamic", "navigation", "regular", 10.0, 10.0, False),
     )},
     "nocrash": {t.name: t for t in (
         Task("nocrash", "empty", "navigation", "empty", 5.0, 20.0, True),
@@ -112,7 +117,8 @@ def route_matches(kind: str, route: Route, band: tuple[float, float]) -> bool:
 
 
 def generate_routes(roadmap: RoadMap, town: str, n: int = ROUTES_PER_TASK, seed: int = 2017) -> dict:
-    """``n`` distinct routes of each kind, deterministic for a net (seeded by the town name)."""
+    """``n`` distinct routes of each kind (fewer, with a warning, where the net has fewer; none is an LbcError),
+    deterministic for a net (seeded by the town name)."""
     edges = sorted(e.getID() for e in roadmap.car_edges if e.getLength() > 15.0)
     out: dict[str, list[dict]] = {}
     for kind in ROUTE_KINDS:
@@ -137,9 +143,12 @@ def generate_routes(roadmap: RoadMap, town: str, n: int = ROUTES_PER_TASK, seed:
             if route_matches(kind, route, band):
                 chosen.append({"id": len(chosen), "edges": list(route.edges), "start_pos_m": start_pos,
                                "goal_pos_m": goal_pos, "length_m": round(route.length_m, 2), "turns": turns(route)})
-        if len(chosen) < n:
-            raise LbcError(f"{town}: found only {len(chosen)} {kind} routes of {band[0]:.0f}-{band[1]:.0f} m "
-                           f"(need {n}); the net is too small or too sparse for this suite")
+        if not chosen:
+            raise LbcError(f"{town}: found no {kind} route of {band[0]:.0f}-{band[1]:.0f} m (need {n}); the net is "
+                           f"too small or too sparse for this suite")
+        if len(chosen) < n:  # a small net (a few blocks, dead ends no route turns back from) has fewer
+            warnings.warn(f"{town}: found only {len(chosen)} {kind} routes of {band[0]:.0f}-{band[1]:.0f} m "
+                          f"(of {n}); its tasks drive those")
         out[kind] = chosen
     return {"version": ROUTE_FILE_VERSION, "town": town, "bands_m": {k: length_band_m(k, roadmap) for k in ROUTE_KINDS},
             "routes": out}
@@ -155,7 +164,7 @@ def route_file(town_name: str, builtin: bool, roadmap: RoadMap) -> Path:
         return BUILTIN_ROUTES_DIR / f"{town_name}.json"
     from lbc.sim.towns import cache_dir
 
-    return cache_dir().parent / "routes" / f"{town_name}-{net_digest(roadmap)}.json"
+    return cache_dir().parent / "routes" / f"{town_name}-{net_digest(roadmap)}-r{ROUTE_RULES_VERSION}.json"
 
 
 def load_routes(town_name: str, builtin: bool, roadmap: RoadMap) -> dict:

@@ -11,7 +11,8 @@ from lbc.sim.roadmap import RoadMap
 from lbc.sim.routes import Route
 
 MARGIN_M = 0.5  # lateral clearance beyond the ego's half width (a kerbside pedestrian is ~2 m off the lane centre)
-WAITING_MARGIN_M = 0.35  # pedestrians standing at a kerb corner count only when the ego would touch them
+WAITING_MARGIN_M = 0.5  # pedestrians standing at a kerb corner count only when the ego would touch them (a
+# 0.5 m box's corner reaches 0.35 m from its centre)
 REACTION_M = 6.0  # stop this far short of a pedestrian (beyond braking distance)
 COMFORT_DECEL_MPS2 = 4.0
 PREDICT_S = (0.0, 0.7, 1.4, 2.0)  # pedestrian positions checked along their current velocity

@@ -15,6 +15,7 @@ import sumolib
 
 from lbc.errors import LbcError
 from lbc.geometry import extend_polyline_ends
+from lbc.sim.scenery import frontage_buildings, is_builtin_net
 from lbc.sim.town_defs import CROSSING_SETBACK_M
 
 CAR_CLASS = "passenger"
@@ -101,9 +102,9 @@ class RoadMap:
                         self._add_lane_lines(edge, lane, shape, width)
                 elif lane.allows("pedestrian") and fn == "":
                     self.sidewalks.extend(polyline_quads(shape, width))
-        for node in net.getNodes():
+        for node in net.getNodes():  # every junction's outline, dead ends' included (a car may turn there)
             shape = np.asarray(node.getShape(), dtype=np.float64)
-            if len(shape) >= 3 and node.getType() != "dead_end":
+            if len(shape) >= 3:
                 self.junctions.append(shape)
         self.has_sidewalks = bool(self.sidewalks or self.walking_areas)
         self.stop_lines = self._stop_lines()
@@ -114,7 +115,8 @@ class RoadMap:
         self.drivable_mask = self._rasterise(self.road_quads + self.junctions)
         # lanes + crossings, without the walking areas (kerb corners) that tight turns sweep over
         self.carriageway_mask = self._rasterise(self.road_quads + self.crossings) & ~self._rasterise(self.walking_areas)
-        self.buildings = self._derive_buildings()
+        self.buildings = (self._derive_buildings() if is_builtin_net(self.net_path)
+                          else frontage_buildings(net, self.bounds_m, BUILDING_SETBACK_M))
 
     def _add_lane_lines(self, edge, lane, shape: np.ndarray, width: float) -> None:
         car_lanes = [l for l in edge.getLanes() if l.allows(CAR_CLASS)]

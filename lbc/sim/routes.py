@@ -10,6 +10,7 @@ import numpy as np
 
 from lbc.errors import LbcError
 from lbc.geometry import wrap_angle
+from lbc.sim.netgraph import car_connections, is_u_turn, plan_connections, shortest_path_without_u_turns
 from lbc.sim.roadmap import CAR_CLASS, RoadMap
 
 
@@ -28,6 +29,10 @@ COMMAND_LOOKAHEAD_M = 15.0  # a junction's command is given from this far before
 COMMAND_HOLD_M = 8.0
 OFF_ROUTE_M = 4.0  # further than this from its route, a car took a wrong way: its route's commands no longer apply
 REJOIN_HEADING_RAD = math.radians(45.0)  # a car back on its route heads along it within this (RouteTracker)
+# On a multi-lane edge whose next junction leaves from another lane than the last one arrived on, the route changes
+# lane: beginning this far into the edge (right after the junction it came through) ...
+LANE_CHANGE_START_M = 5.0
+LANE_CHANGE_PER_LANE_M = 15.0  # ... over this much road per lane crossed (squeezed into a shorter edge)
 _DIRECTION_COMMANDS = {"s": Command.STRAIGHT, "l": Command.LEFT, "L": Command.LEFT, "t": Command.LEFT,
                        "r": Command.RIGHT, "R": Command.RIGHT}
 
@@ -42,6 +47,25 @@ class RouteJunction:
     command: Command
     tls_id: str  # "" when unsignalised
     link_index: int  # index into the signal's state string, -1 when unsignalised
+    # every lane of the incoming edge that turns onto the route's next edge: (lane id, link index, arc length of
+    # that lane's stop line on the route); a car in another lane than the route's crosses the junction on its own link
+    lane_links: tuple[tuple[str, int, float], ...] = ()
+
+    def link_for_lane(self, lane_id: str) -> tuple[int, float]:
+        """(link index, stop-line arc length) of the passage from ``lane_id``; the route's own for other lanes."""
+        for lane, link_index, s_stop_m in self.lane_links:
+            if lane == lane_id:
+                return link_index, s_stop_m
+        return self.link_index, self.s_entry_m
+
+
+@dataclass(frozen=True)
+class LaneSpan:
+    """The lane a route drives on one of its edges from arc length ``s_from_m`` on."""
+
+    edge_id: str
+    lane_index: int
+    s_from_m: float
 
 
 @dataclass(frozen=True)
@@ -55,6 +79,14 @@ class Route:
     junctions: tuple[RouteJunction, ...]
     start_pos_m: float  # position on the first edge's lane
     goal_pos_m: float  # position on the last edge's lane
+    lane_spans: tuple[LaneSpan, ...] = ()  # per edge, two where the route changes lane on it
+
+    def lane_index_at(self, edge_id: str, s_m: float) -> int | None:
+        """The index of the lane the route drives on edge ``edge_id`` at arc length ``s_m``; None off its edges."""
+        spans = [span for span in self.lane_spans if span.edge_id == edge_id]
+        if not spans:
+            return None
+        return next((span for span in reversed(spans) if span.s_from_m <= s_m), spans[0]).lane_index
 
     @property
     def length_m(self) -> float:
@@ -138,18 +170,6 @@ def junction_legs(roadmap: RoadMap, node_id: str) -> int:
     return len(others)
 
 
-def _car_connection(edge, next_edge):
-    best = None
-    for lane in edge.getLanes():
-        if not lane.allows(CAR_CLASS):
-            continue
-        for conn in lane.getOutgoing():
-            if conn.getTo() is next_edge and conn.getToLane().allows(CAR_CLASS):
-                if best is None or conn.getDirection() == "s":
-                    best = conn
-    return best
-
-
 def _append(points: list, shape, start_from: int = 0) -> None:
     for p in shape[start_from:]:
         if not points or math.dist(points[-1], p) > 1e-3:
@@ -169,37 +189,43 @@ def _cut(shape: np.ndarray, start_m: float, end_m: float) -> np.ndarray:
 def build_route(roadmap: RoadMap, edges: list[str], start_pos_m: float | None = None,
                 goal_pos_m: float | None = None) -> Route:
     """The :class:`Route` along ``edges`` (consecutive, connected), from ``start_pos_m`` on the first
-    edge (default 10% in) to ``goal_pos_m`` on the last (default its middle)."""
+    edge (default 10% in) to ``goal_pos_m`` on the last (default its middle). On multi-lane edges it drives the
+    lanes :func:`lbc.sim.netgraph.plan_connections` chooses, changing lane right after a junction where needed."""
     net = roadmap.net
     try:
         edge_objs = [net.getEdge(e) for e in edges]
     except KeyError as exc:
         raise LbcError(f"route edge {exc.args[0]!r} is not in the net") from None
-    conns = []
-    for a, b in zip(edge_objs[:-1], edge_objs[1:]):
-        conn = _car_connection(a, b)
-        if conn is None:
-            raise LbcError(f"route edges {a.getID()!r} -> {b.getID()!r} are not connected for cars")
-        conns.append(conn)
+    conns = plan_connections(edge_objs)
+    if conns is None:
+        a, b = next((a, b) for a, b in zip(edge_objs[:-1], edge_objs[1:]) if not car_connections(a, b))
+        raise LbcError(f"route edges {a.getID()!r} -> {b.getID()!r} are not connected for cars")
     first_lane = conns[0].getFromLane() if conns else next(l for l in edge_objs[0].getLanes() if l.allows(CAR_CLASS))
-    lanes = [first_lane]
-    for conn in conns:
-        lanes.append(conn.getToLane())
+    arrive = [first_lane] + [conn.getToLane() for conn in conns]  # the lane each edge is entered on ...
+    leave = [conn.getFromLane() for conn in conns] + [arrive[-1]]  # ... and left from
     start = first_lane.getLength() * 0.1 if start_pos_m is None else float(start_pos_m)
-    last = lanes[-1]
-    goal = last.getLength() * 0.5 if goal_pos_m is None else float(goal_pos_m)
-    if len(lanes) == 1 and goal <= start + 1.0:
+    goal = arrive[-1].getLength() * 0.5 if goal_pos_m is None else float(goal_pos_m)
+    if len(arrive) == 1 and goal <= start + 1.0:
         raise LbcError("goal lies behind the start on the same edge; choose a goal further along")
     points: list = []
     lane_ids: list[str] = []
+    spans: list[LaneSpan] = []
     junctions: list[RouteJunction] = []
-    for i, lane in enumerate(lanes):
-        shape = np.asarray(lane.getShape(), dtype=np.float64)
+    for i, (lane, exit_lane) in enumerate(zip(arrive, leave)):
         lo = start if i == 0 else 0.0
-        hi = goal if i == len(lanes) - 1 else lane.getLength() * 10
-        _append(points, _cut(shape, lo * _geometry_factor(lane, shape), hi * _geometry_factor(lane, shape)))
+        hi = goal if i == len(arrive) - 1 else lane.getLength() * 10
+        spans.append(LaneSpan(edges[i], lane.getIndex(), _polyline_length(points)))
         lane_ids.append(lane.getID())
-        if i == len(lanes) - 1:
+        if exit_lane is lane:
+            shape = np.asarray(lane.getShape(), dtype=np.float64)
+            _append(points, _cut(shape, lo * _geometry_factor(lane, shape), hi * _geometry_factor(lane, shape)))
+        else:
+            s0 = _polyline_length(points)
+            shape, change_m = _lane_change_shape(lane, exit_lane)
+            _append(points, shape)
+            spans.append(LaneSpan(edges[i], exit_lane.getIndex(), s0 + change_m))
+            lane_ids.append(exit_lane.getID())
+        if i == len(arrive) - 1:
             break
         conn = conns[i]
         s_entry = _polyline_length(points)
@@ -215,12 +241,50 @@ def build_route(roadmap: RoadMap, edges: list[str], start_pos_m: float | None = 
             command = Command.FOLLOW
         tls = conn.getTLSID() or ""
         junctions.append(RouteJunction(node_id, s_entry, _polyline_length(points), command, tls,
-                                       conn.getTLLinkIndex() if tls else -1))
+                                       conn.getTLLinkIndex() if tls else -1,
+                                       _lane_links(edge_objs[i], edge_objs[i + 1], conn, s_entry) if tls else ()))
     xy = np.asarray(points, dtype=np.float64)
     s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))])
     xy.flags.writeable = False
     s.flags.writeable = False
-    return Route(tuple(edges), tuple(lane_ids), xy, s, tuple(junctions), start, goal)
+    return Route(tuple(edges), tuple(lane_ids), xy, s, tuple(junctions), start, goal, tuple(spans))
+
+
+def _lane_change_shape(entry_lane, exit_lane) -> tuple[np.ndarray, float]:
+    """The path along a whole edge from ``entry_lane`` to ``exit_lane`` (a smooth change of lane that begins
+    :data:`LANE_CHANGE_START_M` in, squeezed into short edges), and the arc length where the change begins."""
+    a, b = np.asarray(entry_lane.getShape(), np.float64), np.asarray(exit_lane.getShape(), np.float64)
+    length_m = min(_polyline_length(list(a)), _polyline_length(list(b)))
+    begin_m = min(LANE_CHANGE_START_M, 0.25 * length_m)
+    end_m = min(begin_m + LANE_CHANGE_PER_LANE_M * abs(exit_lane.getIndex() - entry_lane.getIndex()),
+                0.9 * length_m)
+    u = np.unique(np.concatenate([np.arange(0.0, length_m, 1.0), [begin_m, end_m, length_m]]))
+    t = np.clip((u - begin_m) / max(end_m - begin_m, 1e-6), 0.0, 1.0)
+    w = (t * t * (3.0 - 2.0 * t))[:, None]  # smoothstep: the change starts and ends parallel to the lanes
+    shape = (1.0 - w) * _resample(a, u / max(length_m, 1e-9)) + w * _resample(b, u / max(length_m, 1e-9))
+    return shape, begin_m
+
+
+def _resample(shape: np.ndarray, fractions: np.ndarray) -> np.ndarray:
+    """Points at the given fractions (0..1) of a polyline's length."""
+    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(shape, axis=0), axis=1))])
+    at = fractions * s[-1]
+    return np.stack([np.interp(at, s, shape[:, 0]), np.interp(at, s, shape[:, 1])], axis=1)
+
+
+def _lane_links(edge, next_edge, route_conn, s_entry_m: float) -> tuple[tuple[str, int, float], ...]:
+    """(lane id, link index, stop-line arc length) of every signalised passage from ``edge`` onto ``next_edge``;
+    a lane's stop line is its end, placed along the route's approach (multi-lane stop lines may be staggered)."""
+    lane_shape = np.asarray(route_conn.getFromLane().getShape(), np.float64)
+    end, heading = lane_shape[-1], lane_shape[-1] - lane_shape[-2]
+    heading = heading / max(float(np.linalg.norm(heading)), 1e-9)
+    out = []
+    for conn in car_connections(edge, next_edge):
+        if conn.getTLSID() != route_conn.getTLSID():
+            continue
+        stop = np.asarray(conn.getFromLane().getShape()[-1], np.float64)
+        out.append((conn.getFromLane().getID(), conn.getTLLinkIndex(), s_entry_m + float((stop - end) @ heading)))
+    return tuple(out)
 
 
 def _geometry_factor(lane, shape: np.ndarray) -> float:
@@ -236,14 +300,18 @@ def _polyline_length(points: list) -> float:
 
 def shortest_route(roadmap: RoadMap, start_edge: str, goal_edge: str, start_pos_m: float | None = None,
                    goal_pos_m: float | None = None) -> Route:
-    """Shortest drivable route between two edges; LbcError when the goal cannot be reached."""
+    """Shortest drivable route between two edges that never turns back (no U-turn, as CARLA's routes); LbcError
+    when the goal cannot be reached so."""
     net = roadmap.net
     for e in (start_edge, goal_edge):
         if not net.hasEdge(e) or not net.getEdge(e).allows(CAR_CLASS) or net.getEdge(e).getFunction():
             raise LbcError(f"edge {e!r} is not a drivable edge of {roadmap.net_path.name}")
-    path, _ = net.getShortestPath(net.getEdge(start_edge), net.getEdge(goal_edge), vClass=CAR_CLASS)
+    start, goal = net.getEdge(start_edge), net.getEdge(goal_edge)
+    path, _ = net.getShortestPath(start, goal, vClass=CAR_CLASS)
+    if path and any(is_u_turn(a, b) for a, b in zip(path[:-1], path[1:])):
+        path = shortest_path_without_u_turns(net, start, goal)
     if not path:
-        raise LbcError(f"goal edge {goal_edge!r} cannot be reached from {start_edge!r} by car")
+        raise LbcError(f"goal edge {goal_edge!r} cannot be reached from {start_edge!r} by car without a U-turn")
     return build_route(roadmap, [e.getID() for e in path], start_pos_m, goal_pos_m)
 
 

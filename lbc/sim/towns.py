@@ -27,19 +27,21 @@ TRAIN_TOWN = "town01"
 TEST_TOWN = "town02"
 
 # The signal programs netconvert writes where a net has none: fixed time, one incoming road green at a time
-# ("incoming" layout), as CARLA's junction groups cycle their lights (the paper's towns). SUMO's default
+# ("incoming" layout), each road 10 s green, 3 s yellow, then 2 s all-red, as CARLA's junction groups cycle their
+# poles (the paper's towns): a T-junction's cycle is 45 s, a four-leg junction's 60 s. The last 4 s of a green
+# close the road's crossings, so a pedestrian still on one clears it before the next road's green. SUMO's default
 # ("opposites") gives opposite roads green together and their left turns a yielding minor green: a left turn then
-# waits for a gap in oncoming traffic, which neither agent can judge (the BEV and the camera show no velocities);
-# such turns end in collisions at junctions. With a 60 s
-# cycle an approach has 7 s green, 5 s green with its crossings closed and 3 s yellow at four legs (red 45 s), 12, 5
-# and 3 s at three (red 40 s); shorter cycles do not fit a four-leg junction's crossings (netconvert then falls back
-# to its 31 s greens).
-SIGNAL_PROGRAMS: dict[str, str | int] = {"layout": "incoming", "cycle_s": 60, "yellow_s": 3}  # datasets record it
+# waits for a gap in oncoming traffic, which neither agent can judge (the BEV and the camera show no velocities).
+SIGNAL_PROGRAMS: dict[str, str | int] = {"layout": "incoming", "green_s": 10, "yellow_s": 3, "all_red_s": 2,
+                                         "crossing_clearance_s": 4}  # datasets record it
 SIGNAL_PROGRAM_OPTIONS: tuple[str, ...] = (
     "--tls.default-type", "static", "--tls.layout", str(SIGNAL_PROGRAMS["layout"]),
-    "--tls.cycle.time", str(SIGNAL_PROGRAMS["cycle_s"]), "--tls.yellow.time", str(SIGNAL_PROGRAMS["yellow_s"]),
+    "--tls.green.time", str(SIGNAL_PROGRAMS["green_s"]), "--tls.yellow.time", str(SIGNAL_PROGRAMS["yellow_s"]),
+    "--tls.allred.time", str(SIGNAL_PROGRAMS["all_red_s"]),
+    "--tls.crossing-clearance.time", str(SIGNAL_PROGRAMS["crossing_clearance_s"]),
+    "--tls.crossing-min.time", str(SIGNAL_PROGRAMS["crossing_clearance_s"]),
 )
-LONGEST_RED_S = 45.0  # of the programs above, in the built-in towns (tests/sim/test_towns.py)
+LONGEST_RED_S = 47.0  # of the programs above at four legs: its own all-red, then three other roads' 15 s each
 NETCONVERT_BUILTIN_OPTIONS: tuple[str, ...] = (
     "--sidewalks.guess", "--crossings.guess", "--walkingareas",
     "--default.sidewalk-width", str(SIDEWALK_WIDTH_M), "--default.lanewidth", str(LANE_WIDTH_M),
@@ -47,6 +49,7 @@ NETCONVERT_BUILTIN_OPTIONS: tuple[str, ...] = (
     *SIGNAL_PROGRAM_OPTIONS, "--no-warnings",
 )
 NETCONVERT_SIGNAL_OPTIONS: tuple[str, ...] = (*SIGNAL_PROGRAM_OPTIONS, "--no-warnings")
+GREEN_OR_OFF_STATES = "GgsoO"  # signal state characters that let a car go (o, O: the signal is off; it yields)
 
 
 @dataclass(frozen=True)
@@ -155,10 +158,27 @@ def _junctions_needing_signals(root: ET.Element) -> list[str]:
 
 
 def _lane_allows_cars(lane: ET.Element) -> bool:
+    return _lane_allows(lane, "passenger")
+
+
+def _lane_allows(lane: ET.Element, vclass: str) -> bool:
     allow, disallow = lane.get("allow"), lane.get("disallow", "")
     if allow is not None:
-        return "passenger" in allow.split() or allow == "all"
-    return "passenger" not in disallow.split() and disallow != "all"
+        return vclass in allow.split() or allow == "all"
+    return vclass not in disallow.split() and disallow != "all"
+
+
+def _keep_pedestrians_off(lane: ET.Element) -> bool:
+    """Make a lane open to cars and pedestrians car-only (in place); whether it was open to both."""
+    if not (_lane_allows_cars(lane) and _lane_allows(lane, "pedestrian")):
+        return False
+    allow = lane.get("allow")
+    if allow is not None and allow != "all":
+        lane.set("allow", " ".join(c for c in allow.split() if c != "pedestrian"))
+    else:
+        lane.attrib.pop("allow", None)
+        lane.set("disallow", " ".join([*lane.get("disallow", "").split(), "pedestrian"]))
+    return True
 
 
 def _prepare_external(path: Path, add_signals: bool) -> Path:
@@ -181,31 +201,76 @@ def _prepare_external(path: Path, add_signals: bool) -> Path:
             changed = True
     if not any(_lane_allows_cars(l) for e in root.iter("edge") if not e.get("function") for l in e.findall("lane")):
         raise LbcError(f"{str(path)!r} has no drivable lanes (no lane allows passenger cars)")
-    needs_signals = add_signals and root.find("tlLogic") is None
+    # Pedestrians walk where cars cannot (sidewalks, footpaths, crossings), as CARLA's do: in a net with sidewalks
+    # (else it has no pedestrians: lbc.sim.traffic), a lane open to both (OSM roads without a sidewalk) is made
+    # car-only, else SUMO's pedestrians walk along it in front of the cars; netconvert then rebuilds the walking areas.
+    lanes = [lane for e in root.iter("edge") if not e.get("function") for lane in e.findall("lane")]
+    rebuild = False
+    if any(_lane_allows(lane, "pedestrian") and not _lane_allows_cars(lane) for lane in lanes):
+        rebuild = sum(_keep_pedestrians_off(lane) for lane in lanes) > 0
+    # a net without signals gets them at every junction with 3+ legs; one whose program never gives some movement a
+    # green (a game's net: one 1000 s phase) gets it rewritten at the junctions that signal controlled
+    junctions = ((_junctions_needing_signals(root) if root.find("tlLogic") is None else _unset_signals(
+        root, _signals_never_green(root))) if add_signals else [])
     has_crossings = any(e.get("function") == "crossing" for e in root.iter("edge"))
-    key = _hash(raw, repr(add_signals), repr(NETCONVERT_SIGNAL_OPTIONS), repr(CROSSING_SETBACK_M), "v1")
+    key = _hash(raw, repr(add_signals), repr(NETCONVERT_SIGNAL_OPTIONS), repr(CROSSING_SETBACK_M), "v4")
     out = cache_dir() / f"{path.name.removesuffix('.net.xml').removesuffix('.xml')}-{key}.net.xml"
     if out.exists():
         return out
-    if not changed and not needs_signals and not has_crossings:
+    if not changed and not rebuild and not junctions and not has_crossings:
         return path
-    if not needs_signals:
+    if not rebuild and not junctions:
         _write_finished(root, out)
         return out
     with tempfile.TemporaryDirectory() as tmp:
-        fixed, signalised = Path(tmp, "in.net.xml"), Path(tmp, "out.net.xml")
+        fixed, built = Path(tmp, "in.net.xml"), Path(tmp, "out.net.xml")
         ET.ElementTree(root).write(fixed, encoding="utf-8", xml_declaration=True)
-        junctions = _junctions_needing_signals(root)
         signals = ["--tls.set", ",".join(junctions), *NETCONVERT_SIGNAL_OPTIONS] if junctions else ["--no-warnings"]
-        _netconvert(["-s", str(fixed), *signals], signalised)
-        _write_finished(ET.parse(signalised).getroot(), out)
+        _netconvert(["-s", str(fixed), *signals], built)
+        _write_finished(ET.parse(built).getroot(), out)
     return out
+
+
+def _signals_never_green(root: ET.Element) -> list[str]:
+    """Ids of signals whose program (SUMO runs the last one a net defines for a signal) never gives some link a green
+    (or switches it off)."""
+    programs = {tl.get("id"): tl for tl in root.iter("tlLogic")}
+    out = []
+    for tls_id, program in programs.items():
+        states = [phase.get("state", "") for phase in program.findall("phase")]
+        links = max(map(len, states), default=0)
+        if any(not any(i < len(s) and s[i] in GREEN_OR_OFF_STATES for s in states) for i in range(links)):
+            out.append(tls_id)
+    return sorted(out)
+
+
+def _unset_signals(root: ET.Element, tls_ids: list[str]) -> list[str]:
+    """Remove the signals ``tls_ids`` from a net (in place): their programs, their links, their junctions' type.
+    Returns the ids of the junctions they controlled (to be signalised afresh)."""
+    if not tls_ids:
+        return []
+    unset = set(tls_ids)
+    for program in [tl for tl in root.findall("tlLogic") if tl.get("id") in unset]:
+        root.remove(program)
+    edge_to = {e.get("id"): e.get("to") for e in root.iter("edge") if e.get("to")}
+    junctions = set()
+    for conn in root.iter("connection"):
+        if conn.get("tl") in unset:
+            source = conn.get("from", "")
+            junctions.add(edge_to.get(source) or source[1:].rsplit("_", 1)[0])  # internal ids: ":<junction>_<n>"
+            for attr in ("tl", "linkIndex", "linkIndex2"):
+                conn.attrib.pop(attr, None)
+    for junction in root.iter("junction"):
+        if junction.get("id") in junctions and junction.get("type", "").startswith("traffic_light"):
+            junction.set("type", "priority")
+    return sorted(j for j in junctions if j)
 
 
 def resolve_town(town: str, add_signals: bool = True) -> Town:
     """Turn a built-in town name or a path to a SUMO ``.net.xml`` into a loadable :class:`Town`.
 
-    ``add_signals``: for a net without any traffic light, signalise every junction with 3+ legs.
+    ``add_signals``: for a net without any traffic light, signalise every junction with 3+ legs; rewrite a net's
+    signal whose program never gives some movement a green (both with :data:`SIGNAL_PROGRAM_OPTIONS`).
     """
     if town.lower() in TOWN_DEFS:
         return Town(town.lower(), _build_builtin(town.lower()), True)

@@ -28,6 +28,7 @@ PEDESTRIAN_TYPE = "ped_walker"
 PEDESTRIAN_LENGTH_M, PEDESTRIAN_WIDTH_M = 0.5, 0.5  # footprint used for pedestrians everywhere
 MIN_SPAWN_DISTANCE_M = 25.0  # replacements never appear closer than this to the ego
 JAM_TIMEOUT_S = 60.0  # an NPC vehicle standing this long (a gridlock: no teleports here) is removed and replaced
+NPC_ACCEL_MPS2, NPC_DECEL_MPS2 = 2.6, 4.5
 
 
 @dataclass(frozen=True)
@@ -108,18 +109,18 @@ class Population:
         self.n_pedestrians = n_pedestrians
         self._next_id = 0
 
-    def _far_from(self, edge, ego_xy: tuple[float, float] | None) -> bool:
+    def _far_from(self, edge, pos_m: float, ego_xy: tuple[float, float] | None) -> bool:
+        """Whether ``pos_m`` along ``edge`` is at least MIN_SPAWN_DISTANCE_M from the ego."""
         if ego_xy is None:
             return True
-        shape = edge.getShape()
-        mid = shape[len(shape) // 2]
-        return math.dist(mid, ego_xy) >= MIN_SPAWN_DISTANCE_M
+        return math.dist(libsumo.simulation.convert2D(edge.getID(), pos_m), ego_xy) >= MIN_SPAWN_DISTANCE_M
 
     def _add_vehicle(self, ego_xy) -> bool:
         for _ in range(20):
             a, b = self.rng.choice(len(self.car_edges), size=2, replace=False)
             start, goal = self.car_edges[a], self.car_edges[b]
-            if not self._far_from(start, ego_xy):
+            depart_m = float(self.rng.uniform(0.0, start.getLength()))
+            if not self._far_from(start, depart_m, ego_xy):
                 continue
             route = libsumo.simulation.findRoute(start.getID(), goal.getID(), vType="npc_car")
             if len(route.edges) < 2:
@@ -128,7 +129,7 @@ class Population:
             self._next_id += 1
             libsumo.route.add(f"r_{vid}", list(route.edges))
             vtype = "npc_car" if self.rng.random() < 0.8 else "npc_van"
-            libsumo.vehicle.add(vid, f"r_{vid}", typeID=vtype, departPos="random_free", departSpeed="0",
+            libsumo.vehicle.add(vid, f"r_{vid}", typeID=vtype, departPos=f"{depart_m:.2f}", departSpeed="0",
                                 departLane="best")
             return True
         return False
@@ -137,7 +138,8 @@ class Population:
         for _ in range(20):
             a, b = self.rng.choice(len(self.walk_edges), size=2, replace=False)
             start, goal = self.walk_edges[a], self.walk_edges[b]
-            if not self._far_from(start, ego_xy):
+            depart_m = float(self.rng.uniform(0.0, start.getLength()))
+            if not self._far_from(start, depart_m, ego_xy):
                 continue
             stages = libsumo.simulation.findIntermodalRoute(start.getID(), goal.getID(), modes="")
             if not stages:
@@ -145,7 +147,7 @@ class Population:
             pid = f"ped{self._next_id}"
             self._next_id += 1
             ptype = JAYWALKER_TYPE if self.rng.random() < self.jaywalk_share else PEDESTRIAN_TYPE
-            libsumo.person.add(pid, start.getID(), float(self.rng.uniform(0.0, start.getLength())), typeID=ptype)
+            libsumo.person.add(pid, start.getID(), depart_m, typeID=ptype)
             for stage in stages:
                 libsumo.person.appendStage(pid, stage)
             return True

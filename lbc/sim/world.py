@@ -17,7 +17,7 @@ from lbc.geometry import CONTROL_DT_S, sumo_angle_from_yaw, wrap_angle, yaw_from
 from lbc.sim.autopilot import PedestrianGuard
 from lbc.sim.ego import Control, VehicleModel, control_from_motion, step_bicycle
 from lbc.sim.events import Collision, ContactTracker, RedLightViolation, find_contacts, static_contacts
-from lbc.sim.pedestrian_yield import PedestrianYield
+from lbc.sim.netgraph import is_u_turn
 from lbc.sim.roadmap import CAR_CLASS, RoadMap, load_roadmap
 from lbc.sim.routes import (CURVE_LATERAL_ACCEL_MPS2, Command, Route, RouteTracker, curve_speed_at,
                              curve_speed_profile, random_route)
@@ -25,16 +25,19 @@ from lbc.sim.snapshot import SIGNAL_RED, SIGNAL_STATE_CODES, EgoState, WorldSnap
 from lbc.sim.towns import Town, cache_dir, resolve_town
 from lbc.sim.traffic import (PEDESTRIAN_LENGTH_M, PEDESTRIAN_WIDTH_M, Population, TrafficConfig, additional_file,
                               traffic_counts)
+from lbc.sim.yielding import TIMES_S as YIELD_TIMES_S, VEHICLE_CLEARANCE_M, Yielding, first_contact_s
 
 EGO_ID = "ego"
 EGO_DRIVERS: tuple[str, ...] = ("agent", "autopilot")
 CONTEXT_RADIUS_M = 80.0  # actors farther than this from the ego are not read (sensors see less)
 ARRIVAL_RADIUS_M = 5.0
 REPLENISH_EVERY_STEPS = 10
+SIGNAL_SHIFT_RANGE_S = 3600.0  # an episode starts this far at most into the signals' cycles (lbc.sim.towns)
+HELD_FOE_LOOKAHEAD_M = 12.0  # a held car standing on the ego's route within this (its centre's) is in its way
 GUARD_EVERY_STEPS = 2  # the autopilot's pedestrian guard decides at 5 Hz (its margins cover the 0.1 s)
 _VEHICLE_VARS = [libsumo.VAR_POSITION, libsumo.VAR_ANGLE, libsumo.VAR_SPEED, libsumo.VAR_LENGTH, libsumo.VAR_WIDTH]
 _PERSON_VARS = [libsumo.VAR_POSITION, libsumo.VAR_ANGLE, libsumo.VAR_SPEED, libsumo.VAR_ROAD_ID]
-_EGO_VARS = [libsumo.VAR_POSITION, libsumo.VAR_ANGLE, libsumo.VAR_SPEED, libsumo.VAR_ROAD_ID]
+_EGO_VARS = [libsumo.VAR_POSITION, libsumo.VAR_ANGLE, libsumo.VAR_SPEED, libsumo.VAR_ROAD_ID, libsumo.VAR_LANE_ID]
 
 _CODE_OF_CHAR = np.full(256, SIGNAL_RED, np.float64)
 for _char, _code in SIGNAL_STATE_CODES.items():
@@ -42,7 +45,11 @@ for _char, _code in SIGNAL_STATE_CODES.items():
 
 AUTOPILOT_ACCEL_MPS2, AUTOPILOT_DECEL_MPS2 = 2.6, 4.5  # the ego's SUMO vehicle type
 SUMO_DEFAULT_SPEED_MODE = 31  # all of SUMO's speed checks on (its default)
-SUMO_DEFAULT_LANE_CHANGE_MODE = 1621  # SUMO's default lane-change mode
+# The autopilot's lane-change mode: none of SUMO's own lane changes (its default, 1621, changes lane to pass, to keep
+# right and where its own lane choice differs from the route's); it changes lane where its route does
+# (World._keep_route_lane asks for it), keeping SUMO's gaps to other cars
+AUTOPILOT_LANE_CHANGE_MODE = 0b10_0000_0000
+LANE_REQUEST_S = 1.0  # how long one lane-change request holds (renewed every step until done)
 _owner: "World | None" = None  # libsumo runs one simulation per process
 _started = False
 
@@ -123,13 +130,15 @@ class World:
         _owner = self
         self._tls_ids = list(libsumo.trafficlight.getIDList())
         self._index_signals()
+        self._shift_signals(float(self.rng.uniform(0.0, SIGNAL_SHIFT_RANGE_S)))
         self._add_ego()
         self.population = Population(self.roadmap, self.n_vehicles, self.n_pedestrians,
                                      self.cfg.traffic.jaywalk_share, self.rng)
         self.population.replenish(self._pose[:2], EGO_ID)
         self.tracker = RouteTracker(self.route)
         self.guard = PedestrianGuard(self.cfg.vehicle.length_m, self.cfg.vehicle.width_m)
-        self.yielding = PedestrianYield(CONTROL_DT_S)
+        self.yielding = Yielding(CONTROL_DT_S)
+        self._ignored_foes = ""
         self.contacts = ContactTracker()
         self.distance_m = 0.0
         self.step_count = 0
@@ -169,8 +178,10 @@ class World:
         libsumo.vehicletype.setSpeedDeviation("ego_type", 0.0)
         edges = list(route.edges)
         last = self.roadmap.net.getEdge(edges[-1])
-        onward = [e for e in last.getOutgoing() if e.getFunction() == "" and e.allows(CAR_CLASS)]
-        if onward:  # drive on past the goal so SUMO never removes the ego on arrival
+        goal_lane = self.roadmap.net.getLane(route.lanes[-1])
+        onward = [e for e in last.getOutgoing() if e.getFunction() == "" and e.allows(CAR_CLASS)
+                  and not is_u_turn(last, e) and any(c.getTo() is e for c in goal_lane.getOutgoing())]
+        if onward:  # drive on past the goal (from the goal's lane, no U-turn) so SUMO never removes the ego on arrival
             edges.append(sorted(onward, key=lambda e: e.getID())[0].getID())
         libsumo.route.add("ego_route", edges)
         self._sumo_route = tuple(edges)
@@ -185,6 +196,9 @@ class World:
         if self.ego_driver == "agent":
             libsumo.vehicle.setSpeedMode(EGO_ID, 0)
             libsumo.vehicle.setLaneChangeMode(EGO_ID, 0)
+        else:
+            libsumo.vehicle.setLaneChangeMode(EGO_ID, AUTOPILOT_LANE_CHANGE_MODE)
+        self._ego_lane = route.lanes[0]  # the last lane of an edge SUMO had the ego on (not a junction's)
 
     def set_ego_driver(self, driver: str) -> None:
         """Hand the ego to SUMO's autopilot or back to the bicycle model mid-episode (expert takeover for
@@ -195,7 +209,7 @@ class World:
             return
         if driver == "autopilot":
             libsumo.vehicle.setSpeedMode(EGO_ID, SUMO_DEFAULT_SPEED_MODE)
-            libsumo.vehicle.setLaneChangeMode(EGO_ID, SUMO_DEFAULT_LANE_CHANGE_MODE)
+            libsumo.vehicle.setLaneChangeMode(EGO_ID, AUTOPILOT_LANE_CHANGE_MODE)
             libsumo.vehicle.setSpeed(EGO_ID, -1.0)
             # SUMO would keep the agent's lateral offset from the lane: put the front bumper back on the route's
             # centre line where it gets to in this step (the distance moved keeps the speed)
@@ -257,6 +271,7 @@ class World:
         s_now, off_route_m = self.tracker.project(self._pose[:2], yaw_rad=self._pose[2])  # once per step: events, guard
         if self.ego_driver == "autopilot" and not lost:
             self._limit_autopilot_speed(s_now)
+            self._keep_route_lane(s_now)
             if self.step_count % GUARD_EVERY_STEPS == 0:
                 hold = self.guard.update(self.route, s_now, self._speed, self._pedestrians, self.roadmap,
                                          self._ped_waiting)
@@ -268,11 +283,33 @@ class World:
         self.distance_m += step_m
         events = self._events(step_m, lost, prev_s, s_now, off_route_m)
         if not lost:
-            self.yielding.update(self._ego_row(), self._pedestrians, self._ped_ids)
+            ego_yaw_rate = wrap_angle(self._pose[2] - prev_yaw) / CONTROL_DT_S
+            self.yielding.update(self._ego_row(), ego_yaw_rate, self._pedestrians, self._ped_ids, self._vehicles,
+                                 self._vehicle_ids)
+            if self.ego_driver == "autopilot":
+                self._ignore_held_foes()
         if self.step_count % REPLENISH_EVERY_STEPS == 0:
             self.population.clear_jams(EGO_ID)
             self.population.replenish(self._pose[:2], EGO_ID)
         return events
+
+    def _ignore_held_foes(self) -> None:
+        """SUMO's driver gives way at junctions to foes that we hold for the ego (lbc.sim.yielding): it need not
+        where they stand clear of its way on, they stand until it has passed (else each would wait for the other
+        for good). One standing in its way it still gives way to."""
+        ids = [vid for vid in sorted(self.yielding.vehicles.held) if vid in self._vehicle_ids]
+        if ids:
+            rows = self._vehicles[[self._vehicle_ids.index(vid) for vid in ids]]
+            way_on = np.array([self.route.point_at(self.tracker.s_m + d)
+                               for d in np.linspace(0.0, HELD_FOE_LOOKAHEAD_M, len(YIELD_TIMES_S))])
+            standing = np.repeat(rows[:, None, :3], len(YIELD_TIMES_S), axis=1)
+            size = (self.cfg.vehicle.length_m, self.cfg.vehicle.width_m)
+            met = first_contact_s(way_on, size, standing, rows[:, 3:5], VEHICLE_CLEARANCE_M)
+            ids = [vid for vid, t in zip(ids, met) if np.isinf(t)]
+        held = " ".join(ids)
+        if held != self._ignored_foes:
+            libsumo.vehicle.setParameter(EGO_ID, "junctionModel.ignoreIDs", held)
+            self._ignored_foes = held
 
     def _limit_autopilot_speed(self, s_m: float) -> None:
         """Cruise limit, lowered to the turn speed from a turn's command to the junction's end, else to the
@@ -287,6 +324,13 @@ class World:
             libsumo.vehicle.setMaxSpeed(EGO_ID, limit)
             self._autopilot_limit_mps = limit
 
+    def _keep_route_lane(self, s_m: float) -> None:
+        """Ask SUMO to change to the lane the route drives here (multi-lane edges) when the ego is on another."""
+        edge_id, _, index = self._ego_lane.rpartition("_")
+        target = self.route.lane_index_at(edge_id, s_m)
+        if target is not None and index.isdigit() and int(index) != target:
+            libsumo.vehicle.changeLane(EGO_ID, target, LANE_REQUEST_S)
+
     def _read_state(self) -> bool:
         """Read ego, nearby actors and signals from SUMO; returns True when the ego is gone."""
         ego = libsumo.vehicle.getSubscriptionResults(EGO_ID)
@@ -295,6 +339,8 @@ class World:
             self._ped_waiting = np.zeros(0, dtype=bool)
             self._signal_states = {t: libsumo.trafficlight.getRedYellowGreenState(t) for t in self._tls_ids}
             return True
+        if not ego[libsumo.VAR_LANE_ID].startswith(":"):
+            self._ego_lane = ego[libsumo.VAR_LANE_ID]
         if self.ego_driver == "autopilot":
             self._pose = self._body_pose(ego[libsumo.VAR_POSITION], yaw_from_sumo_angle(ego[libsumo.VAR_ANGLE]))
             self._speed = ego[libsumo.VAR_SPEED]
@@ -338,14 +384,15 @@ class World:
         contacts = {f"vehicle:{self._vehicle_ids[i]}": r for i, r in find_contacts(ego_row, self._vehicles).items()}
         contacts.update({f"pedestrian:{self._ped_ids[i]}": r for i, r in find_contacts(ego_row, self._pedestrians).items()})
         contacts.update(static_contacts(ego_row, self.roadmap))
-        collisions = tuple(self.contacts.update(contacts, self._pose[:2], t, self._speed))
+        collisions = tuple(self.contacts.update(contacts, ego_row, t))
         red = []
         half = 0.5 * self.cfg.vehicle.length_m
-        for j in route.junctions:
-            if j.tls_id and prev_s + half < j.s_entry_m <= s + half:
+        for j in route.junctions:  # the link of the lane the ego comes from (multi-lane approaches have one each)
+            link_index, s_stop_m = j.link_for_lane(self._ego_lane) if j.tls_id else (-1, j.s_entry_m)
+            if j.tls_id and prev_s + half < s_stop_m <= s + half:
                 state = self._signal_states.get(j.tls_id, "")
-                if j.link_index < len(state) and SIGNAL_STATE_CODES.get(state[j.link_index]) == SIGNAL_RED:
-                    x, y, _ = route.point_at(j.s_entry_m)
+                if link_index < len(state) and SIGNAL_STATE_CODES.get(state[link_index]) == SIGNAL_RED:
+                    x, y, _ = route.point_at(s_stop_m)
                     red.append(RedLightViolation(j.tls_id, x, y, t))
         to_goal = math.dist(self._pose[:2], route.goal_xy)
         arrived = to_goal <= ARRIVAL_RADIUS_M and s >= route.length_m - 2 * ARRIVAL_RADIUS_M
@@ -360,6 +407,24 @@ class World:
     @property
     def speed_mps(self) -> float:
         return self._speed
+
+    def _shift_signals(self, shift_s: float) -> None:
+        """Run every signal program ``shift_s`` seconds on: the episode starts at a moment of the signals' cycles
+        drawn from its seed, as a CARLA episode starts in a world whose lights have been cycling since it loaded
+        (in step with each other, not with the episode)."""
+        for tls in self._tls_ids:
+            program = libsumo.trafficlight.getProgram(tls)
+            logic = next(l for l in libsumo.trafficlight.getAllProgramLogics(tls) if l.programID == program)
+            durations = [p.duration for p in logic.phases]
+            if sum(durations) <= 0:  # a rail signal SUMO adds itself (OSM nets): no program to shift
+                continue
+            left = shift_s % sum(durations)
+            phase = 0
+            while left >= durations[phase]:
+                left -= durations[phase]
+                phase += 1
+            libsumo.trafficlight.setPhase(tls, phase)
+            libsumo.trafficlight.setPhaseDuration(tls, durations[phase] - left)
 
     def _index_signals(self) -> None:
         """Precompute where each stop line's links sit in the concatenated signal state strings."""

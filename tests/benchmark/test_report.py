@@ -26,9 +26,10 @@ def _rec(suite, task, town, weather, split, seed, route, label, success=True, fa
         steps=600, wall_s=1.0, collisions=list(collisions), red_lights=list(red_lights))
 
 
-def _collision(kind, x, y):
+def _collision(kind, x, y, ego_speed_mps=4.0):
     return {"kind": kind, "other": "x", "relative_speed_mps": 3.0, "x_m": x, "y_m": y, "time_s": 5.0,
-            "ego_speed_mps": 4.0}
+            "ego_speed_mps": ego_speed_mps, "other_speed_mps": 3.0 if ego_speed_mps == 0.0 else 0.0,
+            "ego_side": "front", "contact_x_m": 2.3, "contact_y_m": 0.0}
 
 
 def _red(x, y):
@@ -74,7 +75,7 @@ def _nocrash_lbc() -> list[EpisodeRecord]:
                 hit = (seed, weather, route) == (1, "WetSunset", 0)
                 out.append(_rec("nocrash", "empty", "town02", weather, "test", seed, route, "LBC", success=ok,
                                 failure="collision" if route == 0 and not ok else "stuck", completion=0.5,
-                                collisions=[_collision("pedestrian", 140.0, 60.0)] if hit else []))
+                                collisions=[_collision("pedestrian", 140.0, 60.0, ego_speed_mps=0.0)] if hit else []))
     return out
 
 
@@ -145,6 +146,9 @@ def test_infractions_csv_per_10km(report):
     assert float(lbc["static_per_10km"]) == 0.0
     assert float(lbc["collisions_per_10km"]) == pytest.approx(2 / km * 10)
     assert float(lbc["red_lights_per_10km"]) == pytest.approx(2 / km * 10)
+    # the pedestrian walked into the standing ego, the ego drove into the vehicle: the world's share apart
+    assert float(lbc["ego_standing_per_10km"]) == pytest.approx(1 / km * 10)
+    assert float(lbc["ego_moving_per_10km"]) == pytest.approx(1 / km * 10)
     corl = _row(rows, suite="corl2017", town="town01", label="LBC")
     assert float(corl["static_per_10km"]) == pytest.approx(2 / 2.0 * 10)
     at = _row(rows, suite="nocrash", label="AT")

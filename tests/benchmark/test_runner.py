@@ -56,6 +56,26 @@ def _run(suite, task, agent):
     return runner.run(spec)
 
 
+class RouteCutter:
+    """The autopilot drives, but SUMO's route of the ego ends on its first edge: SUMO removes the car there."""
+
+    name, sensors, ego_driver = "route_cutter", (), "autopilot"
+
+    def reset(self):
+        self.cut = False
+
+    def act(self, obs):
+        if not self.cut:
+            libsumo.vehicle.setRoute("ego", [libsumo.vehicle.getRoadID("ego")])
+            self.cut = True
+        return np.zeros(3, np.float32)
+
+
+def test_an_ego_sumo_removes_is_a_named_failure_not_an_error():
+    record = _run("nocrash", "empty", RouteCutter())
+    assert record.failure == "ego_lost" and record.error is None and record.steps < record.time_limit_s * 10
+
+
 def test_standing_still_times_out():
     record = _run("corl2017", "straight", Scripted([0.0, 0.0, 1.0]))
     assert not record.success and record.failure == "timeout"

@@ -1,8 +1,9 @@
 import pytest
 
 from lbc.benchmark.suites import (ROUTES_PER_TASK, SUITES, generate_routes, get_tasks, get_weathers, length_band_m,
-                              load_routes, route_from_entry, turns)
+                              load_routes, route_file, route_from_entry, turns)
 from lbc.errors import LbcError
+from lbc.fileio import write_json_atomic
 from lbc.sim.roadmap import load_roadmap
 from lbc.sim.towns import resolve_town
 
@@ -20,6 +21,15 @@ def test_route_generation_is_deterministic_and_matches_the_shipped_file(town02):
     assert load_routes(town.name, True, rm)["routes"] == a["routes"]
 
 
+@pytest.mark.parametrize("name", ["town01", "town02"])
+def test_regenerating_a_built_in_towns_routes_writes_its_shipped_file_byte_for_byte(name, tmp_path):
+    """The rules that pick routes (no U-turns) leave the shipped files, and so every table, as they are."""
+    town = resolve_town(name)
+    out = tmp_path / f"{name}.json"
+    write_json_atomic(out, generate_routes(load_roadmap(town.net_path), town.name))
+    assert out.read_bytes() == route_file(town.name, True, load_roadmap(town.net_path)).read_bytes()
+
+
 def test_routes_respect_task_definitions(town02):
     town, rm = town02
     routes = load_routes(town.name, True, rm)["routes"]
@@ -34,7 +44,7 @@ def test_routes_respect_task_definitions(town02):
 
 def test_time_limits_and_rules():
     corl, nocrash = SUITES["corl2017"]["navigation"], SUITES["nocrash"]["dense"]
-    assert corl.time_limit_steps(1000.0) == 3600  # 1 km at 10 km/h = 360 s
+    assert corl.time_limit_steps(1000.0) == 3700  # 1 km at 10 km/h = 360 s, + 10 s
     assert nocrash.time_limit_steps(1000.0) == 7400  # 720 s + 20 s
     assert nocrash.time_limit_steps(1e6) == 10_000  # capped
     assert not corl.collision_fails and nocrash.collision_fails

@@ -55,6 +55,19 @@ def test_signals_give_one_road_green_at_a_time_as_carla_does(town):
             assert any(per_phase) and longest <= LONGEST_RED_S, (tls_id, road, longest)
 
 
+@pytest.mark.parametrize("town", ["town01", "town02"])
+def test_signals_cycle_each_road_as_carla_does(town):
+    """Each road of a signal: 10 s green, 3 s yellow, then 2 s with every light red, once per cycle."""
+    for tls_id, (phases, links) in _signal_programs(resolve_town(town).net_path).items():
+        for road in set(links.values()):
+            mine = [i for i, r in links.items() if r == road]
+            green = sum(d for d, state in phases if any(state[i] in "Gg" for i in mine))
+            yellow = sum(d for d, state in phases if any(state[i] == "y" for i in mine))
+            assert (green, yellow) == (10.0, 3.0), (tls_id, road, green, yellow)
+        all_red = [d for d, state in phases if set(state) == {"r"}]
+        assert all_red == [2.0] * (len(phases) // 4), (tls_id, phases)
+
+
 def test_crossings_start_behind_the_kerb_and_are_painted_up_to_it():
     rm = load_roadmap(resolve_town("town02").net_path)
     crossings = [e for e in rm.net.getEdges() if e.getFunction() == "crossing"]

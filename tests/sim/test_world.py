@@ -34,12 +34,14 @@ def test_same_seed_same_trajectories():
         for _ in range(150):
             world.step(follow(world, 6.0))
         snap = world.snapshot()
-        tracks.append((snap.ego.pose, snap.vehicles.copy(), snap.pedestrians.copy(), world.route.edges))
+        everyone = {a: libsumo.vehicle.getPosition(a) for a in libsumo.vehicle.getIDList()}
+        everyone.update({a: libsumo.person.getPosition(a) for a in libsumo.person.getIDList()})
+        tracks.append((snap.ego.pose, snap.vehicles.copy(), snap.pedestrians.copy(), world.route.edges, everyone))
         world.close()
-    (p1, v1, w1, r1), (p2, v2, w2, r2) = tracks
+    (p1, v1, w1, r1, a1), (p2, v2, w2, r2, a2) = tracks
     assert r1 == r2 and p1 == p2
     assert v1.shape == v2.shape and np.array_equal(v1, v2) and np.array_equal(w1, w2)
-    assert len(v1) > 0
+    assert a1 == a2 and len(a1) > 50  # every car and pedestrian of the town where it was the first time
 
 
 def test_different_seed_different_traffic():
@@ -64,6 +66,9 @@ def test_crash_into_stopped_car_detected():
     assert hits and hits[0].kind == "vehicle" and hits[0].other == "blocker"
     assert hits[0].relative_speed_mps > 3.0
     assert len(hits) == 1  # onset only, not one event per overlapping step
+    # the record says who moved into whom: the ego, moving, its front into a car that stood
+    assert not hits[0].ego_standing and hits[0].other_speed_mps < 0.1 and hits[0].ego_side == "front"
+    assert hits[0].contact_x_m > 2.0 and abs(hits[0].contact_y_m) < 1.0
 
 
 def test_crash_into_pedestrian_detected():
