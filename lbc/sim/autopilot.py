@@ -1,14 +1,21 @@
-"""The expert's pedestrian guard. SUMO's driver model yields at crossings by the signal's rules
-only, so it drives into pedestrians who cross against the signal or step out at corners; the
-guard brakes the SUMO-driven ego for any pedestrian in (or about to enter) its path along the
-route, as CARLA's autopilot does."""
+"""The expert's guard. SUMO's driver model yields at crossings by the signal's rules only, so it drives into
+pedestrians who cross against the signal or step out at corners, and it sees other cars only as leaders on its
+lane or foes of its junction link, so it drives into one that stands across its way from another lane (held there
+for the ego, lbc.sim.yielding, or waiting to turn). The guard brakes the SUMO-driven ego for any pedestrian in (or
+about to enter) its path along the route and for any car standing in it or crossing it, as CARLA's autopilot
+does; a car driving on along the route is SUMO's to follow."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+
+from lbc.geometry import wrap_angle
 
 from lbc.sim.roadmap import RoadMap
 from lbc.sim.routes import Route
+from lbc.sim.yielding import TIMES_S, first_contact_s
 
 MARGIN_M = 0.5  # lateral clearance beyond the ego's half width (a kerbside pedestrian is ~2 m off the lane centre)
 WAITING_MARGIN_M = 0.5  # pedestrians standing at a kerb corner count only when the ego would touch them (a
@@ -17,10 +24,14 @@ REACTION_M = 6.0  # stop this far short of a pedestrian (beyond braking distance
 COMFORT_DECEL_MPS2 = 4.0
 PREDICT_S = (0.0, 0.7, 1.4, 2.0)  # pedestrian positions checked along their current velocity
 RELEASE_STEPS = 5  # the path must stay clear this many guard decisions (5 Hz: 1 s) before it lets go
+VEHICLE_MARGIN_M = 0.3  # the ego's box grown this much, swept along the route, must stay clear of other cars
+VEHICLE_REACTION_M = 3.0  # ... over braking distance + this (from the ego's centre)
+FOLLOWED_HEADING_RAD = math.radians(30.0)  # a car heading within this of the route's way, and moving, ...
+FOLLOWED_MPS = 0.5  # ... faster than this, is followed by SUMO, not guarded against
 
 
-class PedestrianGuard:
-    """Decides each step whether the expert must hold the ego stopped for pedestrians."""
+class Guard:
+    """Decides each step whether the expert must hold the ego stopped for pedestrians or cars in its way."""
 
     def __init__(self, length_m: float, width_m: float):
         self.half_length, self.half_width = 0.5 * length_m, 0.5 * width_m
@@ -67,10 +78,34 @@ class PedestrianGuard:
         gap = np.linalg.norm(rel - t[..., None] * d[:, None, :], axis=2)
         return bool((gap < self.half_width + WAITING_MARGIN_M).any())
 
+    def vehicle_hazard(self, route: Route, s_m: float, speed_mps: float, vehicles: np.ndarray) -> bool:
+        """A car (rows of ACTOR_COLUMNS) standing in, or crossing, the ego's box swept along the route over braking
+        distance + VEHICLE_REACTION_M; cars driving on the route's way are left to SUMO's car following."""
+        if len(vehicles) == 0:
+            return False
+        reach = speed_mps ** 2 / (2 * COMFORT_DECEL_MPS2) + VEHICLE_REACTION_M
+        way_on = np.array([route.point_at(s_m + d) for d in np.linspace(0.0, reach, len(TIMES_S))])
+        near = np.hypot(vehicles[:, 0] - way_on[0, 0], vehicles[:, 1] - way_on[0, 1]) < reach + 4 * self.half_length
+        rows = vehicles[near]
+        if len(rows) == 0:
+            return False
+        nearest = np.argmin(np.hypot(rows[:, None, 0] - way_on[None, :, 0], rows[:, None, 1] - way_on[None, :, 1]),
+                            axis=1)
+        followed = ((np.abs(wrap_angle(rows[:, 2] - way_on[nearest, 2])) < FOLLOWED_HEADING_RAD)
+                    & (rows[:, 5] > FOLLOWED_MPS))
+        rows = rows[~followed]
+        if len(rows) == 0:
+            return False
+        standing = np.repeat(rows[:, None, :3], len(TIMES_S), axis=1)
+        met = first_contact_s(way_on, (2 * self.half_length, 2 * self.half_width), standing, rows[:, 3:5],
+                              VEHICLE_MARGIN_M)
+        return bool(np.isfinite(met).any())
+
     def update(self, route: Route, s_m: float, speed_mps: float, pedestrians: np.ndarray, roadmap: RoadMap,
-               waiting: np.ndarray | None = None) -> bool | None:
+               waiting: np.ndarray | None = None, vehicles: np.ndarray | None = None) -> bool | None:
         """True: start holding; False: release; None: no change."""
-        if self.hazard(route, s_m, speed_mps, pedestrians, roadmap, waiting):
+        if (self.hazard(route, s_m, speed_mps, pedestrians, roadmap, waiting)
+                or (vehicles is not None and self.vehicle_hazard(route, s_m, speed_mps, vehicles))):
             self.clear_steps = 0
             if not self.active:
                 self.active = True

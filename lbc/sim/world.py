@@ -14,7 +14,7 @@ import numpy as np
 
 from lbc.errors import choose
 from lbc.geometry import CONTROL_DT_S, sumo_angle_from_yaw, wrap_angle, yaw_from_sumo_angle
-from lbc.sim.autopilot import PedestrianGuard
+from lbc.sim.autopilot import Guard
 from lbc.sim.ego import Control, VehicleModel, control_from_motion, step_bicycle
 from lbc.sim.events import Collision, ContactTracker, RedLightViolation, find_contacts, static_contacts
 from lbc.sim.netgraph import is_u_turn
@@ -34,7 +34,7 @@ ARRIVAL_RADIUS_M = 5.0
 REPLENISH_EVERY_STEPS = 10
 SIGNAL_SHIFT_RANGE_S = 3600.0  # an episode starts this far at most into the signals' cycles (lbc.sim.towns)
 HELD_FOE_LOOKAHEAD_M = 12.0  # a held car standing on the ego's route within this (its centre's) is in its way
-GUARD_EVERY_STEPS = 2  # the autopilot's pedestrian guard decides at 5 Hz (its margins cover the 0.1 s)
+GUARD_EVERY_STEPS = 2  # the autopilot's guard decides at 5 Hz (its margins cover the 0.1 s)
 _VEHICLE_VARS = [libsumo.VAR_POSITION, libsumo.VAR_ANGLE, libsumo.VAR_SPEED, libsumo.VAR_LENGTH, libsumo.VAR_WIDTH]
 _PERSON_VARS = [libsumo.VAR_POSITION, libsumo.VAR_ANGLE, libsumo.VAR_SPEED, libsumo.VAR_ROAD_ID]
 _EGO_VARS = [libsumo.VAR_POSITION, libsumo.VAR_ANGLE, libsumo.VAR_SPEED, libsumo.VAR_ROAD_ID, libsumo.VAR_LANE_ID]
@@ -136,7 +136,7 @@ class World:
                                      self.cfg.traffic.jaywalk_share, self.rng)
         self.population.replenish(self._pose[:2], EGO_ID)
         self.tracker = RouteTracker(self.route)
-        self.guard = PedestrianGuard(self.cfg.vehicle.length_m, self.cfg.vehicle.width_m)
+        self.guard = Guard(self.cfg.vehicle.length_m, self.cfg.vehicle.width_m)
         self.yielding = Yielding(CONTROL_DT_S)
         self._ignored_foes = ""
         self.contacts = ContactTracker()
@@ -218,7 +218,7 @@ class World:
             libsumo.vehicle.moveToXY(EGO_ID, "", -1, x, y, sumo_angle_from_yaw(yaw), 1)
             self._autopilot_limit_mps = -1.0  # not kept up while the agent drove: set it afresh
             self._limit_autopilot_speed(self.tracker.s_m)
-            self.guard = PedestrianGuard(self.cfg.vehicle.length_m, self.cfg.vehicle.width_m)
+            self.guard = Guard(self.cfg.vehicle.length_m, self.cfg.vehicle.width_m)
         else:
             libsumo.vehicle.setSpeedMode(EGO_ID, 0)
             libsumo.vehicle.setLaneChangeMode(EGO_ID, 0)
@@ -274,7 +274,7 @@ class World:
             self._keep_route_lane(s_now)
             if self.step_count % GUARD_EVERY_STEPS == 0:
                 hold = self.guard.update(self.route, s_now, self._speed, self._pedestrians, self.roadmap,
-                                         self._ped_waiting)
+                                         self._ped_waiting, self._vehicles)
                 if hold is not None:
                     libsumo.vehicle.setSpeed(EGO_ID, 0.0 if hold else -1.0)
             yaw_rate = wrap_angle(self._pose[2] - prev_yaw) / CONTROL_DT_S
