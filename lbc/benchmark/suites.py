@@ -1,8 +1,11 @@
 """The benchmark suites as data: tasks, traffic, time limits, success rules, weather splits, and
 fixed route files generated deterministically from the net.
 
-Time limits are CARLA's (its driving-benchmark experiment suites): CoRL2017 ``length / 10 km/h + 10 s``,
-NoCrash ``length / 5 km/h + 20 s`` (both capped at 10,000 steps).
+Time limits are those of the official LBC release, whose tables the paper reports (its CARLA 0.9.6 benchmark,
+``benchmark/goal_suite.py`` with ``LocalPlannerNew.calculate_timeout``): every suite, CoRL2017 included, gives a
+route ``length / 5 km/h + 20 s``, 10,000 steps at most. (CARLA 0.8's own CoRL2017 gave ``length / 10 km/h + 10 s``,
+to agents that did not stop at red lights; an expert that does waits at most 32 s at each T-junction and misses
+about one route in eight so: docs/EXPERIMENTS.md.)
 CoRL2017: straight / one_turn / navigation (empty) / navigation_dynamic (regular traffic); collisions are logged,
 not failures. NoCrash: empty / regular / dense navigation; any collision fails. Success everywhere: within 5 m of
 the goal in time.
@@ -45,7 +48,7 @@ class Task:
     route_kind: str
     traffic: str  # empty | regular | dense (per-town counts in lbc.sim.traffic)
     speed_kmh: float  # time limit = route length at this speed ...
-    extra_s: float  # ... plus this (CARLA's formula: lbc.benchmark.suites' docstring)
+    extra_s: float  # ... plus this (the LBC release's formula: this module's docstring)
     collision_fails: bool
 
     def time_limit_steps(self, route_length_m: float) -> int:
@@ -55,10 +58,10 @@ class Task:
 
 SUITES: dict[str, dict[str, Task]] = {
     "corl2017": {t.name: t for t in (
-        Task("corl2017", "straight", "straight", "empty", 10.0, 10.0, False),
-        Task("corl2017", "one_turn", "one_turn", "empty", 10.0, 10.0, False),
-        Task("corl2017", "navigation", "navigation", "empty", 10.0, 10.0, False),
-        Task("corl2017", "navigation_dynamic", "navigation", "regular", 10.0, 10.0, False),
+        Task("corl2017", "straight", "straight", "empty", 5.0, 20.0, False),
+        Task("corl2017", "one_turn", "one_turn", "empty", 5.0, 20.0, False),
+        Task("corl2017", "navigation", "navigation", "empty", 5.0, 20.0, False),
+        Task("corl2017", "navigation_dynamic", "navigation", "regular", 5.0, 20.0, False),
     )},
     "nocrash": {t.name: t for t in (
         Task("nocrash", "empty", "navigation", "empty", 5.0, 20.0, True),

@@ -113,10 +113,16 @@ def should_hold(ego_row: np.ndarray, ego_yaw_rate_rps: float, rows: np.ndarray, 
     near = np.flatnonzero(np.hypot(rows[:, 0] - ego_row[0], rows[:, 1] - ego_row[1]) <= reach_m)
     if len(near) == 0:
         return hold
-    rows, moving_poses = rows[near], moving_poses[near]
     ego_poses = predict_poses(ego_row[None], np.array([ego_yaw_rate_rps]))[0]
+    size = (float(ego_row[3]), float(ego_row[4]))
+    # one that moving on never brings into the grown box is never held (its body cannot meet the ego either)
+    reaching = np.isfinite(first_contact_s(ego_poses, size, moving_poses[near], rows[near, 3:5], clearance_m))
+    near = near[reaching]
+    if len(near) == 0:
+        return hold
+    rows, moving_poses = rows[near], moving_poses[near]
     standing_poses = np.repeat(rows[:, None, :3], len(TIMES_S), axis=1)
-    size, sizes = (float(ego_row[3]), float(ego_row[4])), rows[:, 3:5]
+    sizes = rows[:, 3:5]
     move_body, stand_body = (first_contact_s(ego_poses, size, p, sizes, 0.0) for p in (moving_poses, standing_poses))
     move_clear, stand_clear = (first_contact_s(ego_poses, size, p, sizes, clearance_m)
                                for p in (moving_poses, standing_poses))

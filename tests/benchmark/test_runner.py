@@ -13,7 +13,7 @@ import pytest
 
 from lbc.benchmark.records import OFF_ROUTE_FAILURE_M, read_records
 from lbc.benchmark.runner import BenchmarkConfig, EpisodeRunner, plan, run_benchmark
-from lbc.benchmark.suites import load_routes
+from lbc.benchmark.suites import STUCK_S, load_routes
 from lbc.errors import LbcError
 from lbc.sim.roadmap import load_roadmap
 from lbc.sim.towns import resolve_town
@@ -76,10 +76,12 @@ def test_an_ego_sumo_removes_is_a_named_failure_not_an_error():
     assert record.failure == "ego_lost" and record.error is None and record.steps < record.time_limit_s * 10
 
 
-def test_standing_still_times_out():
-    record = _run("corl2017", "straight", Scripted([0.0, 0.0, 1.0]))
-    assert not record.success and record.failure == "timeout"
-    assert record.time_s == record.time_limit_s
+def test_standing_still_is_stuck_or_times_out_whichever_comes_first():
+    record = _run("corl2017", "straight", Scripted([0.0, 0.0, 1.0]))  # a limit of 118 s: stuck after STUCK_S
+    assert not record.success and record.failure == "stuck" and record.time_s == pytest.approx(STUCK_S, abs=0.15)
+    cfg, spec = _spec("corl2017", "straight")
+    short = EpisodeRunner(dataclasses.replace(cfg, max_steps=200), agent=Scripted([0.0, 0.0, 1.0])).run(spec)
+    assert short.failure == "timeout" and short.time_s == short.time_limit_s == 20.0
 
 
 def test_collision_fails_nocrash_but_not_corl2017():

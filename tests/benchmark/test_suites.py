@@ -44,7 +44,7 @@ def test_routes_respect_task_definitions(town02):
 
 def test_time_limits_and_rules():
     corl, nocrash = SUITES["corl2017"]["navigation"], SUITES["nocrash"]["dense"]
-    assert corl.time_limit_steps(1000.0) == 3700  # 1 km at 10 km/h = 360 s, + 10 s
+    assert corl.time_limit_steps(1000.0) == nocrash.time_limit_steps(1000.0)  # the LBC release's one formula
     assert nocrash.time_limit_steps(1000.0) == 7400  # 720 s + 20 s
     assert nocrash.time_limit_steps(1e6) == 10_000  # capped
     assert not corl.collision_fails and nocrash.collision_fails
