@@ -30,6 +30,20 @@ FOLLOWED_HEADING_RAD = math.radians(30.0)  # a car heading within this of the ro
 FOLLOWED_MPS = 0.5  # ... faster than this, is followed by SUMO, not guarded against
 
 
+def way_on_poses(route: Route, s_m: float, reach_m: float) -> np.ndarray:
+    """Poses (len(TIMES_S), 3) of the route's centre line from ``s_m`` over ``reach_m``: where the ego's centre
+    goes next."""
+    return np.array([route.point_at(s_m + d) for d in np.linspace(0.0, reach_m, len(TIMES_S))])
+
+
+def standing_in_way(way_on: np.ndarray, ego_size_m: tuple[float, float], cars: np.ndarray,
+                    margin_m: float) -> np.ndarray:
+    """Which ``cars`` (rows of ACTOR_COLUMNS), standing where they are, reach the ego's box grown by ``margin_m``
+    anywhere along ``way_on`` (:func:`way_on_poses`)."""
+    standing = np.repeat(cars[:, None, :3], len(way_on), axis=1)
+    return np.isfinite(first_contact_s(way_on, ego_size_m, standing, cars[:, 3:5], margin_m))
+
+
 class Guard:
     """Decides each step whether the expert must hold the ego stopped for pedestrians or cars in its way."""
 
@@ -84,7 +98,7 @@ class Guard:
         if len(vehicles) == 0:
             return False
         reach = speed_mps ** 2 / (2 * COMFORT_DECEL_MPS2) + VEHICLE_REACTION_M
-        way_on = np.array([route.point_at(s_m + d) for d in np.linspace(0.0, reach, len(TIMES_S))])
+        way_on = way_on_poses(route, s_m, reach)
         near = np.hypot(vehicles[:, 0] - way_on[0, 0], vehicles[:, 1] - way_on[0, 1]) < reach + 4 * self.half_length
         rows = vehicles[near]
         if len(rows) == 0:
@@ -96,10 +110,7 @@ class Guard:
         rows = rows[~followed]
         if len(rows) == 0:
             return False
-        standing = np.repeat(rows[:, None, :3], len(TIMES_S), axis=1)
-        met = first_contact_s(way_on, (2 * self.half_length, 2 * self.half_width), standing, rows[:, 3:5],
-                              VEHICLE_MARGIN_M)
-        return bool(np.isfinite(met).any())
+        return bool(standing_in_way(way_on, (2 * self.half_length, 2 * self.half_width), rows, VEHICLE_MARGIN_M).any())
 
     def update(self, route: Route, s_m: float, speed_mps: float, pedestrians: np.ndarray, roadmap: RoadMap,
                waiting: np.ndarray | None = None, vehicles: np.ndarray | None = None) -> bool | None:

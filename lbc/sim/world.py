@@ -14,7 +14,7 @@ import numpy as np
 
 from lbc.errors import choose
 from lbc.geometry import CONTROL_DT_S, sumo_angle_from_yaw, wrap_angle, yaw_from_sumo_angle
-from lbc.sim.autopilot import Guard
+from lbc.sim.autopilot import Guard, standing_in_way, way_on_poses
 from lbc.sim.ego import Control, VehicleModel, control_from_motion, step_bicycle
 from lbc.sim.events import Collision, ContactTracker, RedLightViolation, find_contacts, static_contacts
 from lbc.sim.netgraph import is_u_turn
@@ -25,7 +25,7 @@ from lbc.sim.snapshot import SIGNAL_RED, SIGNAL_STATE_CODES, EgoState, WorldSnap
 from lbc.sim.towns import Town, cache_dir, resolve_town
 from lbc.sim.traffic import (PEDESTRIAN_LENGTH_M, PEDESTRIAN_WIDTH_M, Population, TrafficConfig, additional_file,
                               traffic_counts)
-from lbc.sim.yielding import TIMES_S as YIELD_TIMES_S, VEHICLE_CLEARANCE_M, Yielding, first_contact_s
+from lbc.sim.yielding import VEHICLE_CLEARANCE_M, Yielding
 
 EGO_ID = "ego"
 EGO_DRIVERS: tuple[str, ...] = ("agent", "autopilot")
@@ -300,12 +300,10 @@ class World:
         ids = [vid for vid in sorted(self.yielding.vehicles.held) if vid in self._vehicle_ids]
         if ids:
             rows = self._vehicles[[self._vehicle_ids.index(vid) for vid in ids]]
-            way_on = np.array([self.route.point_at(self.tracker.s_m + d)
-                               for d in np.linspace(0.0, HELD_FOE_LOOKAHEAD_M, len(YIELD_TIMES_S))])
-            standing = np.repeat(rows[:, None, :3], len(YIELD_TIMES_S), axis=1)
             size = (self.cfg.vehicle.length_m, self.cfg.vehicle.width_m)
-            met = first_contact_s(way_on, size, standing, rows[:, 3:5], VEHICLE_CLEARANCE_M)
-            ids = [vid for vid, t in zip(ids, met) if np.isinf(t)]
+            in_way = standing_in_way(way_on_poses(self.route, self.tracker.s_m, HELD_FOE_LOOKAHEAD_M), size, rows,
+                                     VEHICLE_CLEARANCE_M)
+            ids = [vid for vid, blocks in zip(ids, in_way) if not blocks]
         held = " ".join(ids)
         if held != self._ignored_foes:
             libsumo.vehicle.setParameter(EGO_ID, "junctionModel.ignoreIDs", held)

@@ -208,20 +208,10 @@ class Yielding:
         clearance = YIELD_MARGIN_M if ego_row[5] >= EGO_STANDING_MPS else STANDING_CLEARANCE_M
         hold = {pid for pid, h in zip(near_ids, should_hold(ego_row, ego_yaw_rate_rps, rows[near], moving, clearance))
                 if h}
-        new, released, done = self.pedestrians.tick(hold, self.step_s)
-        for pid in new:
-            libsumo.person.setSpeed(pid, 0.0)
-        for pid in released:
-            try:
-                libsumo.person.setSpeed(pid, self.walk_speed_mps[pid])
-            except libsumo.TraCIException:
-                pass  # it arrived and left the simulation
-        for pid in done:
-            try:
-                libsumo.person.remove(pid)
-                self.removed += 1
-            except libsumo.TraCIException:
-                pass
+        self._carry_out(*self.pedestrians.tick(hold, self.step_s),
+                        stop=lambda pid: libsumo.person.setSpeed(pid, 0.0),
+                        go=lambda pid: libsumo.person.setSpeed(pid, self.walk_speed_mps[pid]),
+                        remove=libsumo.person.remove)
 
     def _update_vehicles(self, ego_row, ego_yaw_rate_rps, rows, ids) -> None:
         near = self._near(ego_row, rows, VEHICLE_NEAR_M)
@@ -238,19 +228,32 @@ class Yielding:
         poses = predict_poses(moving, np.where(rows[near, 5] > 0.5, yaw_rates, 0.0))
         hold = {vid for vid, h in zip(near_ids, should_hold(ego_row, ego_yaw_rate_rps, rows[near], poses,
                                                              VEHICLE_CLEARANCE_M)) if h}
-        new, released, done = self.vehicles.tick(hold, self.step_s)
-        for vid in new:
-            libsumo.vehicle.setSpeedMode(vid, SUMO_SPEED_MODE_NO_DECEL_LIMIT)
-            libsumo.vehicle.setSpeed(vid, 0.0)
-        for vid in released:
+        self._carry_out(*self.vehicles.tick(hold, self.step_s), stop=_stop_vehicle, go=_release_vehicle,
+                        remove=libsumo.vehicle.remove)
+
+    def _carry_out(self, new: set[str], released: set[str], done: set[str], stop, go, remove) -> None:
+        """Stop the newly held, let the released go on and remove those out of patience (``stop``, ``go``,
+        ``remove``: what each takes in SUMO, given an id)."""
+        for rid in new:
+            stop(rid)
+        for rid in released:
             try:
-                libsumo.vehicle.setSpeed(vid, -1.0)
-                libsumo.vehicle.setSpeedMode(vid, SUMO_SPEED_MODE_DEFAULT)
+                go(rid)
             except libsumo.TraCIException:
                 pass  # it arrived and left the simulation
-        for vid in done:
+        for rid in done:
             try:
-                libsumo.vehicle.remove(vid)
+                remove(rid)
                 self.removed += 1
             except libsumo.TraCIException:
-                pass
+                pass  # it arrived and left the simulation
+
+
+def _stop_vehicle(vid: str) -> None:
+    libsumo.vehicle.setSpeedMode(vid, SUMO_SPEED_MODE_NO_DECEL_LIMIT)
+    libsumo.vehicle.setSpeed(vid, 0.0)
+
+
+def _release_vehicle(vid: str) -> None:
+    libsumo.vehicle.setSpeed(vid, -1.0)
+    libsumo.vehicle.setSpeedMode(vid, SUMO_SPEED_MODE_DEFAULT)
