@@ -29,7 +29,8 @@ def _add_world_args(p: argparse.ArgumentParser) -> None:
     from lbc.sim.traffic import TRAFFIC_LEVELS
 
     p.add_argument("--town", default="town01",
-                   help="built-in town (town01, town02) or a path to any SUMO .net.xml (default: town01)")
+                   help="built-in town (town01, town02), a generated one (gen:SEED[:SIZE[:STYLE]]) or a path to any "
+                        "SUMO .net.xml (default: town01)")
     p.add_argument("--keep-net", action="store_true",
                    help="use the net as it is (add no signals to a net that has none, rewrite no signal program "
                         "that never gives some movement a green)")
@@ -124,6 +125,16 @@ def cmd_speed(args: argparse.Namespace) -> int:
                 profile, privileged=dataclasses.replace(profile.privileged, precision=args.precision),
                 distill=dataclasses.replace(profile.distill, precision=args.precision))
         records = run_train_benchmark(profile, args.data, args.batches, args.workers)
+    elif args.speed == "loop":
+        from lbc.speed.loop import run_loop_benchmark
+
+        records = run_loop_benchmark(args.agent, args.checkpoint, suite=args.suite, town=args.town, tasks=args.tasks,
+                                     routes=args.routes, workers=tuple(args.workers), progress=not args.json)
+    elif args.speed == "infer":
+        from lbc.speed.inference import run_inference_benchmark
+
+        records = run_inference_benchmark(tuple(args.profiles), tuple(args.nets), tuple(args.batch), args.rounds,
+                                          args.seconds, args.threads, progress=not args.json)
     elif args.speed == "render":
         from lbc.speed.render import run_render_benchmark
 
@@ -199,6 +210,27 @@ def cmd_benchmark(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_town(args: argparse.Namespace) -> int:
+    import shutil
+
+    from lbc.fileio import atomic_path
+    from lbc.sim.town_gen import STYLES, SIZES, TownSpec, describe_net
+    from lbc.sim.towns import build_generated_town
+    from lbc.errors import choose
+
+    if args.seed < 0:
+        raise LbcError(f"--seed must be >= 0, got {args.seed}")
+    spec = TownSpec(args.seed, choose("town size", args.size, tuple(SIZES)), choose("town style", args.style, STYLES))
+    if not args.out.name.endswith(".net.xml"):
+        raise LbcError(f"--out must name a .net.xml file, got {str(args.out)!r}")
+    net = build_generated_town(spec)
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    with atomic_path(args.out) as tmp:
+        shutil.copyfile(net, tmp)
+    print(json.dumps({"town": spec.name, "out": str(args.out), **describe_net(net)}))
+    return 0
+
+
 def cmd_report(args: argparse.Namespace) -> int:
     from lbc.benchmark.report import write_report
 
@@ -250,7 +282,8 @@ def _add_train_stage(tsub, stage: str) -> None:
         s.add_argument("--branches", default="all", choices=("all", "taken"),
                        help="supervise all command branches (white-box) or only the commanded one")
     if stage in ("recover", "dagger"):
-        s.add_argument("--town", default="town01", help="town the agent drives in")
+        s.add_argument("--town", default="town01", help="town the agent drives in, or a comma list its episodes take "
+                                                        "in turn")
     if stage == "recover":
         s.add_argument("--rollout-workers", type=int, default=1,
                        help="driving processes (one SUMO each) for the on-policy episodes")
@@ -292,7 +325,8 @@ def build_parser() -> argparse.ArgumentParser:
                                  "control; resumable")
     c.add_argument("--profile", default="cpu", help=f"run profile: {profiles} (sets camera size and defaults)")
     _add_set_arg(c, "profile")
-    c.add_argument("--town", default=None, help="town (default: the profile's, town01)")
+    c.add_argument("--town", default=None, help="town, or a comma list the episodes take in turn, e.g. "
+                                                "town01,gen:1,gen:2 (default: the profile's, town01)")
     c.add_argument("--weathers", default=None, help="weather split (train, all) or comma list (default: train)")
     c.add_argument("--traffic", default=None, help="traffic level (default: the profile's, dense)")
     c.add_argument("--episodes", type=int, default=None, help="episodes to keep (default: the profile's)")
@@ -315,7 +349,7 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("--label", default=None, help="name in the report (default: LBC, PV, AT or direct by agent)")
     k.add_argument("--suite", default="nocrash", help="corl2017 or nocrash")
     k.add_argument("--tasks", default=None, help="comma list of the suite's tasks (default: all)")
-    k.add_argument("--town", default="town02", help="built-in town or a SUMO .net.xml")
+    k.add_argument("--town", default="town02", help="built-in town, generated town (gen:SEED) or a SUMO .net.xml")
     k.add_argument("--keep-net", action="store_true",
                    help="use the net as it is (add no signals, rewrite no signal program that never gives a green)")
     k.add_argument("--weathers", default="test", help="train, test, all, or a comma list of weather names")
@@ -339,13 +373,25 @@ def build_parser() -> argparse.ArgumentParser:
     q.add_argument("--quiet", action="store_true", help="no progress output")
     q.set_defaults(func=cmd_reproduce)
 
+    tw = _command(sub, "town", "procedural towns (`lbc town generate --help`); a generated town's name, "
+                               "gen:SEED[:SIZE[:STYLE]], drives wherever a town does")
+    twsub = tw.add_subparsers(dest="town_command", required=True, metavar="WHAT")
+    g = _command(twsub, "generate", "draw an urban town from a seed and write its SUMO net (the same seed and options "
+                                    "give the same bytes); prints a JSON summary")
+    g.add_argument("--seed", type=int, required=True, help="the town's seed (named splits: train 0-999, "
+                                                           "validation 1000-1004, test 2000-2004)")
+    g.add_argument("--size", default="medium", help="small (3 x 3 grid lines), medium (4 x 4) or large (5 x 5)")
+    g.add_argument("--style", default="carla", help="carla (jittered grid, some curved roads), grid (right angles, "
+                                                    "straight roads) or random (more of both)")
+    g.add_argument("--out", type=Path, required=True, help="the .net.xml to write")
+    g.set_defaults(func=cmd_town)
     r = _command(sub, "report", "tables, charts and maps from benchmark folders")
     r.add_argument("dirs", nargs="+", type=Path, help="benchmark output folders")
     r.add_argument("--out", type=Path, default=Path("report"), help="folder for report.md, CSVs and PNGs")
     r.set_defaults(func=cmd_report)
 
-    b = _command(sub, "speed", "speed measurements, printed as JSON: the world step, training throughput, sensor "
-                               "rendering (`lbc speed WHAT --help` for its options)")
+    b = _command(sub, "speed", "speed measurements, printed as JSON: the world step, training throughput, net "
+                               "inference, sensor rendering (`lbc speed WHAT --help` for its options)")
     bsub = b.add_subparsers(dest="speed", required=True, metavar="WHAT")
     w = _command(bsub, "world", "world steps/s for traffic levels x sensor sets, beside the raw libsumo step (JSON)")
     w.add_argument("--town", default="town01", help="town name or .net.xml path")
@@ -365,6 +411,28 @@ def build_parser() -> argparse.ArgumentParser:
                     help="the training steps' precision: the profile's per stage, or this one for every stage")
     tr.add_argument("--json", action="store_true", help="print the JSON list on one line")
     tr.set_defaults(func=cmd_speed)
+    lp = _command(bsub, "loop", "closed-loop steps/s of whole benchmark runs, the autopilot and a learned agent on the "
+                                "same episodes (JSON)")
+    lp.add_argument("--agent", default="camera", choices=("camera", "privileged", "direct"), help="the learned agent")
+    lp.add_argument("--checkpoint", type=Path, required=True, help="its model.pt")
+    lp.add_argument("--suite", default="nocrash", help="corl2017 or nocrash")
+    lp.add_argument("--town", default="town02", help="town name or .net.xml path")
+    lp.add_argument("--tasks", default="regular", help="comma list of the suite's tasks")
+    lp.add_argument("--routes", type=int, default=8, help="the first N routes of each task (one seed)")
+    lp.add_argument("--workers", type=int, nargs="+", default=[1, 2], help="worker process counts timed")
+    lp.add_argument("--json", action="store_true", help="print the JSON list on one line")
+    lp.set_defaults(func=cmd_speed)
+    inf = _command(bsub, "infer", "milliseconds per image of the learned nets, eager PyTorch against the compiled "
+                                  "OpenVINO model, side by side (JSON)")
+    inf.add_argument("--profiles", nargs="+", default=["cpu", "paper"], help="profiles whose nets are timed")
+    inf.add_argument("--nets", nargs="+", choices=("camera", "privileged"), default=["camera", "privileged"],
+                     help="the nets timed")
+    inf.add_argument("--batch", type=int, nargs="+", default=[1], help="batch sizes")
+    inf.add_argument("--rounds", type=int, default=5, help="alternating rounds per backend (the median is kept)")
+    inf.add_argument("--seconds", type=float, default=1.0, help="seconds per round")
+    inf.add_argument("--threads", type=int, default=None, help="threads of both backends (default: usable cores)")
+    inf.add_argument("--json", action="store_true", help="print the JSON list on one line")
+    inf.set_defaults(func=cmd_speed)
     rd = _command(bsub, "render", "milliseconds per frame of the BEV or camera renderer on a town with actors on its "
                                   "lanes and sidewalks (JSON)")
     rd.add_argument("--sensor", required=True, choices=("bev", "camera"), help="the renderer timed")

@@ -12,7 +12,7 @@ import platform
 import sys
 from importlib import metadata
 
-PACKAGES = ("torch", "numpy", "opencv-python-headless", "eclipse-sumo", "libsumo")
+PACKAGES = ("torch", "openvino", "numpy", "opencv-python-headless", "eclipse-sumo", "libsumo")
 
 
 def cpu_model() -> str | None:

@@ -14,6 +14,7 @@ import pytest
 from torch.utils.data import DataLoader, Dataset
 
 from lbc.cli import run_command
+from lbc.sim.towns import resolve_town
 from lbc.env.overlay import LEGEND_WIDTH_PX
 from lbc.data.episodes import Episode, EpisodeWriter
 from tests.data.damage import damage_frame
@@ -137,3 +138,16 @@ def test_a_damaged_frame_read_in_a_data_loader_worker_is_one_line(tmp_path, caps
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("lbc: error: damaged image of frame 1 in episode "), err
     assert "rerun the collection" in err[0]
+
+
+def test_town_generate_writes_the_net_and_refuses_a_bad_out(tmp_path):
+    out = tmp_path / "town.net.xml"
+    r = subprocess.run([sys.executable, "-m", "lbc.cli", "town", "generate", "--seed", "4", "--size", "small",
+                        "--out", str(out)], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    summary = json.loads(r.stdout)
+    assert summary["town"] == "gen:4:small:carla" and summary["signals"] == summary["junctions"] > 0
+    assert out.read_bytes() == resolve_town("gen:4:small").net_path.read_bytes()
+    r = subprocess.run([sys.executable, "-m", "lbc.cli", "town", "generate", "--seed", "4", "--out",
+                        str(tmp_path / "town.xml")], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and r.stderr.strip() == f"lbc: error: --out must name a .net.xml file, got '{tmp_path / 'town.xml'}'"

@@ -10,6 +10,7 @@ import numpy as np
 import torch
 
 from lbc.agents.control import CAMERA_CONTROLLER, PRIVILEGED_CONTROLLER, ControllerConfig, WaypointController
+from lbc.agents.inference import NetForward, backend_name, compile_forward
 from lbc.agents.net_inputs import bev_input, rgb_input
 from lbc.agents.projection import GroundProjection, crop_norm_to_ego, norm_to_pixel
 from lbc.overrides import apply_overrides
@@ -21,12 +22,15 @@ from lbc.sensors.camera import PIXEL_CENTRE_OFFSET, CameraConfig
 class _WaypointAgent:
     ego_driver = "agent"
     controller_config: ControllerConfig
+    input_shape: tuple[int, int, int]
 
-    def __init__(self, net: torch.nn.Module, profile: Profile, controller: ControllerConfig | None = None):
+    def __init__(self, net: torch.nn.Module, profile: Profile, controller: ControllerConfig | None = None,
+                 inference: str | None = None):
         self.net = net.eval()
         self.profile = profile
         self.controller = WaypointController(controller or self.controller_config)
-        self.device = next(net.parameters()).device
+        self.inference = inference  # the backend (lbc.agents.inference); None: OpenVINO on the CPU, else eager
+        self.forward: NetForward | None = None  # compiled at the first prediction
         self.waypoints_bev_px: np.ndarray | None = None
         self.waypoints_rgb_px: np.ndarray | None = None
         self.waypoints_ego: np.ndarray | None = None  # the last waypoints driven to (ego frame, metres)
@@ -40,11 +44,25 @@ class _WaypointAgent:
         c = self.controller.step(waypoints_ego, int(obs["command"]), float(obs["speed_mps"][0]))
         return np.array([c.steer, c.throttle, c.brake], np.float32)
 
-    @torch.no_grad()
+    @property
+    def inference_backend(self) -> str:
+        """The backend this agent's net runs on (lbc.agents.inference.INFERENCE_BACKENDS)."""
+        return backend_name(self.net, self.inference)
+
+    def compile_forward(self, threads: int | None = None) -> NetForward:
+        """The net's forward pass by this agent's inference backend (OpenVINO: ``threads`` threads, None: torch's)."""
+        return compile_forward(self.net, self.input_shape, self.inference, threads)
+
+    def refresh_net(self) -> None:
+        """Drive with the net's weights as they are now (after training changed them, say): the next prediction
+        compiles the net again."""
+        self.forward = None
+
     def predict_all(self, image: np.ndarray, speed_mps: float) -> torch.Tensor:
         """All branches (C, K, 2) in the net's normalised frame for one input array (C, H, W)."""
-        x = torch.from_numpy(image)[None].to(self.device)
-        return self.net(x, torch.tensor([speed_mps], device=self.device))[0].cpu()
+        if self.forward is None:
+            self.forward = self.compile_forward()
+        return torch.from_numpy(self.forward(image[None], np.array([speed_mps], np.float32))[0])
 
 
 class PrivilegedAgent(_WaypointAgent):
@@ -54,6 +72,11 @@ class PrivilegedAgent(_WaypointAgent):
     sensors: tuple[str, ...] = ("bev",)
     camera_config: CameraConfig | None = None
     controller_config = PRIVILEGED_CONTROLLER
+
+    @property
+    def input_shape(self) -> tuple[int, int, int]:
+        """The net's input (C, H, W): the downsampled BEV crop."""
+        return (self.net.cfg.in_channels, self.profile.bev_crop_px, self.profile.bev_crop_px)
 
     def waypoints(self, obs: dict[str, Any]) -> np.ndarray:
         """Ego-frame waypoints (K, 2) of the commanded branch."""
@@ -71,10 +94,16 @@ class CameraAgent(_WaypointAgent):
     sensors: tuple[str, ...] = ("rgb",)
     controller_config = CAMERA_CONTROLLER
 
-    def __init__(self, net: torch.nn.Module, profile: Profile, controller: ControllerConfig | None = None):
-        super().__init__(net, profile, controller)
+    def __init__(self, net: torch.nn.Module, profile: Profile, controller: ControllerConfig | None = None,
+                 inference: str | None = None):
+        super().__init__(net, profile, controller, inference)
         self.camera_config = profile.camera
         self.projection = GroundProjection(profile.camera)
+
+    @property
+    def input_shape(self) -> tuple[int, int, int]:
+        """The net's input (C, H, W): the camera's image."""
+        return (3, self.camera_config.height_px, self.camera_config.width_px)
 
     def act(self, obs: dict[str, Any]) -> np.ndarray:
         branch = self.predict_all(rgb_input(obs["rgb"]), float(obs["speed_mps"][0]))[int(obs["command"]) - 1]

@@ -209,12 +209,14 @@ def prepare_folder(cfg: BenchmarkConfig, out: Path, agent) -> tuple[dict, list[E
 
         config["profile"] = agent.profile.name  # the checkpoint's
         config["controller"] = controller_to_dict(agent.controller.cfg)
+        config["inference"] = agent.inference_backend  # its float rounding drives the closed loop too
     # what this run drives on (not compared on resume; a resume records its own machine)
     config["environment"] = runtime_environment(with_torch_cpu=bool(cfg.checkpoint))
     path = out / CONFIG_FILE
     if path.exists():
         old = json.loads(path.read_text())
-        for k in ("suite", "town", "agent", "checkpoint", "label", "controller_overrides"):
+        for k in ("suite", "town", "agent", "checkpoint", "label", "controller_overrides",
+                  *(("inference",) if cfg.checkpoint else ())):
             if k not in old:
                 raise LbcError(f"{out} holds results of another lbc ({k} not recorded there); use another --out")
             if old[k] != config.get(k):

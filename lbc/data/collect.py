@@ -160,13 +160,14 @@ def check_manifest(out: Path, manifest: dict) -> None:
 def collect(out: Path, profile: Profile, *, town: str | None = None, weathers: str | None = None,
             traffic: str | None = None, episodes: int | None = None, workers: int = 1, seed: int = 0,
             progress: bool = True) -> dict:
-    """Record expert episodes into ``out/episodes`` until ``episodes`` are kept (resumable)."""
+    """Record expert episodes into ``out/episodes`` until ``episodes`` are kept (resumable); ``town`` may be a comma
+    list of towns, which the episodes take in turn."""
     from lbc.sim.traffic import TRAFFIC_LEVELS
-    from lbc.sim.towns import resolve_town
+    from lbc.sim.towns import town_list
 
     c = profile.collect
     town = town or c.town
-    resolve_town(town)  # fail early with a clear error
+    towns = town_list(town)  # fail early with a clear error; episode i drives towns[i % len(towns)]
     weather_list = parse_weathers(weathers or c.weathers)
     if not weather_list:
         raise LbcError("no weathers given; use a split name (train, all) or names like ClearNoon,WetNoon")
@@ -193,8 +194,8 @@ def collect(out: Path, profile: Profile, *, town: str | None = None, weathers: s
 
     def job(i: int) -> EpisodeJob:
         s = episode_seed(seed, i)
-        return EpisodeJob(str(ep_dir), i, s, town, weather_list[i % len(weather_list)], traffic, profile.camera,
-                          c.max_frames, c.min_frames, c.min_route_m, c.max_route_m, c.side_views,
+        return EpisodeJob(str(ep_dir), i, s, towns[i % len(towns)], weather_list[i % len(weather_list)], traffic,
+                          profile.camera, c.max_frames, c.min_frames, c.min_route_m, c.max_route_m, c.side_views,
                           (c.side_view_rotation_deg, c.side_view_shift_m))
 
     jobs = (job(i) for i in range(max_index) if done(i) is None)

@@ -21,6 +21,7 @@ import sumo
 from lbc.errors import LbcError
 from lbc.geometry import extend_polyline_ends
 from lbc.sim.town_defs import CROSSING_SETBACK_M, LANE_WIDTH_M, ROAD_SPEED_MPS, SIDEWALK_WIDTH_M, TOWN_DEFS
+from lbc.sim.town_gen import TownSpec, draw_definition, is_generated_name, parse_generated_name
 
 BUILTIN_TOWNS: tuple[str, ...] = tuple(TOWN_DEFS)
 TRAIN_TOWN = "town01"
@@ -49,6 +50,7 @@ NETCONVERT_BUILTIN_OPTIONS: tuple[str, ...] = (
     *SIGNAL_PROGRAM_OPTIONS, "--no-warnings",
 )
 NETCONVERT_SIGNAL_OPTIONS: tuple[str, ...] = (*SIGNAL_PROGRAM_OPTIONS, "--no-warnings")
+MAX_DRAWS = 50  # draws of a generated town tried before its seed is given up
 GREEN_OR_OFF_STATES = "GgsoO"  # signal state characters that let a car go (o, O: the signal is off; it yields)
 
 
@@ -113,33 +115,66 @@ def _hash(*parts: bytes | str) -> str:
 
 
 def _build_builtin(name: str) -> Path:
-    spec = TOWN_DEFS[name]
+    return build_defined_town(name, TOWN_DEFS[name])
+
+
+def build_defined_town(name: str, spec: dict) -> Path:
+    """Build (once, cached) the net of a town definition: ``nodes`` {id: (x, y)} and two-way ``roads`` [(a, b)]
+    as in :data:`TOWN_DEFS`, optionally ``shapes`` {"a b": [(x, y), ...]} (a road's course from a to b, both
+    ends included) and ``radii_m`` {node: junction radius}. A signal at every node with three or more roads."""
     legs: dict[str, int] = {n: 0 for n in spec["nodes"]}
     for a, b in spec["roads"]:
         legs[a] += 1
         legs[b] += 1
     key = _hash(json.dumps(spec, sort_keys=True), repr(NETCONVERT_BUILTIN_OPTIONS), repr(ROAD_SPEED_MPS),
                 repr(CROSSING_SETBACK_M))
-    out = cache_dir() / f"{name}-{key}.net.xml"
+    out = cache_dir() / f"{name.replace(':', '-')}-{key}.net.xml"
     if out.exists():
         return out
+    shapes, radii = spec.get("shapes", {}), spec.get("radii_m", {})
     with tempfile.TemporaryDirectory() as tmp:
         nod, edg = Path(tmp, "t.nod.xml"), Path(tmp, "t.edg.xml")
         nodes = ET.Element("nodes")
         for nid, (x, y) in spec["nodes"].items():
             kind = "traffic_light" if legs[nid] >= 3 else "priority"
-            ET.SubElement(nodes, "node", id=nid, x=str(x), y=str(y), type=kind)
+            extra = {"radius": str(radii[nid])} if nid in radii else {}
+            ET.SubElement(nodes, "node", id=nid, x=str(x), y=str(y), type=kind, **extra)
         ET.ElementTree(nodes).write(nod)
         edges = ET.Element("edges")
         for a, b in spec["roads"]:
+            course = shapes.get(f"{a} {b}")
             for u, v in ((a, b), (b, a)):
-                ET.SubElement(edges, "edge", id=f"{u}{v}", attrib={"from": u, "to": v},
+                extra = {}
+                if course is not None:
+                    points = course if u == a else course[::-1]
+                    extra["shape"] = " ".join(f"{x:.2f},{y:.2f}" for x, y in points)
+                ET.SubElement(edges, "edge", id=f"{u}{v}", attrib={"from": u, "to": v, **extra},
                               numLanes="1", speed=str(ROAD_SPEED_MPS))
         ET.ElementTree(edges).write(edg)
         built = Path(tmp, "t.net.xml")
         _netconvert(["-n", str(nod), "-e", str(edg), *NETCONVERT_BUILTIN_OPTIONS], built)
         _write_finished(ET.parse(built).getroot(), out)
     return out
+
+
+def build_generated_town(spec: TownSpec) -> Path:
+    """The net of a generated town (built once, cached): the first of its draws whose net passes the checks
+    (:mod:`lbc.sim.town_checks`); a draw that fails is never handed out."""
+    from lbc.sim.town_checks import net_problems
+
+    for attempt in range(MAX_DRAWS):
+        definition = draw_definition(spec, attempt)
+        if definition is None:
+            continue
+        path = build_defined_town(spec.name, definition)
+        checked = path.with_name(path.name + ".checked")
+        if checked.exists():
+            return path
+        if not net_problems(path):
+            checked.touch()
+            return path
+        path.unlink()
+    raise LbcError(f"no draw of town {spec.name} passed the checks in {MAX_DRAWS} tries; try another seed")
 
 
 def _junctions_needing_signals(root: ET.Element) -> list[str]:
@@ -266,6 +301,16 @@ def _unset_signals(root: ET.Element, tls_ids: list[str]) -> list[str]:
     return sorted(j for j in junctions if j)
 
 
+def town_list(towns: str) -> tuple[str, ...]:
+    """The towns of a comma list (``town01,gen:1,gen:2``), each checked (built) now: one clear error for a bad one."""
+    names = tuple(t.strip() for t in towns.split(",") if t.strip())
+    if not names:
+        raise LbcError(f"no town in {towns!r}; give a town or a comma list of towns")
+    for name in names:
+        resolve_town(name)
+    return names
+
+
 def resolve_town(town: str, add_signals: bool = True) -> Town:
     """Turn a built-in town name or a path to a SUMO ``.net.xml`` into a loadable :class:`Town`.
 
@@ -274,9 +319,13 @@ def resolve_town(town: str, add_signals: bool = True) -> Town:
     """
     if town.lower() in TOWN_DEFS:
         return Town(town.lower(), _build_builtin(town.lower()), True)
+    if is_generated_name(town):
+        spec = parse_generated_name(town)
+        return Town(spec.name, build_generated_town(spec), False)
     path = Path(town)
     if not (town.endswith(".xml") or path.exists()):
-        raise LbcError(f"unknown town {town!r}; valid choices: {', '.join(BUILTIN_TOWNS)} or a path to a SUMO .net.xml")
+        raise LbcError(f"unknown town {town!r}; valid choices: {', '.join(BUILTIN_TOWNS)}, a generated town "
+                       "(gen:SEED) or a path to a SUMO .net.xml")
     if not path.is_file():
         raise LbcError(f"net file {town!r} does not exist; give a built-in town ({', '.join(BUILTIN_TOWNS)}) or an existing .net.xml")
     name = path.name.removesuffix(".net.xml").removesuffix(".xml")

@@ -70,18 +70,26 @@ def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, bu
     from lbc.env.episode import env_config_for, run_episode
     from lbc.env.urban import SENSORS, UrbanDriveEnv
     from lbc.sim.routes import OFF_ROUTE_M, random_route
+    from lbc.sim.towns import town_list
     from lbc.sim.world import WorldConfig
 
     cfg = profile.dagger
     p = student_share(iteration)
     policy = MixedPolicy(student, teacher, p)
-    env = UrbanDriveEnv(env_config_for(policy, world=WorldConfig(town=town, traffic=TrafficConfig(cfg.traffic)),
-                                       sensors=SENSORS, camera=profile.camera))
+    towns = town_list(town)  # episode k drives towns[k % len(towns)] (one SUMO at a time: an env per town in turn)
+    env, env_town = None, None
     ep_root = buffer / "episodes"
     frames, collisions, off_route, k = 0, 0, 0, 0
     bar = tqdm(total=cfg.frames_per_iteration, disable=not progress, desc=f"dagger rollout {iteration + 1}")
     try:
         while frames < cfg.frames_per_iteration:
+            if towns[k % len(towns)] != env_town:
+                if env is not None:
+                    env.close()
+                env_town = towns[k % len(towns)]
+                env = UrbanDriveEnv(env_config_for(
+                    policy, world=WorldConfig(town=env_town, traffic=TrafficConfig(cfg.traffic)), sensors=SENSORS,
+                    camera=profile.camera))
             s = episode_seed(seed + 7919 * (iteration + 1), k)
             policy.rng = rng = np.random.default_rng(s)  # the route, then each frame's draw of who drives
             weather = TRAIN_WEATHERS[k % len(TRAIN_WEATHERS)]
@@ -119,7 +127,8 @@ def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, bu
             k += 1
     finally:
         bar.close()
-        env.close()
+        if env is not None:
+            env.close()
     return {"iteration": iteration, "frames": frames, "episodes": k, "collisions": collisions, "off_route": off_route,
             "student_share": p, "student_steps": policy.student_steps}
 
@@ -201,6 +210,7 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
         for stale in (buffer / "episodes").glob(f"ep_{it:03d}_*"):
             shutil.rmtree(stale, ignore_errors=True)  # a killed rollout of this iteration is redone whole
         student_net.eval()
+        student.refresh_net()  # drive with this iteration's weights
         stats = rollout(student, teacher, profile, buffer, it, town, seed, progress)
         stats["buffer_frames"] = bound_buffer(buffer, cfg.buffer_frames)
         student_net.train()

@@ -214,13 +214,15 @@ def rollout(checkpoint: Path, profile: Profile, buffer: Path, iteration: int, to
     from tqdm import tqdm
 
     from lbc.data.collect import take_while
+    from lbc.sim.towns import town_list
 
     cfg = profile.recover
+    towns = town_list(town)  # episode k drives towns[k % len(towns)]
     ep_dir = buffer / "episodes"
     ep_dir.mkdir(parents=True, exist_ok=True)
     stats = {"iteration": iteration, "labelled_frames": 0, "episodes": 0, "takeovers": 0, "ends": {}}
     jobs = (RecoveryJob(str(ep_dir), f"ep_{iteration:03d}_{k:04d}", episode_seed(seed + 104_729 * (iteration + 1), k),
-                        TRAIN_WEATHERS[k % len(TRAIN_WEATHERS)], town, str(checkpoint), iteration)
+                        TRAIN_WEATHERS[k % len(TRAIN_WEATHERS)], towns[k % len(towns)], str(checkpoint), iteration)
             for k in range(1_000_000))
     more = lambda: stats["labelled_frames"] < cfg.labelled_frames_per_iteration  # noqa: E731
     bar = tqdm(total=cfg.labelled_frames_per_iteration, disable=not progress,

@@ -236,3 +236,25 @@ def test_missing_checkpoint_is_one_clear_line(tmp_path):
                         str(tmp_path / "nope.pt"), "--out", str(tmp_path / "o"), "--quiet"],
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 2 and r.stderr.strip() == f"lbc: error: checkpoint '{tmp_path / 'nope.pt'}' not found"
+
+
+def test_a_learned_agents_folder_records_its_inference_backend_and_refuses_another(tmp_path):
+    cfg = BenchmarkConfig(suite="corl2017", town="town02", agent="privileged", checkpoint="checkpoints/cpu/teacher.pt",
+                          tasks="straight", seeds=1, max_steps=20)
+    run_benchmark(cfg, tmp_path, episodes=1, progress=False)
+    config = json.loads((tmp_path / "config.json").read_text())
+    assert config["inference"] == "openvino" and config["environment"]["openvino"]
+    (tmp_path / "config.json").write_text(json.dumps({**config, "inference": "eager"}))
+    with pytest.raises(LbcError, match=r"another run \(inference: 'eager' there, 'openvino' now\)"):
+        run_benchmark(cfg, tmp_path, episodes=2, progress=False)
+
+
+def test_a_learned_agent_drives_alike_alone_and_in_parallel_workers(tmp_path):
+    cfg = BenchmarkConfig(suite="corl2017", town="town02", agent="privileged", checkpoint="checkpoints/cpu/teacher.pt",
+                          tasks="one_turn", seeds=1, max_steps=80)
+    run_benchmark(cfg, tmp_path / "one", episodes=2, progress=False)
+    run_benchmark(cfg, tmp_path / "two", workers=2, episodes=2, progress=False)
+    strip = lambda rs: sorted(({k: v for k, v in r.__dict__.items() if k != "wall_s"} for r in rs),
+                              key=lambda r: r["route_id"])
+    one, two = (strip(read_records(tmp_path / d / "episodes.jsonl")) for d in ("one", "two"))
+    assert one == two and all(r["distance_m"] > 5 for r in one)

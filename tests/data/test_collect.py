@@ -114,3 +114,12 @@ def test_a_dataset_recording_a_setting_this_lbc_does_not_know_is_not_resumed(tmp
     (tmp_path / "dataset.json").write_text(json.dumps({**manifest, "pedestrians_yield": True}))
     with pytest.raises(LbcError, match="pedestrians_yield: True there, not recorded now"):
         collect(tmp_path, SMOKE, episodes=2, progress=False)
+
+
+def test_episodes_take_the_towns_of_a_list_in_turn(tmp_path):
+    profile = apply_overrides(SMOKE, parse_set_items(["collect.town=town02,gen:1:small"]))
+    collect(tmp_path, profile, episodes=3, progress=False)
+    towns = [json.loads((tmp_path / "episodes" / f"ep_{i:05d}" / "meta.json").read_text())["town"] for i in range(3)]
+    assert towns == ["town02", "gen:1:small:carla", "town02"]
+    with pytest.raises(LbcError, match="unknown town size 'tiny'"):
+        collect(tmp_path / "bad", SMOKE, town="town02,gen:1:tiny", episodes=1, progress=False)

@@ -54,3 +54,27 @@ def test_a_camera_option_for_the_bev_is_one_line():
     r = _lbc("speed", "render", "--sensor", "bev", "--weathers", "ClearNoon", timeout=120)
     assert r.returncode == 2 and r.stderr.count("\n") == 1
     assert "--weathers and --camera are for --sensor camera" in r.stderr
+
+
+def test_inference_speed_records_compare_the_backends():
+    r = _lbc("speed", "infer", "--profiles", "smoke", "--nets", "camera", "--batch", "1", "2", "--rounds", "1",
+             "--seconds", "0.05", "--threads", "1", "--json")
+    assert r.returncode == 0, r.stderr
+    records = json.loads(r.stdout)
+    assert [(x["profile"], x["net"], x["batch"]) for x in records] == [("smoke", "camera", 1), ("smoke", "camera", 2)]
+    for x in records:
+        assert x["input"] == [3, 64, 96] and x["threads"] == 1
+        assert x["eager_ms_per_image"] > 0 and x["openvino_ms_per_image"] > 0
+        assert x["speedup"] == round(x["eager_ms_per_image"] / x["openvino_ms_per_image"], 2)
+        assert x["max_waypoint_difference"] < 1e-4
+
+
+def test_loop_speed_records_the_autopilot_beside_the_learned_agent():
+    r = _lbc("speed", "loop", "--agent", "camera", "--checkpoint", "checkpoints/cpu/student.pt", "--suite",
+             "corl2017", "--tasks", "straight", "--routes", "1", "--workers", "1", "--json")
+    assert r.returncode == 0, r.stderr
+    autopilot, camera = json.loads(r.stdout)
+    assert (autopilot["agent"], camera["agent"]) == ("autopilot", "camera")
+    for x in (autopilot, camera):
+        assert x["episodes"] == 1 and x["workers"] == 1 and x["steps"] > 0 and x["steps_per_s"] > 0
+    assert abs(camera["share_of_autopilot"] - camera["steps_per_s"] / autopilot["steps_per_s"]) < 0.01
