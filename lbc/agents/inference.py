@@ -17,6 +17,9 @@ from lbc.errors import LbcError, choose
 
 INFERENCE_BACKENDS = ("openvino", "eager")
 WAYPOINT_TOLERANCE = 1e-4  # normalised units ([-1, 1] across the input): 0.005 px of the cpu camera's 192 columns
+# float32 as trained (OpenVINO may pick bfloat16 on CPUs that have it); no thread pinning: pinned, the threads of
+# every worker process take the same cores
+OPENVINO_CONFIG = {"PERFORMANCE_HINT": "LATENCY", "INFERENCE_PRECISION_HINT": "f32", "ENABLE_CPU_PINNING": False}
 
 
 class NetForward(Protocol):
@@ -59,10 +62,7 @@ class OpenVinoForward:
                                          input=[ov.PartialShape([-1, *input_shape]), ov.PartialShape([-1])])
         finally:
             net.train(was_training)
-        compiled = ov.Core().compile_model(model, "CPU", {"INFERENCE_NUM_THREADS": threads,
-                                                          "PERFORMANCE_HINT": "LATENCY",
-                                                          "INFERENCE_PRECISION_HINT": "f32",
-                                                          "ENABLE_CPU_PINNING": False})
+        compiled = ov.Core().compile_model(model, "CPU", {**OPENVINO_CONFIG, "INFERENCE_NUM_THREADS": threads})
         self.request = compiled.create_infer_request()
         self._tensor = ov.Tensor
         self._inputs: tuple[np.ndarray, np.ndarray] | None = None  # the request's input buffers (the last batch size)
