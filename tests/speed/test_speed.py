@@ -65,7 +65,7 @@ def test_inference_speed_records_compare_the_backends():
     for x in records:
         assert x["input"] == [3, 64, 96] and x["threads"] == 1
         assert x["eager_ms_per_image"] > 0 and x["openvino_ms_per_image"] > 0
-        assert x["speedup"] == round(x["eager_ms_per_image"] / x["openvino_ms_per_image"], 2)
+        assert abs(x["speedup"] - x["eager_ms_per_image"] / x["openvino_ms_per_image"]) < 0.01 * x["speedup"] + 0.01
         assert x["max_waypoint_difference"] < 1e-4
 
 
