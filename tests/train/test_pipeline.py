@@ -351,3 +351,20 @@ def test_a_benchmark_records_when_the_controller_creeps(chain, tmp_path):
     (creep,), (plain,) = (read_records(tmp_path / name / EPISODES_FILE) for name in ("creep", "plain"))
     assert creep.creep_times_s and creep.creep_times_s[0] == 0.4  # standing from the first step: 5 steps = 0.5 s
     assert creep.distance_m > 1.0 and plain.distance_m < 0.1 and plain.creep_times_s is None
+
+
+def test_dagger_rollouts_take_the_towns_of_a_list_in_turn(chain, tmp_path):
+    from lbc.agents.checkpoints import net_from_checkpoint
+    from lbc.agents.learned import CameraAgent, PrivilegedAgent
+    from lbc.train.dagger import rollout
+
+    # routes of 20-40 m end within their time limit (at most 49 s): 1,200 frames hold two episodes or more
+    profile = dataclasses.replace(SMOKE, collect=dataclasses.replace(SMOKE.collect, min_route_m=20.0, max_route_m=40.0),
+                                  dagger=dataclasses.replace(SMOKE.dagger, frames_per_iteration=1200))
+    student = CameraAgent(net_from_checkpoint(load_checkpoint(chain["root"] / "dagger" / "model.pt", "camera"))[0],
+                          profile)
+    teacher = PrivilegedAgent(net_from_checkpoint(load_checkpoint(chain["root"] / "priv" / "model.pt"))[0], profile)
+    stats = rollout(student, teacher, profile, tmp_path, 0, "town02,gen:1:small", seed=0, progress=False)
+    metas = sorted((tmp_path / "episodes").glob("ep_000_*/meta.json"))
+    towns = [json.loads(m.read_text())["town"] for m in metas]
+    assert stats["episodes"] >= 2 and towns[:2] == ["town02", "gen:1:small:carla"]
