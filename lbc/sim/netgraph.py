@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import heapq
 
-from lbc.sim.roadmap import CAR_CLASS
+from lbc.sim.town_defs import CAR_CLASS
 
 
 def is_u_turn(edge, next_edge) -> bool:

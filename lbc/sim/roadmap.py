@@ -16,9 +16,8 @@ import sumolib
 from lbc.errors import LbcError
 from lbc.geometry import extend_polyline_ends
 from lbc.sim.scenery import frontage_buildings, is_builtin_net
-from lbc.sim.town_defs import CROSSING_SETBACK_M
+from lbc.sim.town_defs import CAR_CLASS, CROSSING_SETBACK_M
 
-CAR_CLASS = "passenger"
 MASK_PX_PER_M = 4.0  # resolution of the drivable/occupancy masks
 BUILDING_SETBACK_M = 3.0  # free margin between sidewalk/road and a building
 BUILDING_CELL_M = 14.0  # building footprint grid

@@ -7,14 +7,14 @@ from pathlib import Path
 
 import sumolib
 
+from lbc.sim.netgraph import car_connections, is_u_turn
+from lbc.sim.town_defs import CAR_CLASS
+
 MIN_ROAD_M = 25.0  # a turn command holds from 15 m before a junction to 8 m past it (lbc.sim.routes)
 
 
 def net_problems(net_path: Path) -> list[str]:
     """What is wrong with a net for driving (empty: nothing)."""
-    from lbc.sim.netgraph import car_connections, is_u_turn
-    from lbc.sim.roadmap import CAR_CLASS
-
     net = sumolib.net.readNet(str(net_path), withInternal=False)
     edges = [e for e in net.getEdges() if not e.getFunction() and e.allows(CAR_CLASS)]
     problems = [f"road {e.getID()} is {e.getLength():.1f} m long (shortest allowed {MIN_ROAD_M:.0f} m)"

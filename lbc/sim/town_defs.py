@@ -37,6 +37,7 @@ TOWN_DEFS: dict[str, dict] = {
 }
 
 ROAD_SPEED_MPS = 13.89  # 50 km/h urban limit
+CAR_CLASS = "passenger"  # the SUMO vehicle class of every car, the ego included
 LANE_WIDTH_M = 3.5
 SIDEWALK_WIDTH_M = 2.0
 # netconvert starts a crossing at the road's edge, and SUMO's pedestrians wait for their signal at its start:

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from lbc.errors import LbcError, choose
+from lbc.sim.town_defs import CAR_CLASS
 
 SIZES: dict[str, int] = {"small": 3, "medium": 4, "large": 5}  # grid nodes per side
 STYLES: tuple[str, ...] = ("carla", "grid", "random")
@@ -195,7 +196,7 @@ def describe_net(net_path) -> dict:
     import sumolib
 
     net = sumolib.net.readNet(str(net_path))
-    roads = [e for e in net.getEdges() if not e.getFunction() and e.allows("passenger")]
+    roads = [e for e in net.getEdges() if not e.getFunction() and e.allows(CAR_CLASS)]
     junctions = [n for n in net.getNodes() if len({e.getFromNode().getID() for e in n.getIncoming()}) >= 3]
     skew = 0.0
     for node in junctions:

@@ -21,6 +21,7 @@ import sumo
 from lbc.errors import LbcError
 from lbc.geometry import extend_polyline_ends
 from lbc.sim.town_defs import CROSSING_SETBACK_M, LANE_WIDTH_M, ROAD_SPEED_MPS, SIDEWALK_WIDTH_M, TOWN_DEFS
+from lbc.sim.town_checks import net_problems
 from lbc.sim.town_gen import TownSpec, draw_definition, is_generated_name, parse_generated_name
 
 BUILTIN_TOWNS: tuple[str, ...] = tuple(TOWN_DEFS)
@@ -160,8 +161,6 @@ def build_defined_town(name: str, spec: dict) -> Path:
 def build_generated_town(spec: TownSpec) -> Path:
     """The net of a generated town (built once, cached): the first of its draws whose net passes the checks
     (:mod:`lbc.sim.town_checks`); a draw that fails is never handed out."""
-    from lbc.sim.town_checks import net_problems
-
     for attempt in range(MAX_DRAWS):
         definition = draw_definition(spec, attempt)
         if definition is None:
