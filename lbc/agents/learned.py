@@ -49,10 +49,6 @@ class _WaypointAgent:
         """The backend this agent's net runs on (lbc.agents.inference.INFERENCE_BACKENDS)."""
         return backend_name(self.net, self.inference)
 
-    def compile_forward(self, threads: int | None = None) -> NetForward:
-        """The net's forward pass by this agent's inference backend (OpenVINO: ``threads`` threads, None: torch's)."""
-        return compile_forward(self.net, self.input_shape, self.inference, threads)
-
     def refresh_net(self) -> None:
         """Drive with the net's weights as they are now (after training changed them, say): the next prediction
         compiles the net again."""
@@ -61,7 +57,7 @@ class _WaypointAgent:
     def predict_all(self, image: np.ndarray, speed_mps: float) -> torch.Tensor:
         """All branches (C, K, 2) in the net's normalised frame for one input array (C, H, W)."""
         if self.forward is None:
-            self.forward = self.compile_forward()
+            self.forward = compile_forward(self.net, self.input_shape, self.inference)
         return torch.from_numpy(self.forward(image[None], np.array([speed_mps], np.float32))[0])
 
 

@@ -3,8 +3,20 @@
 from __future__ import annotations
 
 import heapq
+from collections.abc import Iterable, Mapping
 
 from lbc.sim.town_defs import CAR_CLASS
+
+
+def reachable(start: str, neighbours: Mapping[str, Iterable[str]]) -> set[str]:
+    """Every node reachable from ``start`` (itself included) along ``neighbours``."""
+    seen, todo = set(), [start]
+    while todo:
+        node = todo.pop()
+        if node not in seen:
+            seen.add(node)
+            todo += [n for n in neighbours[node] if n not in seen]
+    return seen
 
 
 def is_u_turn(edge, next_edge) -> bool:

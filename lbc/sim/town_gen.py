@@ -4,8 +4,8 @@ at 60-120°, curved roads, blocks of 50-200 m, junctions of different sizes.
 
 A draw is a jittered grid: column and row spacings, each node moved off the grid, inner roads removed (T-junctions,
 larger blocks), some roads bent into arcs, a junction radius per junction. :mod:`lbc.sim.town_checks` checks the
-built net; a draw that fails either is redrawn from the next sub-seed, so a town name always stands for the same
-net.
+built net; a draw whose net fails them is redrawn from the next sub-seed, so a town name always stands for the
+same net.
 
 Names: ``gen:S[:SIZE[:STYLE]]`` (seed S, size small | medium | large, style carla | grid | random; default medium,
 carla), and the named splits ``gen:train:K`` (seed K, K < 1000), ``gen:val:K`` (seed 1000 + K) and
@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from lbc.errors import LbcError, choose
+from lbc.sim.netgraph import reachable
 from lbc.sim.town_defs import CAR_CLASS
 
 SIZES: dict[str, int] = {"small": 3, "medium": 4, "large": 5}  # grid nodes per side
@@ -113,13 +114,7 @@ def _connected(nodes, roads) -> bool:
     for a, b in roads:
         neighbours[a].add(b)
         neighbours[b].add(a)
-    seen, todo = set(), [next(iter(nodes))]
-    while todo:
-        n = todo.pop()
-        if n not in seen:
-            seen.add(n)
-            todo += neighbours[n] - seen
-    return len(seen) == len(nodes)
+    return len(reachable(next(iter(nodes)), neighbours)) == len(nodes)
 
 
 def _arc(p: tuple[float, float], q: tuple[float, float], sagitta_m: float, points: int = 9) -> list:
@@ -137,9 +132,10 @@ def _arc(p: tuple[float, float], q: tuple[float, float], sagitta_m: float, point
             for t in np.linspace(0.0, 1.0, points)]
 
 
-def draw_definition(spec: TownSpec, attempt: int = 0) -> dict | None:
+def draw_definition(spec: TownSpec, attempt: int = 0) -> dict:
     """One draw of the town definition (:func:`lbc.sim.towns.build_defined_town`'s format) for ``spec`` and sub-seed
-    ``attempt``; None where the draw breaks a rule of the drawing itself (connectivity)."""
+    ``attempt``: connected (a road is left out only where the rest stays connected and no node keeps fewer than two
+    roads), no two roads meeting under :data:`MIN_ANGLE_DEG`."""
     rng = np.random.default_rng([spec.seed, SIZES[spec.size], STYLES.index(spec.style), attempt])
     p = STYLE_PARAMS[spec.style]
     n = SIZES[spec.size]
@@ -178,8 +174,6 @@ def draw_definition(spec: TownSpec, attempt: int = 0) -> dict | None:
             shapes[f"{a} {b}"] = _arc(nodes[a], nodes[b], sagitta)
             if not _angles_ok((a, b), nodes, roads, shapes):
                 del shapes[f"{a} {b}"]
-    if not _connected(nodes, roads):
-        return None
     legs = {nd: sum(nd in r for r in roads) for nd in nodes}
     radii = {nd: round(float(rng.uniform(*JUNCTION_RADIUS_M)) * 2) / 2 for nd in nodes if legs[nd] >= 3}
     return {"nodes": nodes, "roads": roads, "shapes": shapes, "radii_m": radii}

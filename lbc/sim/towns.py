@@ -20,7 +20,8 @@ import sumo
 
 from lbc.errors import LbcError
 from lbc.geometry import extend_polyline_ends
-from lbc.sim.town_defs import CROSSING_SETBACK_M, LANE_WIDTH_M, ROAD_SPEED_MPS, SIDEWALK_WIDTH_M, TOWN_DEFS
+from lbc.sim.town_defs import (CAR_CLASS, CROSSING_SETBACK_M, LANE_WIDTH_M, ROAD_SPEED_MPS, SIDEWALK_WIDTH_M,
+                               TOWN_DEFS)
 from lbc.sim.town_checks import net_problems
 from lbc.sim.town_gen import TownSpec, draw_definition, is_generated_name, parse_generated_name
 
@@ -162,10 +163,7 @@ def build_generated_town(spec: TownSpec) -> Path:
     """The net of a generated town (built once, cached): the first of its draws whose net passes the checks
     (:mod:`lbc.sim.town_checks`); a draw that fails is never handed out."""
     for attempt in range(MAX_DRAWS):
-        definition = draw_definition(spec, attempt)
-        if definition is None:
-            continue
-        path = build_defined_town(spec.name, definition)
+        path = build_defined_town(spec.name, draw_definition(spec, attempt))
         checked = path.with_name(path.name + ".checked")
         if checked.exists():
             return path
@@ -192,7 +190,7 @@ def _junctions_needing_signals(root: ET.Element) -> list[str]:
 
 
 def _lane_allows_cars(lane: ET.Element) -> bool:
-    return _lane_allows(lane, "passenger")
+    return _lane_allows(lane, CAR_CLASS)
 
 
 def _lane_allows(lane: ET.Element, vclass: str) -> bool:

@@ -11,19 +11,12 @@ from tqdm import tqdm
 
 from lbc.agents.checkpoints import build_net
 from lbc.agents.inference import INFERENCE_BACKENDS, compile_forward
+from lbc.agents.learned import CameraAgent, PrivilegedAgent
 from lbc.profiles import get_profile
 from lbc.runtime import usable_cpus
 
 NET_KINDS = ("camera", "privileged")
 WARMUP_CALLS = 3
-
-
-def net_input_shape(kind: str, profile_name: str) -> tuple[int, int, int]:
-    """The (C, H, W) input of a profile's camera or privileged net."""
-    profile = get_profile(profile_name)
-    if kind == "camera":
-        return (3, profile.camera.height_px, profile.camera.width_px)
-    return (profile.privileged_net.in_channels, profile.bev_crop_px, profile.bev_crop_px)
 
 
 def run_inference_benchmark(profiles: tuple[str, ...] = ("cpu", "paper"), nets: tuple[str, ...] = NET_KINDS,
@@ -38,8 +31,9 @@ def run_inference_benchmark(profiles: tuple[str, ...] = ("cpu", "paper"), nets: 
     combos = [(p, n, b) for p in profiles for n in nets for b in batch_sizes]
     for profile_name, kind, batch in tqdm(combos, disable=not progress, desc="speed infer"):
         torch.manual_seed(0)
-        net = build_net(kind, get_profile(profile_name)).eval()
-        shape = net_input_shape(kind, profile_name)
+        profile = get_profile(profile_name)
+        net = build_net(kind, profile).eval()
+        shape = (CameraAgent if kind == "camera" else PrivilegedAgent)(net, profile).input_shape
         x = np.random.default_rng(0).random((batch, *shape), dtype=np.float32)
         speeds = np.full(batch, 3.0, np.float32)
         forwards = {b: compile_forward(net, shape, b, threads) for b in INFERENCE_BACKENDS}

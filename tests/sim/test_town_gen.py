@@ -43,8 +43,6 @@ def test_a_town_passes_the_checks_and_has_junctions_off_right_angles_and_curves(
     skewed = curved = 0
     for seed in range(6):
         d = draw_definition(TownSpec(seed, "medium"))
-        if d is None:
-            continue
         curved += bool(d["shapes"])
         for a, b in d["roads"]:
             (x0, y0), (x1, y1) = d["nodes"][a], d["nodes"][b]
