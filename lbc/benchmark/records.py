@@ -21,7 +21,7 @@ from lbc.errors import LbcError
 FAILURE_REASONS: tuple[str, ...] = ("timeout", "collision", "stuck", "off_route", "ego_lost", "error")
 # an episode that made no route progress for ``lbc.benchmark.suites.STUCK_S`` ends "off_route" where the ego is farther
 # than this from its route or drove farther than this since its last progress (it took a wrong turn and drives
-# elsewhere: on its route, driving is progress), else "stuck" (it stands or crawls)
+# elsewhere: on its route, driving is progress); one that stands or crawls goes on, and its timeout is "stuck"
 OFF_ROUTE_FAILURE_M = 20.0
 EPISODES_FILE = "episodes.jsonl"
 CONFIG_FILE = "config.json"

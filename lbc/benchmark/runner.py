@@ -129,10 +129,15 @@ class EpisodeRunner:
                 return "collision"
             if info["ego_lost"]:
                 return "ego_lost"
+            # only the time limit ends an ego that stands or crawls, as in CARLA's suites (it may be waiting for a
+            # gap); one that drives off its route without progress for STUCK_S ends there (it never comes back)
+            no_progress = None
+            if (steps - best_step) * CONTROL_DT_S >= STUCK_S:
+                no_progress = no_progress_failure(info["off_route_m"], info["distance_m"] - best_distance_m)
+            if no_progress == "off_route" or (step.truncated and no_progress):
+                return no_progress
             if step.truncated:
                 return "timeout"
-            if (steps - best_step) * CONTROL_DT_S >= STUCK_S:
-                return no_progress_failure(info["off_route_m"], info["distance_m"] - best_distance_m)
             return None
 
         episode = run_episode(env, agent, seed=episode_seed(self.cfg.suite, spec, self.cfg.town),

@@ -36,7 +36,9 @@ ROUTE_FILE_VERSION = 1
 # built-in towns' shipped files are generated alike: tests/benchmark/test_suites.py)
 ROUTE_RULES_VERSION = 2
 BUILTIN_ROUTES_DIR = Path(__file__).with_name("routes")
-STUCK_S = 90.0  # no route progress for this long ends the episode as "stuck" (or "off_route": lbc.benchmark.records)
+# no route progress for this long: a timeout is "stuck", and an ego far from its route ends "off_route" at once
+# (lbc.benchmark.records)
+STUCK_S = 90.0
 
 
 @dataclass(frozen=True)

@@ -76,12 +76,34 @@ def test_an_ego_sumo_removes_is_a_named_failure_not_an_error():
     assert record.failure == "ego_lost" and record.error is None and record.steps < record.time_limit_s * 10
 
 
-def test_standing_still_is_stuck_or_times_out_whichever_comes_first():
-    record = _run("corl2017", "straight", Scripted([0.0, 0.0, 1.0]))  # a limit of 118 s: stuck after STUCK_S
-    assert not record.success and record.failure == "stuck" and record.time_s == pytest.approx(STUCK_S, abs=0.15)
+def test_standing_still_runs_to_the_time_limit_and_is_stuck_there():
+    record = _run("corl2017", "straight", Scripted([0.0, 0.0, 1.0]))  # a limit of 118 s, over STUCK_S
+    assert not record.success and record.failure == "stuck" and record.time_s == record.time_limit_s > STUCK_S
     cfg, spec = _spec("corl2017", "straight")
     short = EpisodeRunner(dataclasses.replace(cfg, max_steps=200), agent=Scripted([0.0, 0.0, 1.0])).run(spec)
     assert short.failure == "timeout" and short.time_s == short.time_limit_s == 20.0
+
+
+class Waiting:
+    """The autopilot drives, but SUMO holds its car standing for ``wait_s`` first (a gap that does not come)."""
+
+    name, sensors, ego_driver = "waiting", (), "autopilot"
+
+    def __init__(self, wait_s):
+        self.wait_steps = int(wait_s * 10)
+
+    def reset(self):
+        self.steps = 0
+
+    def act(self, obs):
+        self.steps += 1
+        libsumo.vehicle.setSpeed("ego", 0.0 if self.steps <= self.wait_steps else -1.0)
+        return np.zeros(3, np.float32)
+
+
+def test_an_ego_that_waits_longer_than_stuck_s_and_drives_on_succeeds():
+    record = _run("nocrash", "empty", Waiting(STUCK_S + 5.0))
+    assert record.success and record.time_s > STUCK_S + 5.0
 
 
 def test_collision_fails_nocrash_but_not_corl2017():
