@@ -11,7 +11,7 @@ import warnings
 from pathlib import Path
 from typing import Callable
 
-from lbc.errors import LbcError
+from lbc.errors import LbcError, choose
 
 
 class _DefaultsHelp(argparse.ArgumentDefaultsHelpFormatter):
@@ -216,7 +216,6 @@ def cmd_town(args: argparse.Namespace) -> int:
     from lbc.fileio import atomic_path
     from lbc.sim.town_gen import STYLES, SIZES, TownSpec, describe_net
     from lbc.sim.towns import build_generated_town
-    from lbc.errors import choose
 
     if args.seed < 0:
         raise LbcError(f"--seed must be >= 0, got {args.seed}")

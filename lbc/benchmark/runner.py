@@ -131,13 +131,13 @@ class EpisodeRunner:
                 return "ego_lost"
             # only the time limit ends an ego that stands or crawls, as in CARLA's suites (it may be waiting for a
             # gap); one that drives off its route without progress for STUCK_S ends there (it never comes back)
-            no_progress = None
-            if (steps - best_step) * CONTROL_DT_S >= STUCK_S:
-                no_progress = no_progress_failure(info["off_route_m"], info["distance_m"] - best_distance_m)
-            if no_progress == "off_route" or (step.truncated and no_progress):
-                return no_progress
+            stalled = (steps - best_step) * CONTROL_DT_S >= STUCK_S
+            failure = (no_progress_failure(info["off_route_m"], info["distance_m"] - best_distance_m) if stalled
+                       else None)
+            if failure == "off_route":
+                return failure
             if step.truncated:
-                return "timeout"
+                return failure or "timeout"
             return None
 
         episode = run_episode(env, agent, seed=episode_seed(self.cfg.suite, spec, self.cfg.town),
