@@ -42,6 +42,28 @@ def _add_world_args(p: argparse.ArgumentParser) -> None:
                    help="share of pedestrians that cross against the signal (default: 0.1)")
 
 
+def _add_executor_args(p: argparse.ArgumentParser) -> None:
+    from lbc.executor import EXECUTORS
+
+    p.add_argument("--executor", default="local", choices=EXECUTORS,
+                   help="where the episodes run: this machine's processes, or a Ray cluster (pip install -e "
+                        "'.[ray]')")
+    p.add_argument("--ray-address", default=None,
+                   help="the Ray cluster to join, e.g. HEAD_IP:6379 (default: RAY_ADDRESS, else a new local one)")
+    p.add_argument("--cpus-per-worker", type=float, default=1.0, help="CPUs Ray reserves for each worker")
+
+
+def _executor(args: argparse.Namespace):
+    from lbc.executor import Executor
+
+    executor = Executor(args.executor, args.ray_address, args.cpus_per_worker)
+    if executor.is_ray:
+        from lbc.executor import import_ray
+
+        import_ray()  # one clear line before anything starts when Ray is not installed
+    return executor
+
+
 def _add_set_arg(parser: argparse.ArgumentParser, what: str) -> None:
     examples = {"profile": "distill.lr=5e-4, collect.episodes=40, dagger.iterations=2",
                 "controller": "controller.brake_below_mps=0.5, controller.lateral.2.kp=1.4 (commands 1 LEFT, 2 RIGHT, "
@@ -82,8 +104,8 @@ def _world_config(args: argparse.Namespace):
 def cmd_drive(args: argparse.Namespace) -> int:
     from lbc.agents.registry import make_agent
     from lbc.drive import drive
-    from lbc.fileio import write_json_atomic
     from lbc.env.urban import EnvConfig
+    from lbc.fileio import write_json_atomic
 
     agent = make_agent(args.agent, args.checkpoint, _controller_overrides(args))
     if args.steps is not None and args.steps <= 0:
@@ -155,44 +177,55 @@ def cmd_collect(args: argparse.Namespace) -> int:
     from lbc.data.collect import collect
 
     stats = collect(args.out, _profile(args), town=args.town, weathers=args.weathers, traffic=args.traffic,
-                    episodes=args.episodes, workers=args.workers, seed=args.seed, progress=not args.quiet)
+                    episodes=args.episodes, workers=args.workers, seed=args.seed, progress=not args.quiet,
+                    executor=_executor(args))
     print(json.dumps(stats))
     return 0
 
 
 def cmd_train(args: argparse.Namespace) -> int:
-    profile = _profile(args)
+    from lbc.train.distributed import is_main, launch
+
+    _profile(args)  # one clear line before any rank starts
     if args.workers < 0:
         raise LbcError(f"--workers must be >= 0, got {args.workers}")
-    common = dict(seed=args.seed, workers=args.workers, progress=not args.quiet)
+    result = launch(args.nproc, _train_stage, args)
+    if is_main():
+        from lbc.train.common import write_stage_result
+
+        print(json.dumps(write_stage_result(args.out, result)))
+    return 0
+
+
+def _train_stage(args: argparse.Namespace) -> dict:
+    """The stage of ``lbc train`` on this rank (rank 0 alone shows progress)."""
+    from lbc.train.distributed import is_main
+
+    profile = _profile(args)
+    common = dict(seed=args.seed, workers=args.workers, progress=not args.quiet and is_main())
     if args.stage == "privileged":
         from lbc.train.privileged import train_privileged
 
-        result = train_privileged(profile, args.data, args.out, **common)
-    elif args.stage == "recover":
+        return train_privileged(profile, args.data, args.out, **common)
+    if args.stage == "recover":
         from lbc.train.recover import train_recover
 
         if args.rollout_workers < 1:
             raise LbcError(f"--rollout-workers must be >= 1, got {args.rollout_workers}")
-        result = train_recover(profile, args.data, args.out, init=args.init, town=args.town,
-                               rollout_workers=args.rollout_workers, **common)
-    elif args.stage in ("distill", "direct"):
+        return train_recover(profile, args.data, args.out, init=args.init, town=args.town,
+                             rollout_workers=args.rollout_workers, **common)
+    if args.stage in ("distill", "direct"):
         from lbc.train.distill import train_camera
 
         if args.stage == "distill":
-            result = train_camera(profile, args.data, args.out, teacher_path=args.teacher, branches=args.branches,
-                                  init=args.init, **common)
-        else:
-            result = train_camera(profile, args.data, args.out, teacher_path=None, init=args.init, **common)
-    else:
-        from lbc.train.dagger import train_dagger
+            return train_camera(profile, args.data, args.out, teacher_path=args.teacher, branches=args.branches,
+                                init=args.init, **common)
+        return train_camera(profile, args.data, args.out, teacher_path=None, init=args.init, **common)
+    from lbc.train.dagger import train_dagger
 
-        result = train_dagger(profile, args.data, args.out, teacher_path=args.teacher, init=args.init,
-                              town=args.town, branches=args.branches, **common)
-    from lbc.train.common import write_stage_result
-
-    print(json.dumps(write_stage_result(args.out, result)))
-    return 0
+    return train_dagger(profile, args.data, args.out, teacher_path=args.teacher, init=args.init, town=args.town,
+                        branches=args.branches, executor=_executor(args), rollout_workers=args.rollout_workers,
+                        **common)
 
 
 def cmd_benchmark(args: argparse.Namespace) -> int:
@@ -206,7 +239,7 @@ def cmd_benchmark(args: argparse.Namespace) -> int:
                           routes=args.routes, weather_mode=args.weather_mode,
                           controller_overrides=_controller_overrides(args))
     print(json.dumps(run_benchmark(cfg, args.out, workers=args.workers, episodes=args.episodes,
-                                   progress=not args.quiet)))
+                                   progress=not args.quiet, executor=_executor(args))))
     return 0
 
 
@@ -214,7 +247,7 @@ def cmd_town(args: argparse.Namespace) -> int:
     import shutil
 
     from lbc.fileio import atomic_path
-    from lbc.sim.town_gen import STYLES, SIZES, TownSpec, describe_net
+    from lbc.sim.town_gen import SIZES, STYLES, TownSpec, describe_net
     from lbc.sim.towns import build_generated_town
 
     if args.seed < 0:
@@ -242,7 +275,8 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
     from lbc.reproduce import reproduce
 
     print(json.dumps(reproduce(args.profile, args.out, quick=args.quick, workers=args.workers,
-                               overrides=parse_set_items(args.set or ()), progress=not args.quiet)))
+                               overrides=parse_set_items(args.set or ()), progress=not args.quiet,
+                               executor=_executor(args))))
     return 0
 
 
@@ -283,11 +317,17 @@ def _add_train_stage(tsub, stage: str) -> None:
     if stage in ("recover", "dagger"):
         s.add_argument("--town", default="town01", help="town the agent drives in, or a comma list its episodes take "
                                                         "in turn")
-    if stage == "recover":
+    if stage in ("recover", "dagger"):
         s.add_argument("--rollout-workers", type=int, default=1,
-                       help="driving processes (one SUMO each) for the on-policy episodes")
+                       help="driving processes (one SUMO each) for the on-policy episodes" +
+                            (" (or Ray workers); the same buffer for any number" if stage == "dagger" else ""))
+    if stage == "dagger":
+        _add_executor_args(s)
     s.add_argument("--seed", type=int, default=0, help="seed of the data order, augmentation and rollouts")
     s.add_argument("--workers", type=int, default=1, help="data-loader worker processes (0 = in the main process)")
+    s.add_argument("--nproc", type=int, default=1,
+                   help="training processes (DistributedDataParallel, gloo on the CPU, nccl on GPUs): each trains on "
+                        "its share of every batch of N x the profile's batch size (torchrun starts them itself)")
     s.add_argument("--quiet", action="store_true", help="no progress bars")
     s.set_defaults(func=cmd_train, stage=stage)
 
@@ -330,6 +370,7 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--traffic", default=None, help="traffic level (default: the profile's, dense)")
     c.add_argument("--episodes", type=int, default=None, help="episodes to keep (default: the profile's)")
     c.add_argument("--workers", type=int, default=1, help="parallel worker processes (one SUMO each)")
+    _add_executor_args(c)
     c.add_argument("--seed", type=int, default=0, help="base seed (episode i uses a seed derived from it and i)")
     c.add_argument("--out", type=Path, required=True, help="dataset folder (rerun the same command to resume)")
     c.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -357,6 +398,7 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("--weather-mode", default="all",
                    help="all: every weather x seed x route; cycle: each (route, seed) drives one weather of the split")
     k.add_argument("--workers", type=int, default=1, help="parallel worker processes (one SUMO each)")
+    _add_executor_args(k)
     k.add_argument("--episodes", type=int, default=None, help="run only the first N episodes of the selection")
     k.add_argument("--out", type=Path, required=True, help="results folder (rerun to resume)")
     k.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -368,7 +410,9 @@ def build_parser() -> argparse.ArgumentParser:
     _add_set_arg(q, "profile")
     q.add_argument("--out", type=Path, required=True, help="output folder (rerun the same command to resume)")
     q.add_argument("--quick", action="store_true", help="one seed, test town + test weather only")
-    q.add_argument("--workers", type=int, default=2, help="parallel SUMO processes for collection and benchmarks")
+    q.add_argument("--workers", type=int, default=2, help="parallel SUMO processes for collection, rollouts and "
+                                                          "benchmarks")
+    _add_executor_args(q)
     q.add_argument("--quiet", action="store_true", help="no progress output")
     q.set_defaults(func=cmd_reproduce)
 

@@ -21,10 +21,15 @@ def atomic_path(path: Path) -> Iterator[Path]:
     os.replace(tmp, path)
 
 
+def json_text(data: Any) -> str:
+    """``data`` as the JSON text lbc writes (indented, one final newline)."""
+    return json.dumps(data, indent=2) + "\n"
+
+
 def write_json_atomic(path: Path, data: Any) -> None:
     """Write ``data`` as JSON to ``path`` through a temp file and a rename."""
     with atomic_path(path) as tmp:
-        tmp.write_text(json.dumps(data, indent=2) + "\n")
+        tmp.write_text(json_text(data))
 
 
 def read_json(path: Path, if_corrupt: str, default: Any = None) -> Any:

@@ -10,6 +10,7 @@ from pathlib import Path
 from typing import Callable
 
 from lbc.errors import LbcError
+from lbc.executor import LOCAL, Executor
 from lbc.fileio import read_json, write_json_atomic
 from lbc.overrides import apply_overrides
 from lbc.profiles import Profile, get_profile
@@ -68,9 +69,10 @@ class Stages:
 
 
 def reproduce(profile_name: str, out: Path, quick: bool = False, workers: int = 2,
-              overrides: Mapping[str, str] | None = None, progress: bool = True) -> dict:
+              overrides: Mapping[str, str] | None = None, progress: bool = True, executor: Executor = LOCAL) -> dict:
     """Run (or resume) the full reproduction into ``out``; returns the stage summary. ``overrides`` (``--set``)
-    replace fields of the profile for every stage."""
+    replace fields of the profile for every stage; ``executor``: where collection, DAgger rollouts and benchmarks
+    run (``workers`` of them)."""
     from lbc.benchmark.report import write_report
     from lbc.benchmark.runner import BenchmarkConfig, run_benchmark
     from lbc.data.collect import collect
@@ -102,7 +104,7 @@ def reproduce(profile_name: str, out: Path, quick: bool = False, workers: int = 
     loader_workers = 0 if profile.name == "smoke" else 1
     train = dict(workers=loader_workers, progress=progress)
     town_arg = profile.collect.town
-    st.run("collect", lambda: collect(data, profile, workers=workers, progress=progress))
+    st.run("collect", lambda: collect(data, profile, workers=workers, progress=progress, executor=executor))
     st.run("train privileged", lambda: train_privileged(profile, data, out / "privileged", **train))
     if profile.recover.iterations > 0:
         st.run("train recover", lambda: train_recover(profile, data, out / "recover",
@@ -110,8 +112,9 @@ def reproduce(profile_name: str, out: Path, quick: bool = False, workers: int = 
                                                       rollout_workers=workers, **train))
     st.run("train distill (all branches)", lambda: train_camera(profile, data, out / "distill", teacher_path=teacher,
                                                                  **train))
+    rollouts = dict(executor=executor, rollout_workers=workers if executor.is_ray else 1)
     st.run("train dagger", lambda: train_dagger(profile, data, out / "dagger", teacher_path=teacher,
-                                                init=out / "distill" / "model.pt", town=town_arg, **train))
+                                                init=out / "distill" / "model.pt", town=town_arg, **rollouts, **train))
     st.run("train direct", lambda: train_camera(profile, data, out / "direct", teacher_path=None, **train))
 
     plan = bench_plan(profile, quick)
@@ -127,7 +130,7 @@ def reproduce(profile_name: str, out: Path, quick: bool = False, workers: int = 
         dirs.append(folder)
         seeds = f"{plan.seeds} seed{'s' if plan.seeds > 1 else ''}"
         st.run(f"benchmark {suite} {town}/{split} {label} ({seeds})",
-               lambda: run_benchmark(cfg, folder, workers=workers, progress=progress))
+               lambda: run_benchmark(cfg, folder, workers=workers, progress=progress, executor=executor))
 
     # the main agents first: their tables are complete before the ablation's extra trainings begin
     for label, agent, ckpt in agents:
@@ -138,7 +141,7 @@ def reproduce(profile_name: str, out: Path, quick: bool = False, workers: int = 
         profile, data, out / "ablation" / "distill_taken", teacher_path=teacher, branches="taken", **train))
     st.run("ablation: dagger (taken branch)", lambda: train_dagger(
         profile, data, out / "ablation" / "dagger_taken", teacher_path=teacher,
-        init=out / "ablation" / "distill_taken" / "model.pt", town=town_arg, branches="taken", **train))
+        init=out / "ablation" / "distill_taken" / "model.pt", town=town_arg, branches="taken", **rollouts, **train))
     ablation = [("two-stage", out / "ablation" / "distill_taken" / "model.pt"),
                 ("+on-policy", out / "ablation" / "dagger_taken" / "model.pt"),
                 ("+white-box", out / "distill" / "model.pt"), ("+both", out / "dagger" / "model.pt")]

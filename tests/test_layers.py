@@ -7,7 +7,7 @@ import lbc
 
 # lowest first; a module's layer is the longest entry its dotted name starts with
 LAYERS: tuple[tuple[str, ...], ...] = (
-    ("lbc.errors", "lbc.fileio", "lbc.geometry", "lbc.runtime", "lbc.overrides"),
+    ("lbc.errors", "lbc.fileio", "lbc.geometry", "lbc.runtime", "lbc.overrides", "lbc.executor"),
     ("lbc.sim",),
     ("lbc.sensors",),
     ("lbc.env",),

@@ -1,5 +1,5 @@
 """``lbc benchmark``: run an agent on a suite's episodes; one JSON line per episode, resumable,
-parallel (one SUMO per worker process), an episode whose SUMO dies retried once then recorded."""
+parallel (one SUMO per worker process, here or on Ray), an episode whose SUMO dies retried once then recorded."""
 
 from __future__ import annotations
 
@@ -16,9 +16,10 @@ from pathlib import Path
 from tqdm import tqdm
 
 from lbc.benchmark.records import (CONFIG_FILE, EPISODES_FILE, EpisodeRecord, append_record, episode_key,
-                               no_progress_failure, resume_records)
+                                   no_progress_failure, resume_records)
 from lbc.benchmark.suites import STUCK_S, Task, get_tasks, get_weathers, load_routes, route_from_entry
 from lbc.errors import LbcError
+from lbc.executor import LOCAL, Executor, WorkerFailed, map_items, stop_pool
 from lbc.fileio import write_json_atomic
 from lbc.geometry import CONTROL_DT_S
 from lbc.runtime import runtime_environment
@@ -187,6 +188,20 @@ def _run_in_worker(spec: EpisodeSpec) -> EpisodeRecord:
     return _RUNNER.run(spec)
 
 
+def ray_episode_runner(cfg: BenchmarkConfig):
+    """A Ray worker's episode function: its own runner, rebuilt once for an episode whose SUMO died."""
+    state = {"runner": EpisodeRunner(cfg)}
+
+    def run(spec: EpisodeSpec) -> EpisodeRecord:
+        try:
+            return state["runner"].run(spec)
+        except Exception:
+            state["runner"] = EpisodeRunner(cfg)
+            return state["runner"].run(spec)
+
+    return run
+
+
 def _error_record(cfg: BenchmarkConfig, spec: EpisodeSpec, town: str, exc: BaseException) -> EpisodeRecord:
     return EpisodeRecord(
         suite=cfg.suite, task=spec.task.name, town=town, weather=spec.weather, weather_split=spec.split,
@@ -239,8 +254,9 @@ def prepare_folder(cfg: BenchmarkConfig, out: Path, agent) -> tuple[dict, list[E
 
 
 def run_benchmark(cfg: BenchmarkConfig, out: Path, workers: int = 1, episodes: int | None = None,
-                  progress: bool = True) -> dict:
-    """Run every not-yet-finished episode of the selection; returns a summary."""
+                  progress: bool = True, executor: Executor = LOCAL) -> dict:
+    """Run every not-yet-finished episode of the selection (``workers`` processes here, or ``workers`` Ray workers);
+    returns a summary."""
     if workers < 1:
         raise LbcError(f"--workers must be >= 1, got {workers}")
     if cfg.seeds < 1:
@@ -271,7 +287,10 @@ def run_benchmark(cfg: BenchmarkConfig, out: Path, workers: int = 1, episodes: i
 
     start = time.perf_counter()
     try:
-        if workers == 1:
+        if executor.is_ray:
+            for spec, result in map_items(executor, ray_episode_runner, (cfg,), todo, workers, name="benchmark"):
+                finish(_error_record(cfg, spec, town_name, result) if isinstance(result, WorkerFailed) else result)
+        elif workers == 1:
             runner = EpisodeRunner(cfg, agent) if todo else None
             for spec in todo:
                 for attempt in (1, 2):
@@ -311,17 +330,7 @@ def _run_parallel(cfg: BenchmarkConfig, todo: list[EpisodeSpec], workers: int, f
                     else:
                         retry.append(spec)
         except BaseException:  # interrupted (Ctrl-C, `kill`): stop the workers' episodes too, keep what is written
-            _stop_workers(pool)
+            stop_pool(pool)
             raise
         pool.shutdown()
         pending = retry
-
-
-def _stop_workers(pool: ProcessPoolExecutor) -> None:
-    """Terminate a pool's worker processes now (``shutdown`` alone waits for their running episodes)."""
-    processes = list((getattr(pool, "_processes", None) or {}).values())  # no public handle before Python 3.14
-    pool.shutdown(wait=False, cancel_futures=True)
-    for proc in processes:
-        proc.terminate()
-    for proc in processes:
-        proc.join(timeout=10)

@@ -18,9 +18,11 @@ import numpy as np
 from tqdm import tqdm
 
 from lbc.data.augment import random_view
-from lbc.data.episodes import FORMAT_VERSION, EpisodeWriter, remove_partial_episodes
+from lbc.data.episodes import (DROPPED_SUFFIX, FORMAT_VERSION, EpisodeWriter, episode_files, publish_episode_files,
+                               remove_partial_episodes)
 from lbc.data.side_views import view_snapshot
 from lbc.errors import LbcError, choose
+from lbc.executor import LOCAL, Executor, WorkerFailed, map_items
 from lbc.fileio import read_json, write_json_atomic
 from lbc.profiles import Profile
 from lbc.sensors.bev import bev_record
@@ -118,7 +120,7 @@ def record_expert_episode(job: EpisodeJob) -> dict:
             problem = f"only {n} frames (< {job.min_frames})"
         if problem:
             writer.abort()
-            write_json_atomic(Path(job.episodes_dir) / f"{name}.dropped", {**summary, "why": problem})
+            write_json_atomic(Path(job.episodes_dir) / f"{name}{DROPPED_SUFFIX}", {**summary, "why": problem})
             return {**summary, "kept": False, "why": problem}
         writer.finish({"end": reason, "collisions": episode.collisions, "red_lights": episode.red_lights,
                        "route_completion": info["route_completion"]})
@@ -129,6 +131,19 @@ def record_expert_episode(job: EpisodeJob) -> dict:
         raise
     finally:
         env.close()
+
+
+def ray_expert_recorder():
+    """A Ray worker's episode function: records into a folder of its own and returns the summary and the
+    episode's files (the driver publishes them)."""
+    import tempfile
+
+    def record(job: EpisodeJob) -> tuple[dict, dict[str, bytes]]:
+        with tempfile.TemporaryDirectory(prefix="lbc-collect-") as tmp:
+            summary = record_expert_episode(dataclasses.replace(job, episodes_dir=tmp))
+            return summary, episode_files(Path(tmp), f"ep_{job.index:05d}")
+
+    return record
 
 
 def _dataset_manifest(profile: Profile, town: str, weathers: tuple[str, ...], traffic: str, seed: int) -> dict:
@@ -159,11 +174,12 @@ def check_manifest(out: Path, manifest: dict) -> None:
 
 def collect(out: Path, profile: Profile, *, town: str | None = None, weathers: str | None = None,
             traffic: str | None = None, episodes: int | None = None, workers: int = 1, seed: int = 0,
-            progress: bool = True) -> dict:
+            progress: bool = True, executor: Executor = LOCAL) -> dict:
     """Record expert episodes into ``out/episodes`` until ``episodes`` are kept (resumable); ``town`` may be a comma
-    list of towns, which the episodes take in turn."""
-    from lbc.sim.traffic import TRAFFIC_LEVELS
+    list of towns, which the episodes take in turn. On Ray, the driver keeps the episodes in index order, so the
+    dataset is the one a single local worker records."""
     from lbc.sim.towns import town_list
+    from lbc.sim.traffic import TRAFFIC_LEVELS
 
     c = profile.collect
     town = town or c.town
@@ -185,7 +201,7 @@ def collect(out: Path, profile: Profile, *, town: str | None = None, weathers: s
     def done(i: int) -> str | None:
         if (ep_dir / f"ep_{i:05d}" / "meta.json").exists():
             return "kept"
-        if (ep_dir / f"ep_{i:05d}.dropped").exists():
+        if (ep_dir / f"ep_{i:05d}{DROPPED_SUFFIX}").exists():
             return "dropped"
         return None
 
@@ -203,7 +219,22 @@ def collect(out: Path, profile: Profile, *, town: str | None = None, weathers: s
     start = time.perf_counter()
     bar = tqdm(total=target, initial=min(kept, target), disable=not progress, unit="ep", desc="collect")
     dropped = 0
-    if workers == 1:
+
+    def from_ray():
+        """Each result in index order, its files published (those past the target discarded)."""
+        for job, result in map_items(executor, ray_expert_recorder, (), jobs, workers, ordered=True,
+                                   more=lambda in_flight: kept + in_flight < target, name="collect"):
+            if isinstance(result, WorkerFailed):
+                raise LbcError(f"episode {job.index} failed on Ray ({result}); rerun the same command to resume")
+            if kept >= target:
+                continue
+            summary, files = result
+            publish_episode_files(ep_dir, f"ep_{job.index:05d}", files)
+            yield summary
+
+    if executor.is_ray:
+        results, pool = from_ray(), None
+    elif workers == 1:
         results = (record_expert_episode(j) for j in take_while(jobs, lambda: kept < target))
         pool = None
     else:
@@ -219,10 +250,12 @@ def collect(out: Path, profile: Profile, *, town: str | None = None, weathers: s
                 dropped += 1
             fps = frames / max(time.perf_counter() - start, 1e-9)
             bar.set_postfix(frames=frames, fps=f"{fps:.0f}", dropped=dropped)
-            if kept >= target and pool is not None:
+            if kept >= target and (pool is not None or executor.is_ray):
                 break
     finally:
         bar.close()
+        if executor.is_ray:
+            results.close()  # its workers stopped
         if pool is not None:
             pool.terminate()
             pool.join()

@@ -11,14 +11,17 @@ An episode is a folder::
                  (rotation, shift) is the ``side_view`` array of frames.npz
 
 It is written into a hidden temp folder and renamed into place by :meth:`EpisodeWriter.finish`,
-so a killed writer leaves no half episode behind.
+so a killed writer leaves no half episode behind. The same episode gives the same bytes: a worker elsewhere
+(Ray) returns its files (:func:`episode_files`) and the driver publishes them (:func:`publish_episode_files`).
 """
 
 from __future__ import annotations
 
+import io
 import json
 import os
 import shutil
+import zipfile
 import zlib
 from pathlib import Path
 from typing import Any, Callable
@@ -27,12 +30,24 @@ import cv2
 import numpy as np
 
 from lbc.errors import LbcError
-from lbc.fileio import write_json_atomic
+from lbc.fileio import atomic_path, json_text, write_json_atomic
 from lbc.sensors.bev import BEV_CHANNELS
 
 FORMAT_VERSION = 1
 JPEG_QUALITY = 92
 _ARRAYS = ("pose", "speed_mps", "command", "control", "time_s")
+
+
+_NPZ_TIME = (1980, 1, 1, 0, 0, 0)  # every member's zip timestamp: an episode's bytes do not depend on when it ran
+
+
+def save_npz(path: Path | io.BytesIO, arrays: dict[str, np.ndarray]) -> None:
+    """``np.savez`` with fixed member timestamps (same arrays, same bytes); ``np.load`` reads it."""
+    with zipfile.ZipFile(path, "w", zipfile.ZIP_STORED, allowZip64=True) as zf:
+        for key, value in arrays.items():
+            buf = io.BytesIO()
+            np.lib.format.write_array(buf, np.asanyarray(value), allow_pickle=False)
+            zf.writestr(zipfile.ZipInfo(f"{key}.npy", date_time=_NPZ_TIME), buf.getvalue())
 
 
 def pack_bev(bev: np.ndarray) -> bytes:
@@ -95,6 +110,63 @@ def remove_partial_episodes(episodes_dir: Path) -> None:
     """Delete the folders of episodes whose recording never finished (a killed or stopped writer's)."""
     for partial in Path(episodes_dir).glob(PARTIAL_PREFIX + "*"):
         shutil.rmtree(partial, ignore_errors=True)
+
+
+DROPPED_SUFFIX = ".dropped"  # ``NAME.dropped``: why episode NAME was recorded but not kept
+
+
+def episode_files(root: Path, name: str) -> dict[str, bytes]:
+    """The files of the finished episode ``name`` in ``root`` (``"NAME/FILE"`` -> bytes), or of its dropped
+    marker (``"NAME.dropped"``); empty if neither exists."""
+    root = Path(root)
+    marker = root / f"{name}{DROPPED_SUFFIX}"
+    if marker.exists():
+        return {marker.name: marker.read_bytes()}
+    folder = root / name
+    if not folder.is_dir():
+        return {}
+    return {f"{name}/{f.name}": f.read_bytes() for f in sorted(folder.iterdir()) if f.is_file()}
+
+
+def publish_episode_files(root: Path, name: str, files: dict[str, bytes]) -> None:
+    """Write what :func:`episode_files` returned into ``root``, atomically (a temp folder renamed into place)."""
+    root = Path(root)
+    root.mkdir(parents=True, exist_ok=True)
+    marker = f"{name}{DROPPED_SUFFIX}"
+    if marker in files:
+        with atomic_path(root / marker) as tmp:
+            tmp.write_bytes(files[marker])
+        return
+    tmp = root / f"{PARTIAL_PREFIX}{name}-{os.getpid()}"
+    shutil.rmtree(tmp, ignore_errors=True)
+    tmp.mkdir()
+    for rel, data in files.items():
+        folder, _, file = rel.partition("/")
+        if folder != name or not file or "/" in file:
+            raise ValueError(f"episode file {rel!r} is not in episode {name!r}")
+        (tmp / file).write_bytes(data)
+    final = root / name
+    shutil.rmtree(final, ignore_errors=True)
+    os.replace(tmp, final)
+
+
+def cut_episode_files(files: dict[str, bytes], name: str, n: int, meta_update: dict[str, Any]) -> dict[str, bytes]:
+    """The files (as :func:`episode_files` returns them) of episode ``name``'s first ``n`` frames, its meta.json
+    updated with ``meta_update``: the bytes the writer would have written had the episode stopped there."""
+    prefix = f"{name}/"
+    with np.load(io.BytesIO(files[prefix + "frames.npz"])) as z:
+        arrays = {k: z[k][:n + 1] if k.endswith("_offsets") else z[k][:n] for k in z.files}
+    out = {}
+    for file in ("bev.bin", "rgb.bin", "rgb_side.bin"):
+        if prefix + file in files:
+            out[prefix + file] = files[prefix + file][:int(arrays[file.replace(".bin", "_offsets")][n])]
+    npz = io.BytesIO()
+    save_npz(npz, arrays)
+    out[prefix + "frames.npz"] = npz.getvalue()
+    meta = json.loads(files[prefix + "meta.json"])
+    meta.update(meta_update, n_frames=n)
+    out[prefix + "meta.json"] = json_text(meta).encode()
+    return out
 
 
 class EpisodeWriter:
@@ -184,7 +256,7 @@ class EpisodeWriter:
                 raise ValueError("side views must be given for every frame of an episode or for none")
             arrays["side_view"] = np.asarray(self._side_view, np.float32).reshape(-1, 2)
             arrays["rgb_side_offsets"] = np.asarray(self._side.offsets, np.int64)
-        np.savez(self.tmp / "frames.npz", **arrays)
+        save_npz(self.tmp / "frames.npz", arrays)
         meta = {**self.meta, **(extra_meta or {}), "format_version": FORMAT_VERSION, "n_frames": len(self),
                 "bev_shape": list(self.bev_shape or ()), "rgb_shape": list(self.rgb_shape or ())}
         write_json_atomic(self.tmp / "meta.json", meta)

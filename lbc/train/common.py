@@ -19,6 +19,7 @@ from lbc.agents.checkpoints import save_checkpoint
 from lbc.errors import LbcError
 from lbc.fileio import write_json_atomic
 from lbc.runtime import runtime_environment
+from lbc.train.distributed import gather_objects, is_main, mean_over_ranks, on_main, shard, world_size, wrap
 
 # Training keeps nets and image batches channels-last (NHWC): oneDNN's CPU convolutions run faster so. Driving agents
 # keep PyTorch's default layout.
@@ -50,12 +51,30 @@ def _differing_keys(old: Any, new: Any, prefix: str = "") -> list[str]:
             for path in _differing_keys(old.get(key), new.get(key), f"{prefix}.{key}" if prefix else key)]
 
 
+def save_on_main(path: Path, payload: dict[str, Any]) -> None:
+    """:func:`save_checkpoint` by rank 0 alone (every rank where training is not distributed)."""
+    if is_main():
+        save_checkpoint(path, payload)
+
+
 def prepare_out(out: Path, config: dict[str, Any]) -> dict[str, Any] | None:
-    """Create ``out``, write ``config.json``; return the resume state in ``out/last.pt`` if any.
+    """Create ``out``, write ``config.json`` (rank 0); return the resume state in ``out/last.pt`` if any (every
+    rank reads it).
 
     A folder that holds a run with a different config is refused (one clear error); one where a run stopped
     before it wrote anything but its config (e.g. at a wrong ``--init``) is started afresh."""
     out = Path(out)
+    on_main(lambda: _write_config(out, config))
+    last = out / "last.pt"
+    if last.exists():
+        try:
+            return torch.load(last, map_location="cpu", weights_only=False)
+        except Exception:
+            raise LbcError(f"{last} is corrupt; delete it to restart this stage from scratch") from None
+    return None
+
+
+def _write_config(out: Path, config: dict[str, Any]) -> None:
     out.mkdir(parents=True, exist_ok=True)
     cfg_path = out / "config.json"
     ran = any(p.name not in ("config.json", "tb") for p in out.iterdir())
@@ -71,13 +90,6 @@ def prepare_out(out: Path, config: dict[str, Any]) -> dict[str, Any] | None:
             shown = ", ".join(diff[:4]) + (f" and {len(diff) - 4} more" if len(diff) > 4 else "")
             raise LbcError(f"{out} holds a run with another config ({shown} differ); use another --out")
     write_json_atomic(cfg_path, config)
-    last = out / "last.pt"
-    if last.exists():
-        try:
-            return torch.load(last, map_location="cpu", weights_only=False)
-        except Exception:
-            raise LbcError(f"{last} is corrupt; delete it to restart this stage from scratch") from None
-    return None
 
 
 def group_share_weights(weights: np.ndarray, second: np.ndarray, share: float) -> np.ndarray:
@@ -123,8 +135,20 @@ def to_train_layout(net: torch.nn.Module) -> torch.nn.Module:
     return net.to(memory_format=TRAIN_MEMORY_FORMAT)
 
 
+class _NoLog:
+    """The log of a rank other than 0: it writes nothing."""
+
+    def add_scalar(self, *args: Any, **kwargs: Any) -> None:
+        pass
+
+    def close(self) -> None:
+        pass
+
+
 def tensorboard(out: Path):
-    """A TensorBoard SummaryWriter in ``out/tb``."""
+    """A TensorBoard SummaryWriter in ``out/tb`` (rank 0; the other ranks log nothing)."""
+    if not is_main():
+        return _NoLog()
     from torch.utils.tensorboard import SummaryWriter
 
     return SummaryWriter(str(Path(out) / "tb"))
@@ -174,14 +198,18 @@ def fit(net: torch.nn.Module, opt: torch.optim.Optimizer, ds: Any, cfg: Any, *, 
         weights: np.ndarray | None = None, record_losses=None, log_tag=lambda step: "train/loss") -> dict[str, Any]:
     """The training loop every stage shares.
 
-    ``sample_loss(batch, step)`` -> per-sample losses; ``validate()`` -> validation loss;
-    ``publish(val_loss, step)`` writes the stage's model; ``state_path`` (when given) receives a
-    resumable state every few hundred batches and at each epoch end; ``weights`` resample the data
-    (loss-weighted); ``record_losses(indices, losses)`` sees every sample's loss.
+    ``sample_loss(model, batch, step)`` -> per-sample losses of ``model`` (``net``, or the distributed wrapper
+    around it); ``validate()`` -> validation loss; ``publish(val_loss, step)`` writes the stage's model;
+    ``state_path`` (when given) receives a resumable state every few hundred batches and at each epoch end;
+    ``weights`` resample the data (loss-weighted); ``record_losses(indices, losses)`` sees every sample's loss.
+
+    On several ranks (:mod:`lbc.train.distributed`) a step's batch is ``world_size`` times ``cfg.batch_size``, each
+    rank training on its share; rank 0 alone validates and writes.
     """
     device = next(net.parameters()).device
     autocast = training_autocast(cfg, device)
     to_train_layout(net)
+    model, ranks = wrap(net), world_size()
     epochs = cfg.epochs if epochs is None else epochs
     epoch, batch_in_epoch, step = 0, 0, 0
     if resume is not None:
@@ -192,16 +220,19 @@ def fit(net: torch.nn.Module, opt: torch.optim.Optimizer, ds: Any, cfg: Any, *, 
     base_lrs = [g.get("initial_lr", g["lr"]) for g in opt.param_groups]
     for g, lr in zip(opt.param_groups, base_lrs):
         g["initial_lr"] = lr
-    total_steps = epochs * max(1, -(-len(ds) // cfg.batch_size))
+    global_batch = cfg.batch_size * ranks
+    total_steps = epochs * max(1, -(-len(ds) // global_batch))
     if cfg.max_iters is not None:
         total_steps = min(total_steps, cfg.max_iters)
 
     def save_state() -> None:
-        if state_path is not None:
+        if state_path is not None and is_main():
             save_checkpoint(state_path, {"model": net.state_dict(), "optimizer": opt.state_dict(), "epoch": epoch,
                                          "batch_in_epoch": batch_in_epoch, "step": step})
 
     def validate_and_publish() -> float:
+        if not is_main():
+            return float("nan")
         loss = validate()
         publish(loss, step)
         return loss
@@ -211,20 +242,24 @@ def fit(net: torch.nn.Module, opt: torch.optim.Optimizer, ds: Any, cfg: Any, *, 
         val_loss = validate_and_publish()
     while epoch < epochs and (cfg.max_iters is None or step < cfg.max_iters):
         ds.epoch = epoch_offset + epoch
-        batches = epoch_batches(len(ds), cfg.batch_size, seed, epoch_offset + epoch, batch_in_epoch, weights)
-        bar = tqdm(make_loader(ds, batches, workers), total=len(batches), disable=not progress,
+        batches = epoch_batches(len(ds), global_batch, seed, epoch_offset + epoch, batch_in_epoch, weights)
+        if ranks > 1:  # each rank its share; a last batch too small to give every rank a sample is left out
+            batches = [shard(b) for b in batches if len(b) >= ranks]
+        bar = tqdm(make_loader(ds, batches, workers), total=len(batches), disable=not progress or not is_main(),
                    desc=f"{desc} epoch {epoch + 1}/{epochs}")
         for batch in bar:
             batch = to_device(batch, device)
             for g, lr in zip(opt.param_groups, base_lrs):
                 g["lr"] = lr * lr_factor(cfg, step, total_steps)
-            per_sample, loss = optimisation_step(opt, autocast, lambda: sample_loss(batch, step))
+            per_sample, loss = optimisation_step(opt, autocast, lambda: sample_loss(model, batch, step))
             if record_losses is not None:
-                record_losses(batch["index"].cpu().numpy(), per_sample.detach().cpu().numpy())
+                for idx, losses in gather_objects((batch["index"].cpu().numpy(), per_sample.detach().cpu().numpy())):
+                    record_losses(idx, losses)
             step += 1
             batch_in_epoch += 1
-            samples += len(per_sample)
+            samples += len(per_sample) * ranks
             if step % cfg.log_every == 0:
+                loss = mean_over_ranks(loss)
                 log.add_scalar(log_tag(step), loss.item(), step)
                 log.add_scalar("train/lr", opt.param_groups[0]["lr"], step)
                 bar.set_postfix(loss=f"{loss.item():.4f}")

@@ -9,14 +9,14 @@ from pathlib import Path
 
 import torch
 
-from lbc.agents.checkpoints import (build_net, load_checkpoint, load_init, model_payload, net_from_checkpoint,
-                                    save_checkpoint)
+from lbc.agents.checkpoints import build_net, load_checkpoint, load_init, model_payload, net_from_checkpoint
 from lbc.agents.models import select_branch
 from lbc.agents.projection import GroundProjection, crop_norm_to_ego, ego_to_crop_norm
 from lbc.data.dataset import DrivingFrames, flagged_frame_weights, load_episodes, split_by_episode
 from lbc.errors import LbcError, choose
 from lbc.profiles import Profile
-from lbc.train.common import fit, pick_device, prepare_out, seed_everything, tensorboard, to_train_layout
+from lbc.train.common import fit, pick_device, prepare_out, save_on_main, seed_everything, tensorboard, to_train_layout
+from lbc.train.distributed import is_main
 from lbc.train.losses import waypoint_l1
 from lbc.train.privileged import mean_loss
 from lbc.train.teacher_labels import LABELS_FILE, label_frames, labels_key, load_labels, save_labels
@@ -29,6 +29,11 @@ def load_teacher(path: Path, profile: Profile, device: torch.device) -> torch.nn
     payload = load_checkpoint(path, "privileged")
     if payload["profile"] != profile.name:
         raise LbcError(f"teacher {str(path)!r} was trained with profile {payload['profile']!r}, not {profile.name!r}")
+    return teacher_from_payload(payload, device)
+
+
+def teacher_from_payload(payload: dict, device: torch.device) -> torch.nn.Module:
+    """The frozen privileged net of a loaded checkpoint."""
     net, _ = net_from_checkpoint(payload)
     for p in net.parameters():
         p.requires_grad_(False)
@@ -101,7 +106,7 @@ def train_camera(profile: Profile, data: Path, out: Path, *, teacher_path: Path 
         train_ds.teacher_labels, computed = label_frames(teacher, train_eps, train_ds.index.pairs, profile,
                                                          side_views=cfg.side_view_share > 0, known=known,
                                                          workers=workers, progress=progress)
-        if computed:
+        if computed and is_main():
             save_labels(labels_path, known, key)
     opt = torch.optim.Adam(student.parameters(), lr=cfg.lr)
     loss_fn = CameraLoss(profile, teacher, branches, cfg.speed_dropout)
@@ -109,13 +114,13 @@ def train_camera(profile: Profile, data: Path, out: Path, *, teacher_path: Path 
     log = tensorboard(out)
 
     def publish(val_loss: float, step: int) -> None:
-        save_checkpoint(Path(out) / "model.pt", model_payload("camera", profile, student, stage,
+        save_on_main(Path(out) / "model.pt", model_payload("camera", profile, student, stage,
                                                                {"val_loss": val_loss, "step": step,
                                                                 "branches": config["branches"]}))
 
     result = fit(student, opt, train_ds, cfg, seed=seed, workers=workers, progress=progress, desc=stage,
                  weights=flagged_frame_weights(train_ds, cfg),
-                 sample_loss=lambda batch, step: loss_fn(student, batch, image_space=step < warmup, train=True),
+                 sample_loss=lambda model, batch, step: loss_fn(model, batch, image_space=step < warmup, train=True),
                  validate=lambda: mean_loss(student, lambda b: loss_fn(student, b, image_space=False), val_ds,
                                             cfg.batch_size),
                  publish=publish, log=log, state_path=Path(out) / "last.pt", resume=resume,

@@ -11,13 +11,13 @@ from pathlib import Path
 
 import torch
 
-from lbc.agents.checkpoints import build_net, model_payload, save_checkpoint
+from lbc.agents.checkpoints import build_net, model_payload
 from lbc.agents.models import select_branch
 from lbc.agents.projection import ego_to_crop_norm
 from lbc.data.dataset import DrivingFrames, flagged_frame_weights, load_episodes, split_by_episode
 from lbc.profiles import Profile
-from lbc.train.common import (epoch_batches, fit, make_loader, pick_device, prepare_out, seed_everything, tensorboard,
-                              to_device)
+from lbc.train.common import (epoch_batches, fit, make_loader, pick_device, prepare_out, save_on_main, seed_everything,
+                              tensorboard, to_device)
 from lbc.train.losses import waypoint_l1
 
 
@@ -58,12 +58,12 @@ def train_privileged(profile: Profile, data: Path, out: Path, seed: int = 0, wor
     log = tensorboard(out)
 
     def publish(val_loss: float, step: int) -> None:
-        save_checkpoint(Path(out) / "model.pt", model_payload("privileged", profile, net, "privileged",
+        save_on_main(Path(out) / "model.pt", model_payload("privileged", profile, net, "privileged",
                                                                {"val_loss": val_loss, "step": step}))
 
     result = fit(net, opt, train_ds, cfg, weights=flagged_frame_weights(train_ds, cfg), seed=seed, workers=workers,
                  progress=progress, desc="privileged",
-                 sample_loss=lambda batch, step: privileged_loss(net, batch),
+                 sample_loss=lambda model, batch, step: privileged_loss(model, batch),
                  validate=lambda: mean_loss(net, lambda b: privileged_loss(net, b), val_ds, cfg.batch_size),
                  publish=publish, log=log, state_path=Path(out) / "last.pt", resume=resume)
     log.close()

@@ -36,8 +36,10 @@ from lbc.profiles import Profile
 from lbc.sensors.weather import TRAIN_WEATHERS
 from lbc.sim.routes import OFF_ROUTE_M
 from lbc.sim.traffic import TrafficConfig
-from lbc.train.common import fit, group_share_weights, pick_device, prepare_out, seed_everything, tensorboard
+from lbc.train.common import (fit, group_share_weights, pick_device, prepare_out, save_on_main, seed_everything,
+                              tensorboard)
 from lbc.train.dagger import bound_buffer
+from lbc.train.distributed import on_main
 from lbc.train.privileged import mean_loss, privileged_loss
 
 ROUTE_LABEL_MAX_OFFSET_M = 1.5  # agent-driven frames get a route label when this close to the route ...
@@ -286,14 +288,18 @@ def train_recover(profile: Profile, data: Path, out: Path, *, init: Path, town: 
     driving = out / "driving.pt"  # the model the rollout workers load
     log = tensorboard(out)
     for it in range(start_it, cfg.iterations):
-        remove_partial_episodes(buffer / "episodes")
-        for stale in (buffer / "episodes").glob(f"ep_{it:03d}_*"):
-            shutil.rmtree(stale, ignore_errors=True)  # a killed rollout of this iteration is redone whole
-        save_checkpoint(driving, model_payload("privileged", profile, net, "recover", {"iteration": it}))
-        started = time.perf_counter()
-        stats = rollout(driving, profile, buffer, it, town, seed, rollout_workers, progress)
-        stats["rollout_s"] = round(time.perf_counter() - started, 1)
-        stats["buffer_frames"] = bound_buffer(buffer, cfg.buffer_frames)
+        def drive(it=it) -> dict:
+            remove_partial_episodes(buffer / "episodes")
+            for stale in (buffer / "episodes").glob(f"ep_{it:03d}_*"):
+                shutil.rmtree(stale, ignore_errors=True)  # a killed rollout of this iteration is redone whole
+            save_checkpoint(driving, model_payload("privileged", profile, net, "recover", {"iteration": it}))
+            started = time.perf_counter()
+            stats = rollout(driving, profile, buffer, it, town, seed, rollout_workers, progress)
+            stats["rollout_s"] = round(time.perf_counter() - started, 1)
+            stats["buffer_frames"] = bound_buffer(buffer, cfg.buffer_frames)
+            return stats
+
+        stats = on_main(drive)  # rank 0 drives; every rank then trains on the buffer it wrote
         net.train()
         recovered = load_episodes(buffer, profile)
         ds = DrivingFrames(expert + recovered, profile, bev=True, rgb=False, need_future=True, augment_bev=True,
@@ -302,7 +308,7 @@ def train_recover(profile: Profile, data: Path, out: Path, *, init: Path, town: 
         result = fit(net, opt, ds, train_cfg, seed=seed, workers=workers, progress=progress,
                      desc=f"recover train {it + 1}/{cfg.iterations}", epoch_offset=1000 * (it + 1),
                      weights=draw_weights(len(ds) - n_recover, n_recover, cfg.recover_share),
-                     sample_loss=lambda batch, step: privileged_loss(net, batch),
+                     sample_loss=lambda model, batch, step: privileged_loss(model, batch),
                      validate=lambda: mean_loss(net, lambda b: privileged_loss(net, b), val_ds, train_cfg.batch_size),
                      publish=lambda v, s: None, log=log, state_path=None,
                      log_tag=lambda step, it=it: f"recover/train_loss_{it}")
@@ -310,10 +316,10 @@ def train_recover(profile: Profile, data: Path, out: Path, *, init: Path, town: 
                      train_s=result["wall_s"])
         history.append(stats)
         log.add_scalar("recover/val_loss", result["val_loss"], it)
-        save_checkpoint(out / "model.pt", model_payload("privileged", profile, net, "recover",
+        save_on_main(out / "model.pt", model_payload("privileged", profile, net, "recover",
                                                         {"iteration": it + 1, "history": history,
                                                          "val_loss": result["val_loss"]}))
-        save_checkpoint(out / "last.pt", {"model": net.state_dict(), "optimizer": opt.state_dict(),
+        save_on_main(out / "last.pt", {"model": net.state_dict(), "optimizer": opt.state_dict(),
                                           "iteration": it + 1, "history": history})
     log.close()
     if not history and not (out / "model.pt").exists():
