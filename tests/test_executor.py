@@ -3,6 +3,7 @@ processes, a killed worker's episode retried, and one clear line where Ray is no
 
 import dataclasses
 import json
+import signal
 import subprocess
 import sys
 import threading
@@ -26,9 +27,14 @@ TEACHER, STUDENT = Path("checkpoints/cpu/teacher.pt"), Path("checkpoints/cpu/stu
 
 @pytest.fixture(scope="module")
 def cluster():
+    """A local Ray cluster with this test process as its driver. A test before may have left torch's DataLoader
+    SIGCHLD handler here, with which this process crashed after the Ray tests when a child exited (`lbc train dagger
+    --executor ray` with loader workers runs through): the default is restored meanwhile."""
+    previous = signal.signal(signal.SIGCHLD, signal.SIG_DFL)
     ray.init(num_cpus=2, namespace=RAY_NAMESPACE, include_dashboard=False, log_to_driver=False)
     yield
     ray.shutdown()
+    signal.signal(signal.SIGCHLD, previous)
 
 
 def folder_bytes(root: Path) -> dict[str, bytes]:
