@@ -27,14 +27,13 @@ TEACHER, STUDENT = Path("checkpoints/cpu/teacher.pt"), Path("checkpoints/cpu/stu
 
 @pytest.fixture(scope="module")
 def cluster():
-    """A local Ray cluster with this test process as its driver. A test before may have left torch's DataLoader
-    SIGCHLD handler here, with which this process crashed after the Ray tests when a child exited (`lbc train dagger
-    --executor ray` with loader workers runs through): the default is restored meanwhile."""
-    previous = signal.signal(signal.SIGCHLD, signal.SIG_DFL)
+    """A local Ray cluster with this test process as its driver. SIGCHLD goes back to its default first, for the
+    rest of the run: with PyTorch's DataLoader handler for it, which an earlier test leaves, this test process
+    crashed after a Ray driver had run in it (lbc's own commands, one process each, ran through)."""
+    signal.signal(signal.SIGCHLD, signal.SIG_DFL)
     ray.init(num_cpus=2, namespace=RAY_NAMESPACE, include_dashboard=False, log_to_driver=False)
     yield
     ray.shutdown()
-    signal.signal(signal.SIGCHLD, previous)
 
 
 def folder_bytes(root: Path) -> dict[str, bytes]:

@@ -147,8 +147,8 @@ def test_bf16_precision_runs_the_forward_in_bfloat16_and_keeps_float32_weights()
     opt = torch.optim.Adam(net.parameters(), lr=1e-2)
     dtypes = []
 
-    def sample_loss(batch, step):
-        out = net(batch["x"])
+    def sample_loss(model, batch, step):
+        out = model(batch["x"])
         dtypes.append(out.dtype)
         return (out - batch["y"]).abs().mean(dim=1)
 
