@@ -182,6 +182,8 @@ class _RayBackend:
             return ref, _failure(exc)
 
     def stop(self, handles: list) -> None:
+        for ref in handles:  # cancelled first: a running call is then not retried when its actor goes
+            self.ray.cancel(ref)
         for actor in self.actors:  # its running episode with it
             self.ray.kill(actor)
 
