@@ -137,7 +137,7 @@ def launch(nproc: int, fn: Callable[..., Any], *args: Any, **kwargs: Any) -> Any
     rank, or inside a process group already (torchrun), ``fn`` runs here."""
     if nproc < 1:
         raise LbcError(f"--nproc must be >= 1, got {nproc}")
-    if nproc == 1 or join_torchrun():
+    if join_torchrun() or nproc == 1:  # torchrun's ranks first: each is started with --nproc 1
         return fn(*args, **kwargs)
     import torch.multiprocessing as mp
 

@@ -1,5 +1,5 @@
 """Training on 2 ranks (a real gloo process group on this machine): 2 ranks of batch B step as 1 rank of 2B, a
-smoke stage trains on 2 ranks, resumes, and its checkpoint drives."""
+smoke stage trains on 2 ranks (spawned, or by torchrun), resumes, and its checkpoint drives."""
 
 import json
 import subprocess
@@ -113,6 +113,21 @@ def test_a_stage_trains_on_two_ranks_resumes_and_its_checkpoint_drives(data, tmp
     summary = run_benchmark(cfg, tmp_path / "bench", episodes=1, progress=False)
     record = json.loads((tmp_path / "bench" / "episodes.jsonl").read_text().splitlines()[0])
     assert summary["episodes"] == 1 and record["error"] is None and record["steps"] > 0
+
+
+def test_torchrun_ranks_train_as_nproc_ranks(data, tmp_path):
+    """Ranks started by torchrun join its process group: the checkpoint of ``--nproc 2``, printed once."""
+    spawned = train_cli("privileged", "--data", str(data), "--out", str(tmp_path / "spawned"), "--nproc", "2")
+    assert spawned.returncode == 0, spawned.stderr
+    r = subprocess.run([sys.executable, "-m", "torch.distributed.run", "--standalone", "--nproc-per-node", "2", "-m",
+                        "lbc.cli", "train", "privileged", "--profile", "smoke", "--workers", "0", "--quiet", "--data",
+                        str(data), "--out", str(tmp_path / "torchrun")], capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    (line,) = r.stdout.strip().splitlines()
+    assert json.loads(line)["steps"] == json.loads(spawned.stdout)["steps"]
+    one = load_checkpoint(tmp_path / "spawned" / "model.pt", "privileged")["model"]
+    two = load_checkpoint(tmp_path / "torchrun" / "model.pt", "privileged")["model"]
+    assert all(torch.allclose(one[k].float(), two[k].float(), rtol=1e-5, atol=1e-6) for k in one)
 
 
 def test_the_camera_stages_distil_and_drive_dagger_on_two_ranks(data, tmp_path):
