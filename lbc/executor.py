@@ -62,8 +62,8 @@ def import_ray():
 
 
 def connect_ray(executor: Executor):
-    """``ray``, connected: to the session already open in this process, else to ``executor.address`` (or a new
-    local cluster)."""
+    """``ray``, connected: through the connection this process already holds, else to ``executor.address`` (or a
+    new local cluster)."""
     ray = import_ray()
     if not ray.is_initialized():
         try:

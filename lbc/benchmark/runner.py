@@ -188,18 +188,27 @@ def _run_in_worker(spec: EpisodeSpec) -> EpisodeRecord:
     return _RUNNER.run(spec)
 
 
+class RetryingRunner:
+    """An :class:`EpisodeRunner` that drives an episode whose SUMO died once more in a fresh world; after a second
+    death it raises (the next episode gets a fresh world too)."""
+
+    def __init__(self, cfg: BenchmarkConfig, agent=None):
+        self.cfg, self.agent = cfg, agent
+        self.runner = EpisodeRunner(cfg, agent)
+
+    def run(self, spec: EpisodeSpec) -> EpisodeRecord:
+        for attempt in (1, 2):
+            try:
+                return self.runner.run(spec)
+            except Exception:
+                self.runner = EpisodeRunner(self.cfg, self.agent)
+                if attempt == 2:
+                    raise
+
+
 def ray_episode_runner(cfg: BenchmarkConfig):
-    """A Ray worker's episode function: its own runner, rebuilt once for an episode whose SUMO died."""
-    state = {"runner": EpisodeRunner(cfg)}
-
-    def run(spec: EpisodeSpec) -> EpisodeRecord:
-        try:
-            return state["runner"].run(spec)
-        except Exception:
-            state["runner"] = EpisodeRunner(cfg)
-            return state["runner"].run(spec)
-
-    return run
+    """A Ray worker's episode function (a :class:`RetryingRunner` of its own)."""
+    return RetryingRunner(cfg).run
 
 
 def _error_record(cfg: BenchmarkConfig, spec: EpisodeSpec, town: str, exc: BaseException) -> EpisodeRecord:
@@ -291,16 +300,13 @@ def run_benchmark(cfg: BenchmarkConfig, out: Path, workers: int = 1, episodes: i
             for spec, result in map_items(executor, ray_episode_runner, (cfg,), todo, workers, name="benchmark"):
                 finish(_error_record(cfg, spec, town_name, result) if isinstance(result, WorkerFailed) else result)
         elif workers == 1:
-            runner = EpisodeRunner(cfg, agent) if todo else None
+            runner = RetryingRunner(cfg, agent) if todo else None
             for spec in todo:
-                for attempt in (1, 2):
-                    try:
-                        finish(runner.run(spec))
-                        break
-                    except Exception as exc:  # SUMO died: a fresh world, then give up on this episode
-                        runner = EpisodeRunner(cfg, agent)
-                        if attempt == 2:
-                            finish(_error_record(cfg, spec, town_name, exc))
+                try:
+                    record = runner.run(spec)
+                except Exception as exc:  # SUMO died twice: give up on this episode
+                    record = _error_record(cfg, spec, town_name, exc)
+                finish(record)
         else:
             _run_parallel(cfg, todo, workers, finish, town_name)
     finally:

@@ -223,7 +223,7 @@ def collect(out: Path, profile: Profile, *, town: str | None = None, weathers: s
     def from_ray():
         """Each result in index order, its files published (those past the target discarded)."""
         for job, result in map_items(executor, ray_expert_recorder, (), jobs, workers, ordered=True,
-                                   more=lambda in_flight: kept + in_flight < target, name="collect"):
+                                     more=lambda in_flight: kept + in_flight < target, name="collect"):
             if isinstance(result, WorkerFailed):
                 raise LbcError(f"episode {job.index} failed on Ray ({result}); rerun the same command to resume")
             if kept >= target:

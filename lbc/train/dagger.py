@@ -220,8 +220,8 @@ def rollout(student: CameraAgent, teacher: PrivilegedAgent, profile: Profile, bu
             episodes = rollout_episodes(profile, iteration, towns, seed)
             for ep, result in map_items(executor, pooled_rollout_driver, (profile, shared_teacher, state), episodes,
                                         workers, ordered=True,
-                                      more=lambda in_flight: stats["frames"] < cfg.frames_per_iteration,
-                                      name="dagger"):
+                                        more=lambda in_flight: stats["frames"] < cfg.frames_per_iteration,
+                                        name="dagger"):
                 if isinstance(result, WorkerFailed):
                     raise LbcError(f"DAgger episode {ep.name} failed ({result}); rerun the same command to resume")
                 if stats["frames"] >= cfg.frames_per_iteration:
@@ -356,7 +356,8 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
         ds.teacher_labels, computed = label_frames(teacher_net, episodes, pairs, profile,
                                                    side_views=train_cfg.side_view_share > 0, known=labels,
                                                    workers=workers, progress=progress)
-        if it == start_it and computed and is_main():  # the expert's labels, for a resume (a buffer episode redone keeps its name)
+        # the expert's labels, for a resume (a buffer episode redone keeps its name)
+        if it == start_it and computed and is_main():
             save_labels(out / LABELS_FILE, {ep.path.name: labels[ep.path.name] for ep in expert}, key)
         loss_fn = CameraLoss(profile, teacher_net, branches, train_cfg.speed_dropout)
         weights = losses.weights(episodes, pairs)
@@ -376,9 +377,9 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
         log.add_scalar("dagger/collisions", stats["collisions"], it)
         log.add_scalar("dagger/off_route", stats["off_route"], it)
         save_on_main(out / "model.pt", model_payload("camera", profile, student_net, "dagger",
-                                                        {"iteration": it + 1, "history": history}))
+                                                     {"iteration": it + 1, "history": history}))
         save_on_main(out / "last.pt", {"model": student_net.state_dict(), "optimizer": opt.state_dict(),
-                                          "iteration": it + 1, "losses": losses.table, "history": history})
+                                       "iteration": it + 1, "losses": losses.table, "history": history})
     log.close()
     if not history:
         raise LbcError(f"{out} has no DAgger iterations to run (iterations = {cfg.iterations})")

@@ -115,8 +115,8 @@ def train_camera(profile: Profile, data: Path, out: Path, *, teacher_path: Path 
 
     def publish(val_loss: float, step: int) -> None:
         save_on_main(Path(out) / "model.pt", model_payload("camera", profile, student, stage,
-                                                               {"val_loss": val_loss, "step": step,
-                                                                "branches": config["branches"]}))
+                                                           {"val_loss": val_loss, "step": step,
+                                                            "branches": config["branches"]}))
 
     result = fit(student, opt, train_ds, cfg, seed=seed, workers=workers, progress=progress, desc=stage,
                  weights=flagged_frame_weights(train_ds, cfg),

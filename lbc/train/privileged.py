@@ -59,7 +59,7 @@ def train_privileged(profile: Profile, data: Path, out: Path, seed: int = 0, wor
 
     def publish(val_loss: float, step: int) -> None:
         save_on_main(Path(out) / "model.pt", model_payload("privileged", profile, net, "privileged",
-                                                               {"val_loss": val_loss, "step": step}))
+                                                           {"val_loss": val_loss, "step": step}))
 
     result = fit(net, opt, train_ds, cfg, weights=flagged_frame_weights(train_ds, cfg), seed=seed, workers=workers,
                  progress=progress, desc="privileged",

@@ -317,10 +317,10 @@ def train_recover(profile: Profile, data: Path, out: Path, *, init: Path, town: 
         history.append(stats)
         log.add_scalar("recover/val_loss", result["val_loss"], it)
         save_on_main(out / "model.pt", model_payload("privileged", profile, net, "recover",
-                                                        {"iteration": it + 1, "history": history,
-                                                         "val_loss": result["val_loss"]}))
+                                                     {"iteration": it + 1, "history": history,
+                                                      "val_loss": result["val_loss"]}))
         save_on_main(out / "last.pt", {"model": net.state_dict(), "optimizer": opt.state_dict(),
-                                          "iteration": it + 1, "history": history})
+                                       "iteration": it + 1, "history": history})
     log.close()
     if not history and not (out / "model.pt").exists():
         raise LbcError(f"{out} has no recovery iterations to run")
