@@ -7,6 +7,7 @@ writes the stage's files, drives its rollouts and validates, and its result is t
 
 from __future__ import annotations
 
+import logging
 import os
 import pickle
 import socket
@@ -141,6 +142,8 @@ def launch(nproc: int, fn: Callable[..., Any], *args: Any, **kwargs: Any) -> Any
         return fn(*args, **kwargs)
     import torch.multiprocessing as mp
 
+    # its warning that it ends the other ranks after one failed would come before the failure's own line
+    logging.getLogger("torch.multiprocessing.spawn").setLevel(logging.ERROR)
     with tempfile.TemporaryDirectory(prefix="lbc-ranks-") as tmp:
         try:
             mp.start_processes(_rank_main, args=(nproc, _free_port(), fn, args, kwargs, tmp), nprocs=nproc,

@@ -151,3 +151,11 @@ def test_the_camera_stages_distil_and_drive_dagger_on_two_ranks(data, tmp_path):
 def test_bad_rank_counts_are_one_clear_line(data, tmp_path):
     r = train_cli("privileged", "--data", str(data), "--out", str(tmp_path / "p"), "--nproc", "0")
     assert r.returncode == 2 and r.stderr.strip() == "lbc: error: --nproc must be >= 1, got 0"
+
+
+def test_a_failing_rank_is_one_line_on_the_command_line(tmp_path):
+    missing = tmp_path / "no-data"
+    r = train_cli("privileged", "--data", str(missing), "--out", str(tmp_path / "p"), "--nproc", "2")
+    assert r.returncode == 2
+    assert r.stderr.strip() == f"lbc: error: dataset folder '{missing}' does not exist; run `lbc collect --out " \
+                               f"{missing}` first"
