@@ -50,6 +50,9 @@ class CollectConfig:
     # by default the teacher's own BEV augmentation (+-5 deg, +-1 m), whose labels the teacher was trained on
     side_view_rotation_deg: float = MAX_ROTATION_DEG
     side_view_shift_m: float = MAX_SHIFT_M
+    # also record the semantic classes of every camera image and side view (lbc/sensors/camera_labels.py), for the
+    # camera stages' auxiliary segmentation loss (TrainConfig.seg_weight)
+    seg_labels: bool = False
 
 
 @dataclass(frozen=True)
@@ -75,6 +78,9 @@ class TrainConfig:
     # camera stages: share of the training draws whose speed input is replaced by 0 (standstill) while the teacher
     # keeps the true speed; a standing student then has to look at the image to tell a wait from a departure
     speed_dropout: float = 0.0
+    # camera stages: weight of the auxiliary segmentation loss (cross-entropy of a training-only head on the decoder's
+    # features against the images' semantic classes, which the data must record: CollectConfig.seg_labels); 0: none
+    seg_weight: float = 0.0
     # "bf16": the training steps run the net under torch.autocast(bfloat16) (convolutions and the activations between
     # them in bfloat16, batch norm's statistics, the soft-argmax, the losses and the weights in float32), for CPUs with
     # AVX-512 BF16 and for GPUs; "fp32": plain float32, as the paper's code and every profile

@@ -102,12 +102,24 @@ class WaypointNet(nn.Module):
         """The input as the backbone reads it (as given; the camera net normalises its images)."""
         return x
 
-    def forward(self, x: torch.Tensor, speed_mps: torch.Tensor) -> torch.Tensor:
+    @property
+    def decoder_channels(self) -> int:
+        """Channels of the up-sampled features the heads read (:meth:`decode`)."""
+        return self.heads[0][0].num_features
+
+    def decode(self, x: torch.Tensor, speed_mps: torch.Tensor) -> torch.Tensor:
+        """The up-sampled features (B, D, H / 4, W / 4 at 3 stages) the command heads read."""
         features = self.backbone(self.prepare(x))
         s = speed_mps.reshape(-1, 1, 1, 1).to(features.dtype)
         s = s.expand(-1, self.cfg.speed_channels, features.shape[2], features.shape[3])
-        f = self.up(torch.cat([features, s], dim=1))
-        return torch.stack([spatial_softargmax(head(f)) for head in self.heads], dim=1)
+        return self.up(torch.cat([features, s], dim=1))
+
+    def branches(self, decoded: torch.Tensor) -> torch.Tensor:
+        """All branches' waypoints (B, C, K, 2) from the features of :meth:`decode`."""
+        return torch.stack([spatial_softargmax(head(decoded)) for head in self.heads], dim=1)
+
+    def forward(self, x: torch.Tensor, speed_mps: torch.Tensor) -> torch.Tensor:
+        return self.branches(self.decode(x, speed_mps))
 
 
 def select_branch(all_branches: torch.Tensor, command: torch.Tensor) -> torch.Tensor:

@@ -64,6 +64,7 @@ class EpisodeJob:
     max_route_m: float
     side_views: bool  # also render a side view per frame (lbc/data/side_views.py)
     side_view_range: tuple[float, float]  # the side views' max rotation (deg) and lateral shift (m)
+    seg_labels: bool = False  # also record each image's semantic classes (lbc/sensors/camera_labels.py)
 
 
 def record_expert_episode(job: EpisodeJob) -> dict:
@@ -93,11 +94,14 @@ def record_expert_episode(job: EpisodeJob) -> dict:
                         "weather": job.weather, "traffic": job.traffic, "route_edges": list(route.edges),
                         "route_length_m": route.length_m, "camera": dataclasses.asdict(job.camera)}
                 writer = EpisodeWriter(Path(job.episodes_dir), name, meta)
-            side = {}
+            extra = {"seg": env.render_seg(step.snapshot)} if job.seg_labels else {}
             if job.side_views:  # rendered from the snapshot the frame's own images came from
                 view = random_view(side_rng, *job.side_view_range)
-                side = {"side_rgb": env.render_rgb(view_snapshot(step.snapshot, view)), "side_view": view}
-            writer.add_step(step, **side)
+                moved = view_snapshot(step.snapshot, view)
+                extra.update(side_rgb=env.render_rgb(moved), side_view=view)
+                if job.seg_labels:
+                    extra["side_seg"] = env.render_seg(moved)
+            writer.add_step(step, **extra)
             info = step.info
             if info["collisions"]:
                 writer.drop_last(DROP_BEFORE_COLLISION)
@@ -212,7 +216,7 @@ def collect(out: Path, profile: Profile, *, town: str | None = None, weathers: s
         s = episode_seed(seed, i)
         return EpisodeJob(str(ep_dir), i, s, towns[i % len(towns)], weather_list[i % len(weather_list)], traffic,
                           profile.camera, c.max_frames, c.min_frames, c.min_route_m, c.max_route_m, c.side_views,
-                          (c.side_view_rotation_deg, c.side_view_shift_m))
+                          (c.side_view_rotation_deg, c.side_view_shift_m), c.seg_labels)
 
     jobs = (job(i) for i in range(max_index) if done(i) is None)
     frames = 0

@@ -149,11 +149,12 @@ class DrivingFrames(Dataset):
     ``side_view_share``: that share of the draws of frames with a side view (``lbc.data.side_views``) take
     the side view's image, with the BEV and the targets moved to the view's ego frame alike.
     ``teacher_labels`` (None, or set by the camera stages from this index: ``lbc.train.teacher_labels``): per episode
-    the frozen teacher's waypoints of each frame's own view and side view, given as the samples' ``teacher``."""
+    the frozen teacher's waypoints of each frame's own view and side view, given as the samples' ``teacher``.
+    ``seg``: also the image's semantic classes (H, W) uint8 as ``seg`` (every episode must record them)."""
 
     def __init__(self, episodes: list[Episode], profile: Profile, *, bev: bool, rgb: bool, need_future: bool,
                  augment_bev: bool = False, augment_rgb: bool = False, seed: int = 0, thin_waits: bool | None = None,
-                 side_view_share: float = 0.0,
+                 side_view_share: float = 0.0, seg: bool = False,
                  bev_augment_range: tuple[float, float] = (MAX_ROTATION_DEG, MAX_SHIFT_M)):
         if not 0.0 <= side_view_share <= 1.0:
             raise LbcError(f"side_view_share must be within [0, 1], got {side_view_share}")
@@ -167,6 +168,10 @@ class DrivingFrames(Dataset):
         self.augment_bev, self.augment_rgb = augment_bev, augment_rgb
         self.bev_augment_range = bev_augment_range  # (max rotation deg, max lateral shift m) of ``augment_bev``
         self.side_view_share = side_view_share
+        self.use_seg = seg
+        if seg and (missing := [ep.path for ep in episodes if not ep.has_seg]):
+            raise LbcError(f"{len(missing)} episodes (e.g. {str(missing[0])!r}) record no semantic classes, which the "
+                           "segmentation loss (seg_weight > 0) needs; collect again with --set collect.seg_labels=true")
         self.index = FrameIndex(episodes, need_future, thin_waits)
         self.teacher_labels: Sequence[np.ndarray] | None = None
         self.seed = seed
@@ -200,6 +205,8 @@ class DrivingFrames(Dataset):
             if self.augment_rgb:
                 image = jitter_rgb(image, rng)
             out["rgb"] = torch.from_numpy(rgb_input(image))
+        if self.use_seg:
+            out["seg"] = torch.from_numpy(ep.seg(t, side=side).copy())
         if target is not None:
             out["target_ego"] = torch.from_numpy(target)
         return out

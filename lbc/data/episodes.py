@@ -9,6 +9,8 @@ An episode is a folder::
     rgb.bin      per frame: JPEG bytes
     rgb_side.bin optional, per frame: JPEG of the side view (``lbc.data.side_views``), whose
                  (rotation, shift) is the ``side_view`` array of frames.npz
+    seg.bin      optional, per frame: zlib(the camera image's semantic classes, H x W uint8:
+                 ``lbc.sensors.camera_labels``); seg_side.bin the same of the side view
 
 It is written into a hidden temp folder and renamed into place by :meth:`EpisodeWriter.finish`,
 so a killed writer leaves no half episode behind. The same episode gives the same bytes: a worker elsewhere
@@ -67,6 +69,15 @@ def unpack_bev_channel(blob: bytes, shape: tuple[int, int, int], channel: int) -
     start = channel * h * w
     lo, skip = divmod(start, 8)
     return np.unpackbits(bits[lo:lo + (skip + h * w + 7) // 8])[skip:skip + h * w].reshape(h, w)
+
+
+def pack_seg(seg: np.ndarray) -> bytes:
+    """(H, W) uint8 classes -> compressed bytes."""
+    return zlib.compress(np.ascontiguousarray(seg, np.uint8).tobytes(), 1)
+
+
+def unpack_seg(blob: bytes, shape: tuple[int, int]) -> np.ndarray:
+    return np.frombuffer(zlib.decompress(blob), np.uint8).reshape(shape)
 
 
 def encode_rgb(rgb: np.ndarray) -> bytes:
@@ -157,7 +168,7 @@ def cut_episode_files(files: dict[str, bytes], name: str, n: int, meta_update: d
     with np.load(io.BytesIO(files[prefix + "frames.npz"])) as z:
         arrays = {k: z[k][:n + 1] if k.endswith("_offsets") else z[k][:n] for k in z.files}
     out = {}
-    for file in ("bev.bin", "rgb.bin", "rgb_side.bin"):
+    for file in ("bev.bin", "rgb.bin", "rgb_side.bin", "seg.bin", "seg_side.bin"):
         if prefix + file in files:
             out[prefix + file] = files[prefix + file][:int(arrays[file.replace(".bin", "_offsets")][n])]
     npz = io.BytesIO()
@@ -181,6 +192,8 @@ class EpisodeWriter:
         self._rgb = _BlobFile(self.tmp / "rgb.bin")
         self._side: _BlobFile | None = None  # rgb_side.bin, opened by the first frame with a side view
         self._side_view: list[tuple[float, float]] = []
+        self._seg: _BlobFile | None = None  # seg.bin (and seg_side.bin), opened by the first frame with classes
+        self._side_seg: _BlobFile | None = None
         self._cols: dict[str, list] = {k: [] for k in _ARRAYS}
         self._labels: list[np.ndarray] = []
         self._expert: list[bool] = []
@@ -192,10 +205,12 @@ class EpisodeWriter:
 
     def add(self, *, pose, speed_mps, command, control, time_s, bev: np.ndarray, rgb: np.ndarray,
             labels: np.ndarray | None = None, expert: bool | None = None, side_rgb: np.ndarray | None = None,
-            side_view: tuple[float, float] | None = None) -> None:
+            side_view: tuple[float, float] | None = None, seg: np.ndarray | None = None,
+            side_seg: np.ndarray | None = None) -> None:
         """One frame. ``expert`` (recovery episodes): whether the expert drove the step from this frame
         to the next (frames are then labelled only where the expert drove their whole future).
-        ``side_rgb``: the camera image of the side view ``side_view`` (every frame or none)."""
+        ``side_rgb``: the camera image of the side view ``side_view`` (every frame or none); ``seg`` /
+        ``side_seg``: the semantic classes of the image / of the side view's (every frame or none)."""
         for key, value in zip(_ARRAYS, (pose, speed_mps, command, control, time_s)):
             self._cols[key].append(value)
         self.bev_shape, self.rgb_shape = bev.shape, rgb.shape
@@ -210,6 +225,14 @@ class EpisodeWriter:
                 self._side = _BlobFile(self.tmp / "rgb_side.bin")
             self._side.write(encode_rgb(side_rgb))
             self._side_view.append((float(side_view[0]), float(side_view[1])))
+        if seg is not None:
+            if self._seg is None:
+                self._seg = _BlobFile(self.tmp / "seg.bin")
+            self._seg.write(pack_seg(seg))
+        if side_seg is not None:
+            if self._side_seg is None:
+                self._side_seg = _BlobFile(self.tmp / "seg_side.bin")
+            self._side_seg.write(pack_seg(side_seg))
 
     def add_step(self, step, **extra: Any) -> None:
         """The frame of one :func:`lbc.env.episode.run_episode` step: the observation the step began from, the
@@ -235,6 +258,9 @@ class EpisodeWriter:
         if self._side is not None:
             self._side.drop_last(n)
             del self._side_view[-n:]
+        for blobs in (self._seg, self._side_seg):
+            if blobs is not None:
+                blobs.drop_last(n)
 
     def finish(self, extra_meta: dict[str, Any] | None = None) -> Path:
         self._close()
@@ -256,6 +282,11 @@ class EpisodeWriter:
                 raise ValueError("side views must be given for every frame of an episode or for none")
             arrays["side_view"] = np.asarray(self._side_view, np.float32).reshape(-1, 2)
             arrays["rgb_side_offsets"] = np.asarray(self._side.offsets, np.int64)
+        for key, blobs in (("seg_offsets", self._seg), ("seg_side_offsets", self._side_seg)):
+            if blobs is not None:
+                if len(blobs.offsets) != len(self) + 1:
+                    raise ValueError("semantic classes must be given for every frame of an episode or for none")
+                arrays[key] = np.asarray(blobs.offsets, np.int64)
         save_npz(self.tmp / "frames.npz", arrays)
         meta = {**self.meta, **(extra_meta or {}), "format_version": FORMAT_VERSION, "n_frames": len(self),
                 "bev_shape": list(self.bev_shape or ()), "rgb_shape": list(self.rgb_shape or ())}
@@ -266,7 +297,7 @@ class EpisodeWriter:
         return final
 
     def _close(self) -> None:
-        for f in (self._bev, self._rgb, self._side):
+        for f in (self._bev, self._rgb, self._side, self._seg, self._side_seg):
             if f is not None:
                 f.close()
 
@@ -288,6 +319,8 @@ class Episode:
             self._rgb = np.fromfile(self.path / "rgb.bin", dtype=np.uint8)
             side = self.path / "rgb_side.bin"
             self._side = np.fromfile(side, dtype=np.uint8) if "side_view" in self.arrays else None
+            self._seg = {key: np.fromfile(self.path / f"{key}.bin", dtype=np.uint8)
+                         for key in ("seg", "seg_side") if f"{key}_offsets" in self.arrays}
         except (OSError, ValueError, KeyError, json.JSONDecodeError) as exc:
             raise LbcError(f"corrupt episode {str(self.path)!r} ({type(exc).__name__}: {exc}); "
                            "delete it and rerun the collection to redo it") from None
@@ -296,7 +329,9 @@ class Episode:
               and self.arrays["bev_offsets"][-1] == len(self._bev) and self.arrays["rgb_offsets"][-1] == len(self._rgb)
               and len(self.meta.get("bev_shape", ())) == 3 and self.meta["bev_shape"][0] == len(BEV_CHANNELS)
               and (self._side is None or (len(self.arrays["side_view"]) == n
-                                          and self.arrays["rgb_side_offsets"][-1] == len(self._side))))
+                                          and self.arrays["rgb_side_offsets"][-1] == len(self._side)))
+              and all(len(self.arrays[f"{k}_offsets"]) == n + 1 and self.arrays[f"{k}_offsets"][-1] == len(b)
+                      for k, b in self._seg.items()))
         if not ok:
             raise LbcError(f"corrupt episode {str(self.path)!r} (sizes do not match meta.json); "
                            "delete it and rerun the collection to redo it")
@@ -334,6 +369,18 @@ class Episode:
     def side_rgb(self, i: int) -> np.ndarray:
         """The camera image of frame i's side view (``self["side_view"][i]``)."""
         return self._decode("side view", self._side, "rgb_side_offsets", i, decode_rgb)
+
+    @property
+    def has_seg(self) -> bool:
+        """Whether the frames carry their camera images' semantic classes (and, with side views, the views')."""
+        return "seg" in self._seg and (self._side is None or "seg_side" in self._seg)
+
+    def seg(self, i: int, side: bool = False) -> np.ndarray:
+        """(H, W) uint8 semantic classes of frame i's image (``side``: of its side view's)."""
+        key = "seg_side" if side else "seg"
+        shape = tuple(self.meta["rgb_shape"][:2])
+        return self._decode("semantic classes", self._seg[key], f"{key}_offsets", i,
+                            lambda b: unpack_seg(b.tobytes(), shape))
 
     def __getitem__(self, key: str) -> np.ndarray:
         return self.arrays[key]

@@ -342,6 +342,12 @@ class UrbanDriveEnv(gym.Env):
             raise LbcError("this env has no camera; add 'rgb' to its sensors")
         return self._camera.render(snapshot)
 
+    def render_seg(self, snapshot) -> np.ndarray:
+        """The semantic classes (H, W) uint8 of the camera image of any snapshot (``lbc.sensors.camera_labels``)."""
+        if self._camera is None:
+            raise LbcError("this env has no camera; add 'rgb' to its sensors")
+        return self._camera.render_labels(snapshot)
+
     def render(self):
         """Camera | colour BEV side by side (the sensors that are enabled)."""
         if self.render_mode != "rgb_array" or self._snapshot is None:

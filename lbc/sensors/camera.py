@@ -23,16 +23,17 @@ import numpy as np
 from lbc.errors import LbcError
 from lbc.sensors import camera_geometry as cg
 from lbc.sensors.camera_ground import GroundView
+from lbc.sensors.camera_labels import OTHER
 from lbc.sensors.camera_light import FaceLight, GroundShading, shade_faces, transmission
 from lbc.sensors.camera_meshes import Faces
 from lbc.sensors.camera_rain import add_rain, rain_layer
 from lbc.sensors.camera_raster import fill_polys, project_quads
 from lbc.sensors.camera_reflection import add_lamp_reflections, mirrored_in_ground, smear_strength
 from lbc.sensors.camera_scene import (FAR_SIDE_DEFAULT_M, FAR_SIDE_MAX_M, HEAD_DEPTH_M, LAMP_Z_M, POLE_BEYOND_KERB_M,
-                                      LitLamps, StaticFaces, View, actor_faces, building_faces, far_side_m,
-                                      lit_signal_faces, signal_faces, signal_poles)
+                                      LitLamps, StaticFaces, View, actor_faces, building_faces, face_classes,
+                                      far_side_m, lit_signal_faces, signal_faces, signal_poles)
 from lbc.sensors.camera_sky import SkyMap, render_sky, sky_map, sky_panorama
-from lbc.sensors.camera_texture import GroundTexture, ground_texture
+from lbc.sensors.camera_texture import GroundTexture, ground_labels, ground_texture
 from lbc.sensors.weather import Weather, weather_params
 from lbc.sim.roadmap import RoadMap
 from lbc.sim.snapshot import SIGNAL_YELLOW, WorldSnapshot
@@ -127,6 +128,7 @@ class CameraRenderer:
                                 for s in roadmap.stop_lines}  # (kerb offset, far side) per stop line
         self._signal_cache: tuple[np.ndarray, np.ndarray, StaticFaces] | None = None
         self._assets: dict[str, _WeatherAssets] = {}
+        self._labels: GroundTexture | None = None  # the ground's classes, built by the first render_labels
 
     # ---- static preparation -------------------------------------------------------------------
     def _kerb_and_far_side(self, stop) -> tuple[float, float]:
@@ -184,25 +186,52 @@ class CameraRenderer:
             add_rain(img, assets.rain, snapshot.time_s)
         return img
 
-    def _render_objects(self, img: np.ndarray, snapshot: WorldSnapshot, assets: _WeatherAssets) -> None:
+    def render_labels(self, snapshot: WorldSnapshot) -> np.ndarray:
+        """The (H, W) uint8 semantic class (``lbc.sensors.camera_labels``) of every pixel of the snapshot's image:
+        the same ground and faces as :meth:`render`, unshaded, without haze, rain or reflections."""
+        out = np.full((self.cfg.height_px, self.cfg.width_px), OTHER, np.uint8)
+        if self.horizon_row < out.shape[0]:
+            if self._labels is None:
+                self._labels = ground_labels(self.roadmap)
+            self._ground.render_labels(out[self.horizon_row:], snapshot.ego.pose, self._labels)
+        a, b, _, faces = self._visible_faces(snapshot)
+        drawn = self._projected(faces, a, b)
+        if drawn is not None:
+            kept, polys, order = drawn
+            fill_polys(out, polys, face_classes(faces)[kept, None], order)
+        return out
+
+    def _visible_faces(self, snapshot: WorldSnapshot) -> tuple[np.ndarray, np.ndarray, LitLamps, Faces]:
+        """The world-to-camera transform (a, b), the lit lamps and the faces that may be seen in the snapshot."""
         pose = snapshot.ego.pose
         a, b = cg.world_to_camera_matrix(pose, self._mount, self._axes)
         view = View(-a.T @ b, pose[2], (self.cfg.width_px / 2) / self.f_px, self.f_px)  # a is orthonormal
         signal_set = self._signals(snapshot.signals)[1]
         signal_faces_lit, lamps = lit_signal_faces(signal_set, snapshot.signals[:, 3], view)
-        if assets.weather.wetness > 0 and len(lamps.dist_m):
-            self._reflect(img, lamps, assets.weather, a, b)
         faces = Faces.concat([self._buildings.faces(view), actor_faces(snapshot, view), signal_faces_lit])
+        return a, b, lamps, faces
+
+    def _projected(self, faces: Faces, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, list, np.ndarray] | None:
+        """(kept face indices, their image polygons, the fill order far to near), None when no face is in view."""
         if len(faces.key) == 0:
-            return
+            return None
         cam = cv2.transform(faces.verts.reshape(-1, 1, 3), np.hstack([a, b[:, None]])).reshape(-1, 4, 3)
         kept, polys = project_quads(cam, self.f_px, self.cx, self.cy, self.cfg.width_px, self.cfg.height_px)
         if len(kept) == 0:
+            return None
+        # Objects far to near, the parts of one object in their order.
+        return kept, polys, np.argsort(faces.sub[kept] * 1e-4 - faces.key[kept], kind="stable")
+
+    def _render_objects(self, img: np.ndarray, snapshot: WorldSnapshot, assets: _WeatherAssets) -> None:
+        a, b, lamps, faces = self._visible_faces(snapshot)
+        if assets.weather.wetness > 0 and len(lamps.dist_m):
+            self._reflect(img, lamps, assets.weather, a, b)
+        drawn = self._projected(faces, a, b)
+        if drawn is None:
             return
+        kept, polys, order = drawn
         colours = shade_faces(assets.light, faces.albedo[kept], faces.normal[kept], faces.emissive[kept],
                               faces.key[kept], faces.fade[kept])
-        # Objects far to near, the parts of one object in their order.
-        order = np.argsort(faces.sub[kept] * 1e-4 - faces.key[kept], kind="stable")
         fill_polys(img, polys, colours, order)
 
     def _reflect(self, img: np.ndarray, lamps: LitLamps, weather: Weather, a: np.ndarray, b: np.ndarray) -> None:

@@ -9,6 +9,7 @@ import math
 import cv2
 import numpy as np
 
+from lbc.sensors.camera_labels import OTHER
 from lbc.sensors.camera_light import GAIN_ONE, GroundShading, ground_shading
 from lbc.sensors.camera_texture import TEXTURE_LEVELS, GroundTexture
 from lbc.sensors.weather import Weather
@@ -65,6 +66,13 @@ class GroundView:
 
     def shading(self, weather: Weather) -> GroundShading:
         return ground_shading(weather, self.dist_m, self.cos_view, self.depression_rad)
+
+    def render_labels(self, out: np.ndarray, pose: tuple[float, float, float], labels: GroundTexture) -> None:
+        """Fill the ground rows ``out`` (Hg, W) uint8 with the class of the texel under each pixel (nearest) of the
+        one-level class texture ``labels`` (``lbc.sensors.camera_texture.ground_labels``)."""
+        maps = cv2.transform(self.ground_xy, labels.ego_to_texel(0, pose))
+        cv2.remap(labels.levels[0], maps, None, cv2.INTER_NEAREST, dst=out, borderMode=cv2.BORDER_CONSTANT,
+                  borderValue=OTHER)
 
     def render(self, g: np.ndarray, pose: tuple[float, float, float], sh: GroundShading, weather: Weather,
                f_px: float, cx: float) -> None:

@@ -14,6 +14,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from lbc.sensors.camera_labels import GREEN_LIGHT, OTHER, RED_LIGHT, VEHICLE
+from lbc.sensors.camera_labels import PEDESTRIAN as PEDESTRIAN_CLASS
 from lbc.sensors.camera_meshes import Faces, Mesh, box, instance, upright_quad
 from lbc.sim.snapshot import SIGNAL_GREEN, SIGNAL_RED, SIGNAL_YELLOW, WorldSnapshot
 
@@ -79,6 +81,18 @@ MESHES = Mesh.library([
 _LAMP_CODE = np.full(len(MESHES.sub), -1)
 _LAMP_CODE[-3:] = _LAMP_CODES
 _LIT = np.array([LAMP_LIT_RGB[c] for c in _LAMP_CODES], float)
+
+
+_KIND_CLASS = np.array([OTHER, VEHICLE, PEDESTRIAN_CLASS, OTHER], np.uint8)  # BUILDING, CAR, PEDESTRIAN, SIGNAL
+
+
+def face_classes(faces: Faces) -> np.ndarray:
+    """(F,) uint8 semantic class of each face (``lbc.sensors.camera_labels``): its object's, a lit lamp's colour."""
+    classes = _KIND_CLASS[MESHES.kind[faces.face]]
+    code = _LAMP_CODE[faces.face]
+    lit = (code >= 0) & faces.emissive
+    classes[lit] = np.where(code[lit] == SIGNAL_GREEN, GREEN_LIGHT, RED_LIGHT)
+    return classes
 
 
 @dataclass(frozen=True)

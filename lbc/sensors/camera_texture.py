@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from lbc.sensors.camera_labels import LANE_MARKING, OTHER, ROAD, SIDEWALK
 from lbc.sim.roadmap import RoadMap, offset_polyline
 
 TEXTURE_PX_PER_M = 8.0  # finest level
@@ -159,22 +160,70 @@ def _stop_bars(rm: RoadMap) -> list[np.ndarray]:
     return bars
 
 
-@functools.lru_cache(maxsize=2)
-def ground_texture(rm: RoadMap) -> GroundTexture:
-    """The ground texture of a road map (built once per map; ~1 s and ~70 MB for town01)."""
-    xmin, ymin, xmax, ymax = rm.bounds_m
-    x0, y1 = xmin - TEXTURE_MARGIN_M, ymax + TEXTURE_MARGIN_M
-    w_m, h_m = xmax - xmin + 2 * TEXTURE_MARGIN_M, ymax - ymin + 2 * TEXTURE_MARGIN_M
-    s = min(TEXTURE_PX_PER_M, math.sqrt(TEXTURE_MAX_PX / (w_m * h_m)))
-    align = 2 ** (TEXTURE_LEVELS - 1)  # so every level halves exactly
-    h, w = (int(math.ceil(v * s / align)) * align for v in (h_m, w_m))
-    rng = np.random.default_rng(12345)
+@dataclass(frozen=True)
+class _TextureFrame:
+    """Where a road map's textures lie: world x of the left edge, world y of the top edge, texels per metre, size."""
 
-    surface = np.zeros((h, w), np.uint8)  # 0 grass, 1 road, 2 sidewalk
-    mat = _Canvas(surface, x0, y1, s, cv2.LINE_8)  # labels: no blending
+    x0_m: float
+    y1_m: float
+    px_per_m: float
+    height_px: int
+    width_px: int
+
+    @staticmethod
+    def of(rm: RoadMap) -> "_TextureFrame":
+        xmin, ymin, xmax, ymax = rm.bounds_m
+        w_m, h_m = xmax - xmin + 2 * TEXTURE_MARGIN_M, ymax - ymin + 2 * TEXTURE_MARGIN_M
+        s = min(TEXTURE_PX_PER_M, math.sqrt(TEXTURE_MAX_PX / (w_m * h_m)))
+        align = 2 ** (TEXTURE_LEVELS - 1)  # so every level halves exactly
+        h, w = (int(math.ceil(v * s / align)) * align for v in (h_m, w_m))
+        return _TextureFrame(xmin - TEXTURE_MARGIN_M, ymax + TEXTURE_MARGIN_M, s, h, w)
+
+    def canvas(self, img: np.ndarray, line_type: int = cv2.LINE_AA) -> _Canvas:
+        return _Canvas(img, self.x0_m, self.y1_m, self.px_per_m, line_type)
+
+
+def _surfaces(rm: RoadMap, frame: _TextureFrame) -> np.ndarray:
+    """(H, W) uint8 surface codes: 0 grass, 1 road, 2 sidewalk."""
+    surface = np.zeros((frame.height_px, frame.width_px), np.uint8)
+    mat = frame.canvas(surface, cv2.LINE_8)  # codes: no blending
     mat.polygons(rm.sidewalks + rm.walking_areas, 2)
     mat.polygons(rm.junctions + rm.road_quads, 1)
     mat.polygons(rm.crossings, 1)
+    return surface
+
+
+def _paint_markings(paint: _Canvas, rm: RoadMap, kerb, marking, asphalt) -> None:
+    """Kerbs, junction floors, edge and centre lines, zebra crossings and stop bars, in the given colours."""
+    kerbs, edges, separators = _classify_lane_lines(rm)
+    paint.polylines(kerbs, kerb, KERB_WIDTH_M)
+    paint.polylines(rm.walking_areas, kerb, KERB_WIDTH_M * 0.6, closed=True)
+    paint.polygons(rm.junctions, asphalt)
+    paint.polylines(edges, marking, LINE_WIDTH_M)
+    paint.polylines([d for line in rm.centre_lines + separators for d in _dashes(line, DASH_M, DASH_PERIOD_M)],
+                    marking, LINE_WIDTH_M)
+    paint.polygons([bar for q in rm.crossings for bar in _zebra_bars(q)], marking)
+    paint.polygons(_stop_bars(rm), marking)
+
+
+@functools.lru_cache(maxsize=2)
+def ground_labels(rm: RoadMap) -> GroundTexture:
+    """The ground's semantic classes (``lbc.sensors.camera_labels``: road, lane marking, sidewalk, else other) as a
+    one-level texture in the frame of :func:`ground_texture`'s finest level (built on first use)."""
+    frame = _TextureFrame.of(rm)
+    labels = cv2.LUT(_surfaces(rm, frame), _lut([OTHER, ROAD, SIDEWALK], np.uint8))
+    _paint_markings(frame.canvas(labels, cv2.LINE_8), rm, SIDEWALK, LANE_MARKING, ROAD)
+    labels.flags.writeable = False
+    return GroundTexture((labels,), frame.x0_m, frame.y1_m, frame.px_per_m)
+
+
+@functools.lru_cache(maxsize=2)
+def ground_texture(rm: RoadMap) -> GroundTexture:
+    """The ground texture of a road map (built once per map; ~1 s and ~70 MB for town01)."""
+    frame = _TextureFrame.of(rm)
+    x0, y1, s, h, w = frame.x0_m, frame.y1_m, frame.px_per_m, frame.height_px, frame.width_px
+    rng = np.random.default_rng(12345)
+    surface = _surfaces(rm, frame)
 
     amp = cv2.LUT(surface, _lut([14, 5, 4], np.int16))  # coarse variation per surface, RGB units
     shade = _noise((h, w), 6 * s, rng, amp_scale=16)
@@ -185,17 +234,7 @@ def ground_texture(rm: RoadMap) -> GroundTexture:
     rgb = cv2.merge([cv2.add(cv2.LUT(surface, _lut([GRASS_RGB[c], ASPHALT_RGB[c], SIDEWALK_RGB[c]], np.uint8)),
                              shade, dtype=cv2.CV_8U) for c in range(3)])
     del amp, shade
-
-    paint = _Canvas(rgb, x0, y1, s)
-    kerbs, edges, separators = _classify_lane_lines(rm)
-    paint.polylines(kerbs, KERB_RGB, KERB_WIDTH_M)
-    paint.polylines(rm.walking_areas, KERB_RGB, KERB_WIDTH_M * 0.6, closed=True)
-    paint.polygons(rm.junctions, ASPHALT_RGB)
-    paint.polylines(edges, PAINT_RGB, LINE_WIDTH_M)
-    paint.polylines([d for line in rm.centre_lines + separators for d in _dashes(line, DASH_M, DASH_PERIOD_M)],
-                    PAINT_RGB, LINE_WIDTH_M)
-    paint.polygons([bar for q in rm.crossings for bar in _zebra_bars(q)], PAINT_RGB)
-    paint.polygons(_stop_bars(rm), PAINT_RGB)
+    _paint_markings(frame.canvas(rgb), rm, KERB_RGB, PAINT_RGB, ASPHALT_RGB)
 
     wet = cv2.LUT(surface, _lut([WET_GRASS, WET_ROAD, WET_SIDEWALK], np.uint8))
     puddles = (_noise((h, w), 3 * s, rng, amp_scale=100) > 55) & (surface == 1)

@@ -36,6 +36,7 @@ from lbc.train.common import fit, pick_device, prepare_out, save_on_main, seed_e
 from lbc.train.distill import BRANCH_MODES, CameraLoss, load_teacher, teacher_from_payload
 from lbc.train.distributed import is_main, on_main
 from lbc.train.privileged import mean_loss
+from lbc.train.segmentation import seg_head_state, with_segmentation
 from lbc.train.teacher_labels import LABELS_FILE, label_frames, labels_key, load_labels, save_labels
 
 
@@ -112,7 +113,7 @@ def record_rollout_episode(env, policy: MixedPolicy, profile: Profile, root: Pat
             writer = EpisodeWriter(root, ep.name, {"kind": "dagger", "iteration": ep.iteration, "seed": ep.seed,
                                                    "weather": ep.weather, "town": step.episode.reset_info["town"],
                                                    "student_share": p, "route_edges": list(route.edges)})
-        writer.add_step(step)
+        writer.add_step(step, **({"seg": env.render_seg(step.snapshot)} if profile.distill.seg_weight > 0 else {}))
         info = step.info
         steps.append((bool(info["arrived"]), float(info["route_completion"]), policy.student_steps - student_before))
         if info["collisions"]:
@@ -311,10 +312,11 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
     device = pick_device()
     teacher_net = load_teacher(teacher_path, profile, device)
     student_net = build_net("camera", profile).to(device)
-    opt = torch.optim.Adam(student_net.parameters(), lr=train_cfg.lr)
+    trained = with_segmentation(student_net, train_cfg.seg_weight, None if resume is not None else init)
+    opt = torch.optim.Adam(trained.parameters(), lr=train_cfg.lr)
     start_it, losses, history = 0, LossTable(), []
     if resume is not None:
-        student_net.load_state_dict(resume["model"])
+        trained.load_state_dict(resume["model"])
         opt.load_state_dict(resume["optimizer"])
         start_it, losses, history = resume["iteration"], LossTable(resume["losses"]), resume["history"]
     else:
@@ -350,7 +352,7 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
         episodes = expert + load_episodes(buffer, profile, need_future=False)
         ds = DrivingFrames(episodes, profile, bev=False, rgb=True, need_future=False, augment_rgb=True, seed=seed,
                            thin_waits=True,  # long standstills (the expert's and the student's) thinned
-                           side_view_share=train_cfg.side_view_share)
+                           side_view_share=train_cfg.side_view_share, seg=train_cfg.seg_weight > 0)
         pairs = ds.index.pairs
         # the frozen teacher labels each frame and view once (the expert's at the first iteration this run)
         ds.teacher_labels, computed = label_frames(teacher_net, episodes, pairs, profile,
@@ -359,12 +361,12 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
         # the expert's labels, for a resume (a buffer episode redone keeps its name)
         if it == start_it and computed and is_main():
             save_labels(out / LABELS_FILE, {ep.path.name: labels[ep.path.name] for ep in expert}, key)
-        loss_fn = CameraLoss(profile, teacher_net, branches, train_cfg.speed_dropout)
+        loss_fn = CameraLoss(profile, teacher_net, branches, train_cfg.speed_dropout, train_cfg.seg_weight)
         weights = losses.weights(episodes, pairs)
         frame_weights = flagged_frame_weights(ds, train_cfg)  # the profile's frame weights, times the loss's
         if frame_weights is not None:
             weights = weights * frame_weights
-        result = fit(student_net, opt, ds, train_cfg, seed=seed, workers=workers, progress=progress,
+        result = fit(trained, opt, ds, train_cfg, seed=seed, workers=workers, progress=progress,
                      desc=f"dagger train {it + 1}/{cfg.iterations}", epochs=cfg.epochs_per_iteration,
                      epoch_offset=1000 * (it + 1), weights=weights,
                      record_losses=lambda idx, l: losses.record(episodes, pairs, idx, l),
@@ -377,8 +379,9 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
         log.add_scalar("dagger/collisions", stats["collisions"], it)
         log.add_scalar("dagger/off_route", stats["off_route"], it)
         save_on_main(out / "model.pt", model_payload("camera", profile, student_net, "dagger",
-                                                     {"iteration": it + 1, "history": history}))
-        save_on_main(out / "last.pt", {"model": student_net.state_dict(), "optimizer": opt.state_dict(),
+                                                     {"iteration": it + 1, "history": history,
+                                                      **seg_head_state(trained)}))
+        save_on_main(out / "last.pt", {"model": trained.state_dict(), "optimizer": opt.state_dict(),
                                        "iteration": it + 1, "losses": losses.table, "history": history})
     log.close()
     if not history:

@@ -19,6 +19,7 @@ from lbc.train.common import fit, pick_device, prepare_out, save_on_main, seed_e
 from lbc.train.distributed import is_main
 from lbc.train.losses import waypoint_l1
 from lbc.train.privileged import mean_loss
+from lbc.train.segmentation import seg_head_state, segmentation_loss, with_segmentation
 from lbc.train.teacher_labels import LABELS_FILE, label_frames, labels_key, load_labels, save_labels
 
 BRANCH_MODES = ("all", "taken")
@@ -43,13 +44,15 @@ def teacher_from_payload(payload: dict, device: torch.device) -> torch.nn.Module
 class CameraLoss:
     """Loss of the camera net for a batch, against teacher branches or expert waypoints."""
 
-    def __init__(self, profile: Profile, teacher: torch.nn.Module | None, branches: str, speed_dropout: float = 0.0):
+    def __init__(self, profile: Profile, teacher: torch.nn.Module | None, branches: str, speed_dropout: float = 0.0,
+                 seg_weight: float = 0.0):
         if not 0.0 <= speed_dropout < 1.0:
             raise LbcError(f"speed_dropout must be within [0, 1), got {speed_dropout}")
         self.proj = GroundProjection(profile.camera)
         self.teacher = teacher
         self.branches = branches
         self.speed_dropout = speed_dropout
+        self.seg_weight = seg_weight
 
     def targets_crop(self, batch) -> torch.Tensor:
         """(B, C, K, 2) teacher branches, or (B, K, 2) expert waypoints, in the crop frame."""
@@ -67,7 +70,14 @@ class CameraLoss:
         return torch.where(torch.rand(speed.shape, device=speed.device) < self.speed_dropout, 0.0, speed)
 
     def __call__(self, student: torch.nn.Module, batch, image_space: bool, train: bool = False) -> torch.Tensor:
-        pred = student(batch["rgb"], self.student_speed(batch["speed"], train))  # (B, C, K, 2) image frame
+        out = student(batch["rgb"], self.student_speed(batch["speed"], train))  # (B, C, K, 2) image frame
+        pred, seg_logits = out if isinstance(out, tuple) else (out, None)  # a net with its segmentation head
+        loss = self._waypoint_loss(pred, batch, image_space)
+        if seg_logits is not None and self.seg_weight > 0:
+            loss = loss + self.seg_weight * segmentation_loss(seg_logits, batch["seg"])
+        return loss
+
+    def _waypoint_loss(self, pred: torch.Tensor, batch, image_space: bool) -> torch.Tensor:
         target = self.targets_crop(batch)
         if self.teacher is None or self.branches == "taken":
             pred = select_branch(pred, batch["command"])
@@ -95,7 +105,7 @@ def train_camera(profile: Profile, data: Path, out: Path, *, teacher_path: Path 
     train_eps, val_eps = split_by_episode(episodes, cfg.val_fraction, seed)
     kw = dict(rgb=True, need_future=expert, thin_waits=True)  # long waits thinned as for the teacher
     train_ds = DrivingFrames(train_eps, profile, bev=False, augment_rgb=True, seed=seed,
-                             side_view_share=cfg.side_view_share, **kw)
+                             side_view_share=cfg.side_view_share, seg=cfg.seg_weight > 0, **kw)
     val_ds = DrivingFrames(val_eps, profile, bev=not expert, **kw)
     student = build_net("camera", profile).to(device)
     if init is not None:
@@ -108,17 +118,19 @@ def train_camera(profile: Profile, data: Path, out: Path, *, teacher_path: Path 
                                                          workers=workers, progress=progress)
         if computed and is_main():
             save_labels(labels_path, known, key)
-    opt = torch.optim.Adam(student.parameters(), lr=cfg.lr)
-    loss_fn = CameraLoss(profile, teacher, branches, cfg.speed_dropout)
+    trained = with_segmentation(student, cfg.seg_weight, init)  # the student, or it with its segmentation head
+    opt = torch.optim.Adam(trained.parameters(), lr=cfg.lr)
+    loss_fn = CameraLoss(profile, teacher, branches, cfg.speed_dropout, cfg.seg_weight)
     warmup = 0 if init is not None else cfg.warmup_iters
     log = tensorboard(out)
 
     def publish(val_loss: float, step: int) -> None:
         save_on_main(Path(out) / "model.pt", model_payload("camera", profile, student, stage,
                                                            {"val_loss": val_loss, "step": step,
-                                                            "branches": config["branches"]}))
+                                                            "branches": config["branches"],
+                                                            **seg_head_state(trained)}))
 
-    result = fit(student, opt, train_ds, cfg, seed=seed, workers=workers, progress=progress, desc=stage,
+    result = fit(trained, opt, train_ds, cfg, seed=seed, workers=workers, progress=progress, desc=stage,
                  weights=flagged_frame_weights(train_ds, cfg),
                  sample_loss=lambda model, batch, step: loss_fn(model, batch, image_space=step < warmup, train=True),
                  validate=lambda: mean_loss(student, lambda b: loss_fn(student, b, image_space=False), val_ds,

@@ -66,3 +66,23 @@ def test_a_damaged_frame_is_one_clear_error_naming_it(tmp_path):
         ep.bev_channel(1, 0)
     with pytest.raises(LbcError, match="damaged image of frame 2 in episode"):
         ep.rgb(2)
+
+
+def test_semantic_classes_round_trip_through_drop_and_cut(tmp_path):
+    from lbc.data.episodes import cut_episode_files, episode_files, publish_episode_files
+
+    rng = np.random.default_rng(4)
+    w = EpisodeWriter(tmp_path, "ep_00003", {})
+    segs = [rng.integers(0, 8, (64, 96), dtype=np.uint8) for _ in range(5)]
+    for t, seg in enumerate(segs):
+        w.add(**_frame(rng, t), seg=seg)
+    w.drop_last(1)
+    ep = Episode(w.finish())
+    assert ep.has_seg and len(ep) == 4
+    np.testing.assert_array_equal(ep.seg(3), segs[3])
+    cut = cut_episode_files(episode_files(tmp_path, ep.path.name), ep.path.name, 2, {})
+    publish_episode_files(tmp_path / "cut", ep.path.name, cut)
+    short = Episode(tmp_path / "cut" / ep.path.name)
+    assert len(short) == 2 and short.has_seg
+    np.testing.assert_array_equal(short.seg(1), segs[1])
+    assert not Episode(_three_frame_episode(tmp_path, "ep_00004", 5)).has_seg
