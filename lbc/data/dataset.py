@@ -67,6 +67,13 @@ def load_episodes(data_dir: Path, profile: Profile, need_future: bool = True) ->
     return episodes
 
 
+def check_seg(episodes: list[Episode]) -> None:
+    """One clear error unless every episode records its images' semantic classes (the segmentation loss's targets)."""
+    if missing := [ep.path for ep in episodes if not ep.has_seg]:
+        raise LbcError(f"{len(missing)} episodes (e.g. {str(missing[0])!r}) record no semantic classes, which the "
+                       "segmentation loss (seg_weight > 0) needs; collect again with --set collect.seg_labels=true")
+
+
 def side_view_transform(ep: Episode, t: int) -> np.ndarray:
     """The ego-frame affine from frame t's own pose to its side view's (``lbc.data.side_views``)."""
     return ego_transform(*ep["side_view"][t].astype(np.float64))
@@ -169,9 +176,8 @@ class DrivingFrames(Dataset):
         self.bev_augment_range = bev_augment_range  # (max rotation deg, max lateral shift m) of ``augment_bev``
         self.side_view_share = side_view_share
         self.use_seg = seg
-        if seg and (missing := [ep.path for ep in episodes if not ep.has_seg]):
-            raise LbcError(f"{len(missing)} episodes (e.g. {str(missing[0])!r}) record no semantic classes, which the "
-                           "segmentation loss (seg_weight > 0) needs; collect again with --set collect.seg_labels=true")
+        if seg:
+            check_seg(episodes)
         self.index = FrameIndex(episodes, need_future, thin_waits)
         self.teacher_labels: Sequence[np.ndarray] | None = None
         self.seed = seed

@@ -192,8 +192,7 @@ class EpisodeWriter:
         self._rgb = _BlobFile(self.tmp / "rgb.bin")
         self._side: _BlobFile | None = None  # rgb_side.bin, opened by the first frame with a side view
         self._side_view: list[tuple[float, float]] = []
-        self._seg: _BlobFile | None = None  # seg.bin (and seg_side.bin), opened by the first frame with classes
-        self._side_seg: _BlobFile | None = None
+        self._seg: dict[str, _BlobFile] = {}  # "seg" / "seg_side" -> its .bin, opened by the first frame with classes
         self._cols: dict[str, list] = {k: [] for k in _ARRAYS}
         self._labels: list[np.ndarray] = []
         self._expert: list[bool] = []
@@ -225,14 +224,11 @@ class EpisodeWriter:
                 self._side = _BlobFile(self.tmp / "rgb_side.bin")
             self._side.write(encode_rgb(side_rgb))
             self._side_view.append((float(side_view[0]), float(side_view[1])))
-        if seg is not None:
-            if self._seg is None:
-                self._seg = _BlobFile(self.tmp / "seg.bin")
-            self._seg.write(pack_seg(seg))
-        if side_seg is not None:
-            if self._side_seg is None:
-                self._side_seg = _BlobFile(self.tmp / "seg_side.bin")
-            self._side_seg.write(pack_seg(side_seg))
+        for key, classes in (("seg", seg), ("seg_side", side_seg)):
+            if classes is not None:
+                if key not in self._seg:
+                    self._seg[key] = _BlobFile(self.tmp / f"{key}.bin")
+                self._seg[key].write(pack_seg(classes))
 
     def add_step(self, step, **extra: Any) -> None:
         """The frame of one :func:`lbc.env.episode.run_episode` step: the observation the step began from, the
@@ -258,9 +254,8 @@ class EpisodeWriter:
         if self._side is not None:
             self._side.drop_last(n)
             del self._side_view[-n:]
-        for blobs in (self._seg, self._side_seg):
-            if blobs is not None:
-                blobs.drop_last(n)
+        for blobs in self._seg.values():
+            blobs.drop_last(n)
 
     def finish(self, extra_meta: dict[str, Any] | None = None) -> Path:
         self._close()
@@ -282,11 +277,10 @@ class EpisodeWriter:
                 raise ValueError("side views must be given for every frame of an episode or for none")
             arrays["side_view"] = np.asarray(self._side_view, np.float32).reshape(-1, 2)
             arrays["rgb_side_offsets"] = np.asarray(self._side.offsets, np.int64)
-        for key, blobs in (("seg_offsets", self._seg), ("seg_side_offsets", self._side_seg)):
-            if blobs is not None:
-                if len(blobs.offsets) != len(self) + 1:
-                    raise ValueError("semantic classes must be given for every frame of an episode or for none")
-                arrays[key] = np.asarray(blobs.offsets, np.int64)
+        for key, blobs in self._seg.items():
+            if len(blobs.offsets) != len(self) + 1:
+                raise ValueError("semantic classes must be given for every frame of an episode or for none")
+            arrays[f"{key}_offsets"] = np.asarray(blobs.offsets, np.int64)
         save_npz(self.tmp / "frames.npz", arrays)
         meta = {**self.meta, **(extra_meta or {}), "format_version": FORMAT_VERSION, "n_frames": len(self),
                 "bev_shape": list(self.bev_shape or ()), "rgb_shape": list(self.rgb_shape or ())}
@@ -297,7 +291,7 @@ class EpisodeWriter:
         return final
 
     def _close(self) -> None:
-        for f in (self._bev, self._rgb, self._side, self._seg, self._side_seg):
+        for f in (self._bev, self._rgb, self._side, *self._seg.values()):
             if f is not None:
                 f.close()
 

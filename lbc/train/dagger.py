@@ -24,7 +24,8 @@ import torch
 from lbc.agents.checkpoints import build_net, load_checkpoint, load_init, model_payload
 from lbc.agents.learned import CameraAgent, PrivilegedAgent
 from lbc.data.collect import episode_seed
-from lbc.data.dataset import DrivingFrames, episode_dirs, flagged_frame_weights, load_episodes, split_by_episode
+from lbc.data.dataset import (DrivingFrames, check_seg, episode_dirs, flagged_frame_weights, load_episodes,
+                              split_by_episode)
 from lbc.data.episodes import (Episode, EpisodeWriter, cut_episode_files, episode_files, publish_episode_files,
                                remove_partial_episodes)
 from lbc.errors import LbcError, choose
@@ -322,6 +323,8 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
     else:
         load_init(student_net, init, "camera", profile.camera)
     expert, expert_val = split_by_episode(load_episodes(data, profile, need_future=False), train_cfg.val_fraction, seed)
+    if train_cfg.seg_weight > 0:
+        check_seg(expert)  # before the first rollout, not after it
     val_ds = DrivingFrames(expert_val, profile, bev=True, rgb=True, need_future=False, thin_waits=True)
     buffer = out / "buffer"
     teacher = PrivilegedAgent(teacher_net, profile)

@@ -110,6 +110,7 @@ def train_camera(profile: Profile, data: Path, out: Path, *, teacher_path: Path 
     student = build_net("camera", profile).to(device)
     if init is not None:
         load_init(student, init, "camera", profile.camera)
+    trained = with_segmentation(student, cfg.seg_weight, init)  # the student, or it with its segmentation head
     if teacher is not None:  # the frozen teacher labels each training frame and view once (kept for a resume, DAgger)
         key, labels_path = labels_key(teacher_path, data, profile), Path(out) / LABELS_FILE
         known = load_labels(labels_path, key)
@@ -118,7 +119,6 @@ def train_camera(profile: Profile, data: Path, out: Path, *, teacher_path: Path 
                                                          workers=workers, progress=progress)
         if computed and is_main():
             save_labels(labels_path, known, key)
-    trained = with_segmentation(student, cfg.seg_weight, init)  # the student, or it with its segmentation head
     opt = torch.optim.Adam(trained.parameters(), lr=cfg.lr)
     loss_fn = CameraLoss(profile, teacher, branches, cfg.speed_dropout, cfg.seg_weight)
     warmup = 0 if init is not None else cfg.warmup_iters

@@ -13,6 +13,7 @@ import torch.nn.functional as F
 
 from lbc.agents.checkpoints import load_checkpoint
 from lbc.agents.models import WaypointNet
+from lbc.errors import LbcError
 from lbc.sensors.camera_labels import SEG_CLASSES
 
 SEG_HEAD_KEY = "seg_head"
@@ -35,6 +36,8 @@ class WithSegmentation(nn.Module):
 def with_segmentation(net: WaypointNet, seg_weight: float, init: Path | None = None) -> nn.Module:
     """What a camera stage trains: ``net`` itself when ``seg_weight`` is 0, else ``net`` with a segmentation head,
     the head started from ``init``'s (the previous stage's checkpoint) when it has one."""
+    if seg_weight < 0.0:
+        raise LbcError(f"seg_weight must be >= 0 (0: no segmentation loss), got {seg_weight}")
     if seg_weight == 0.0:
         return net
     trained = WithSegmentation(net).to(next(net.parameters()).device)

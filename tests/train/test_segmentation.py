@@ -80,3 +80,14 @@ def test_segmentation_without_recorded_classes_is_one_clear_error(seg_data, tmp_
     with pytest.raises(LbcError, match="record no semantic classes.*collect.seg_labels=true"):
         train_camera(LABELLED, seg_data / "plain", tmp_path / "distill", teacher_path=seg_data / "priv" / "model.pt",
                      workers=0, progress=False)
+    train_camera(SMOKE, seg_data / "plain", tmp_path / "plain", teacher_path=seg_data / "priv" / "model.pt",
+                 workers=0, progress=False)
+    with pytest.raises(LbcError, match="record no semantic classes"):  # before DAgger's first rollout
+        train_dagger(LABELLED, seg_data / "plain", tmp_path / "dagger", teacher_path=seg_data / "priv" / "model.pt",
+                     init=tmp_path / "plain" / "model.pt", town="town02", workers=0, progress=False)
+    assert not (tmp_path / "dagger" / "buffer").exists()
+
+
+def test_a_negative_segmentation_weight_is_refused():
+    with pytest.raises(LbcError, match="seg_weight must be >= 0"):
+        with_segmentation(build_net("camera", SMOKE), -0.1)
