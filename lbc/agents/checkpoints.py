@@ -64,10 +64,10 @@ def checkpoint_camera(payload: dict[str, Any]) -> CameraConfig:
     return CameraConfig(**payload["camera"])
 
 
-def load_init(net: torch.nn.Module, path: Path, kind: str, camera: CameraConfig | None = None) -> None:
-    """Start ``net`` from the weights of checkpoint ``path`` (``--init``); one clear error when that net was
-    built otherwise (another width or up-sampling) than this profile's, or (``camera`` given, for
-    the camera stages) trained on the images of another camera."""
+def load_init(net: torch.nn.Module, path: Path, kind: str, camera: CameraConfig | None = None) -> dict[str, Any]:
+    """Start ``net`` from the weights of checkpoint ``path`` (``--init``) and return the checkpoint; one clear
+    error when that net was built otherwise (another width or up-sampling) than this profile's, or (``camera``
+    given, for the camera stages) trained on the images of another camera."""
     payload = load_checkpoint(path, kind)
     if camera is not None and (trained_camera := checkpoint_camera(payload)) != camera:
         raise LbcError(f"--init {str(path)!r} was trained on the images of another camera: "
@@ -78,6 +78,7 @@ def load_init(net: torch.nn.Module, path: Path, kind: str, camera: CameraConfig 
         raise LbcError(f"--init {str(path)!r} holds a {kind} net that differs from this profile's: "
                        f"{config_difference(theirs, ours)}; start from a checkpoint trained with this profile's net")
     net.load_state_dict(payload["model"])
+    return payload
 
 
 def net_from_checkpoint(payload: dict[str, Any]) -> tuple[torch.nn.Module, Profile]:

@@ -338,15 +338,16 @@ class UrbanDriveEnv(gym.Env):
 
     def render_rgb(self, snapshot) -> np.ndarray:
         """The camera image of any snapshot (e.g. one with the ego moved: ``lbc.data.side_views``)."""
-        if self._camera is None:
-            raise LbcError("this env has no camera; add 'rgb' to its sensors")
-        return self._camera.render(snapshot)
+        return self._required_camera().render(snapshot)
 
     def render_seg(self, snapshot) -> np.ndarray:
         """The semantic classes (H, W) uint8 of the camera image of any snapshot (``lbc.sensors.camera_labels``)."""
+        return self._required_camera().render_labels(snapshot)
+
+    def _required_camera(self):
         if self._camera is None:
             raise LbcError("this env has no camera; add 'rgb' to its sensors")
-        return self._camera.render_labels(snapshot)
+        return self._camera
 
     def render(self):
         """Camera | colour BEV side by side (the sensors that are enabled)."""

@@ -313,15 +313,14 @@ def train_dagger(profile: Profile, data: Path, out: Path, *, teacher_path: Path,
     device = pick_device()
     teacher_net = load_teacher(teacher_path, profile, device)
     student_net = build_net("camera", profile).to(device)
-    trained = with_segmentation(student_net, train_cfg.seg_weight, None if resume is not None else init)
+    started = load_init(student_net, init, "camera", profile.camera) if resume is None else None
+    trained = with_segmentation(student_net, train_cfg.seg_weight, started)
     opt = torch.optim.Adam(trained.parameters(), lr=train_cfg.lr)
     start_it, losses, history = 0, LossTable(), []
     if resume is not None:
         trained.load_state_dict(resume["model"])
         opt.load_state_dict(resume["optimizer"])
         start_it, losses, history = resume["iteration"], LossTable(resume["losses"]), resume["history"]
-    else:
-        load_init(student_net, init, "camera", profile.camera)
     expert, expert_val = split_by_episode(load_episodes(data, profile, need_future=False), train_cfg.val_fraction, seed)
     if train_cfg.seg_weight > 0:
         check_seg(expert)  # before the first rollout, not after it

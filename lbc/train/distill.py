@@ -108,9 +108,8 @@ def train_camera(profile: Profile, data: Path, out: Path, *, teacher_path: Path 
                              side_view_share=cfg.side_view_share, seg=cfg.seg_weight > 0, **kw)
     val_ds = DrivingFrames(val_eps, profile, bev=not expert, **kw)
     student = build_net("camera", profile).to(device)
-    if init is not None:
-        load_init(student, init, "camera", profile.camera)
-    trained = with_segmentation(student, cfg.seg_weight, init)  # the student, or it with its segmentation head
+    started = load_init(student, init, "camera", profile.camera) if init is not None else None
+    trained = with_segmentation(student, cfg.seg_weight, started)  # the student, or it with its segmentation head
     if teacher is not None:  # the frozen teacher labels each training frame and view once (kept for a resume, DAgger)
         key, labels_path = labels_key(teacher_path, data, profile), Path(out) / LABELS_FILE
         known = load_labels(labels_path, key)

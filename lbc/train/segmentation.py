@@ -5,13 +5,12 @@ in the stage's checkpoint (``SEG_HEAD_KEY``) for the next stage to start from.""
 
 from __future__ import annotations
 
-from pathlib import Path
+from typing import Any
 
 import torch
 import torch.nn as nn
 import torch.nn.functional as F
 
-from lbc.agents.checkpoints import load_checkpoint
 from lbc.agents.models import WaypointNet
 from lbc.errors import LbcError
 from lbc.sensors.camera_labels import SEG_CLASSES
@@ -33,15 +32,16 @@ class WithSegmentation(nn.Module):
         return self.net.branches(decoded), self.head(decoded)
 
 
-def with_segmentation(net: WaypointNet, seg_weight: float, init: Path | None = None) -> nn.Module:
+def with_segmentation(net: WaypointNet, seg_weight: float, init: dict[str, Any] | None = None) -> nn.Module:
     """What a camera stage trains: ``net`` itself when ``seg_weight`` is 0, else ``net`` with a segmentation head,
-    the head started from ``init``'s (the previous stage's checkpoint) when it has one."""
+    the head started from that of ``init`` (the previous stage's checkpoint, as ``load_init`` returns it) when it
+    has one."""
     if seg_weight < 0.0:
         raise LbcError(f"seg_weight must be >= 0 (0: no segmentation loss), got {seg_weight}")
     if seg_weight == 0.0:
         return net
     trained = WithSegmentation(net).to(next(net.parameters()).device)
-    if init is not None and (state := load_checkpoint(init, "camera").get(SEG_HEAD_KEY)) is not None:
+    if init is not None and (state := init.get(SEG_HEAD_KEY)) is not None:
         trained.head.load_state_dict(state)
     return trained
 

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import torch
 
-from lbc.agents.checkpoints import build_net, load_checkpoint, net_from_checkpoint
+from lbc.agents.checkpoints import build_net, load_checkpoint, load_init, net_from_checkpoint
 from lbc.data.collect import collect
 from lbc.data.dataset import DrivingFrames, load_episodes
 from lbc.errors import LbcError
@@ -67,7 +67,7 @@ def test_the_head_goes_from_distillation_to_dagger_and_the_driving_net_has_none(
     payload = load_checkpoint(tmp_path / "distill" / "model.pt", "camera")
     net, _ = net_from_checkpoint(payload)  # the driving net alone
     assert not any(k.startswith(("net.", "head.")) for k in payload["model"]) and SEG_HEAD_KEY in payload
-    started = with_segmentation(net, 0.5, tmp_path / "distill" / "model.pt")
+    started = with_segmentation(net, 0.5, load_init(net, tmp_path / "distill" / "model.pt", "camera"))
     for k, v in payload[SEG_HEAD_KEY].items():
         torch.testing.assert_close(started.head.state_dict()[k], v)
     train_dagger(LABELLED, data, tmp_path / "dagger", teacher_path=teacher, init=tmp_path / "distill" / "model.pt",
