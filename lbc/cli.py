@@ -212,7 +212,7 @@ def _train_stage(args: argparse.Namespace) -> dict:
 
         if args.rollout_workers < 1:
             raise LbcError(f"--rollout-workers must be >= 1, got {args.rollout_workers}")
-        return train_recover(profile, args.data, args.out, init=args.init, town=args.town,
+        return train_recover(profile, args.data, args.out, init=args.init, town=args.town or profile.collect.town,
                              rollout_workers=args.rollout_workers, **common)
     if args.stage in ("distill", "direct"):
         from lbc.train.distill import train_camera
@@ -223,7 +223,8 @@ def _train_stage(args: argparse.Namespace) -> dict:
         return train_camera(profile, args.data, args.out, teacher_path=None, init=args.init, **common)
     from lbc.train.dagger import train_dagger
 
-    return train_dagger(profile, args.data, args.out, teacher_path=args.teacher, init=args.init, town=args.town,
+    return train_dagger(profile, args.data, args.out, teacher_path=args.teacher, init=args.init,
+                        town=args.town or profile.collect.town,
                         branches=args.branches, executor=_executor(args), rollout_workers=args.rollout_workers,
                         **common)
 
@@ -315,8 +316,8 @@ def _add_train_stage(tsub, stage: str) -> None:
         s.add_argument("--branches", default="all", choices=("all", "taken"),
                        help="supervise all command branches (white-box) or only the commanded one")
     if stage in ("recover", "dagger"):
-        s.add_argument("--town", default="town01", help="town the agent drives in, or a comma list its episodes take "
-                                                        "in turn")
+        s.add_argument("--town", default=None, help="town the agent drives in, or a comma list its episodes take in "
+                                                    "turn (default: the profile's collection towns)")
     if stage in ("recover", "dagger"):
         s.add_argument("--rollout-workers", type=int, default=1,
                        help="driving processes (one SUMO each) for the on-policy episodes" +
@@ -365,7 +366,7 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--profile", default="cpu", help=f"run profile: {profiles} (sets camera size and defaults)")
     _add_set_arg(c, "profile")
     c.add_argument("--town", default=None, help="town, or a comma list the episodes take in turn, e.g. "
-                                                "town01,gen:1,gen:2 (default: the profile's, town01)")
+                                                "town01,gen:1,gen:2 (default: the profile's)")
     c.add_argument("--weathers", default=None, help="weather split (train, all) or comma list (default: train)")
     c.add_argument("--traffic", default=None, help="traffic level (default: the profile's, dense)")
     c.add_argument("--episodes", type=int, default=None, help="episodes to keep (default: the profile's)")

@@ -153,15 +153,18 @@ PROFILES: dict[str, Profile] = {
         name="cpu", bev_crop_px=96, camera=CameraConfig(width_px=192, height_px=96),
         privileged_net=NetConfig("resnet18", 16, 7, 32, upsample="resize", up_channels=(64, 64, 32)),
         camera_net=NetConfig("resnet18", 16, 3, 32, upsample="resize", up_channels=(64, 64, 32)),
-        # side views from +-10 deg, +-2 m (twice the paper's augmentation range), as wide as the teacher's augmentation
-        collect=CollectConfig(episodes=80, max_frames=800, min_frames=100, side_view_rotation_deg=10.0,
-                              side_view_shift_m=2.0),
+        # town01 and 4 generated training towns, the episodes taking them in turn (docs/RESULTS.md, "Training towns");
+        # side views from +-10 deg, +-2 m (twice the paper's augmentation range), as wide as the teacher's
+        # augmentation; the images' classes for the camera stages' segmentation loss
+        collect=CollectConfig(episodes=80, max_frames=800, min_frames=100,
+                              town="town01,gen:train:0,gen:train:1,gen:train:2,gen:train:3",
+                              side_view_rotation_deg=10.0, side_view_shift_m=2.0, seg_labels=True),
         # the teacher's augmentation as wide as the side views (+-10 deg, +-2 m; the paper's +-5 deg, +-1 m), so that
         # its labels on a side view point back to the lane
         privileged=TrainConfig(epochs=3, batch_size=32, lr=1e-3, lr_schedule="cosine", junction_weight=2.0,
                                augment_rotation_deg=10.0, augment_shift_m=2.0),
         distill=TrainConfig(epochs=2, batch_size=32, lr=5e-4, warmup_iters=300, lr_schedule="cosine",
-                            side_view_share=0.5, speed_dropout=0.25),
+                            side_view_share=0.5, speed_dropout=0.25, seg_weight=0.05),
         # four DAgger iterations of one epoch each
         dagger=DaggerConfig(iterations=4, frames_per_iteration=2000, epochs_per_iteration=1, buffer_frames=20_000),
         # no recovery stage: the privileged net teaches
