@@ -112,7 +112,7 @@ def reproduce(profile_name: str, out: Path, quick: bool = False, workers: int = 
                                                       rollout_workers=workers, **train))
     st.run("train distill (all branches)", lambda: train_camera(profile, data, out / "distill", teacher_path=teacher,
                                                                  **train))
-    rollouts = dict(executor=executor, rollout_workers=workers if executor.is_ray else 1)
+    rollouts = dict(executor=executor, rollout_workers=workers)
     st.run("train dagger", lambda: train_dagger(profile, data, out / "dagger", teacher_path=teacher,
                                                 init=out / "distill" / "model.pt", town=town_arg, **rollouts, **train))
     st.run("train direct", lambda: train_camera(profile, data, out / "direct", teacher_path=None, **train))
